@@ -1,0 +1,43 @@
+"""Base class of every message that crosses the bus or the REST API.
+
+Each message model carries a schema name and an integer version. On the bus the pair rides in
+the payload's encoding (``application/json;<name>/<version>``), so a subscriber can tell what a
+payload claims to be before it validates it.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+from pydantic import BaseModel, ConfigDict
+
+__all__ = ["Message", "schema_id"]
+
+
+class Message(BaseModel):
+    """A versioned, strict message: unknown fields are refused, not dropped."""
+
+    model_config = ConfigDict(extra="forbid", frozen=False, populate_by_name=True)
+
+    schema_name: ClassVar[str] = "smmp.Message"
+    schema_version: ClassVar[int] = 1
+
+    @classmethod
+    def schema_id(cls) -> str:
+        """``<name>/<version>``, the suffix of the bus encoding."""
+        return f"{cls.schema_name}/{cls.schema_version}"
+
+    def to_json_bytes(self) -> bytes:
+        return self.model_dump_json().encode()
+
+    @classmethod
+    def json_schema(cls) -> dict[str, Any]:
+        schema = cls.model_json_schema()
+        schema["$id"] = f"urn:smmp:{cls.schema_id()}"
+        schema["x-schema-name"] = cls.schema_name
+        schema["x-schema-version"] = cls.schema_version
+        return schema
+
+
+def schema_id(model: type[Message]) -> str:
+    return model.schema_id()

@@ -1,0 +1,84 @@
+"""Motion-plan requests and replies, and the time-parameterized whole-body trajectory."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from schemas.base import Message
+from schemas.world import GroundTruth
+
+__all__ = ["MotionPlanError", "MotionPlanReply", "MotionPlanRequest", "Trajectory"]
+
+
+class Trajectory(Message):
+    """A time-parameterized VKC trajectory x(t) = [q_B, q_M, q_O].
+
+    ``joint_names`` names the columns: ``base_x``, ``base_y``, ``base_theta``, the six arm joints,
+    then the manipulated object's joints (for an articulated place). Base coordinates are in the
+    world frame; velocities and accelerations are time derivatives of the columns.
+    """
+
+    schema_name = "smmp.motion.Trajectory"
+    joint_names: list[str] = Field(min_length=9)
+    times: list[float] = Field(min_length=2)
+    positions: list[list[float]]
+    velocities: list[list[float]]
+    accelerations: list[list[float]]
+    action: Literal["pick", "place"]
+    object: str
+    link: str = Field(description="the attachable link the gripper grasps or holds")
+    target: str | None = None
+    articulated: bool = False
+    base_speed_limit: float = Field(gt=0, description="m/s, Table I: 0.8 pick, 0.5 place")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Trajectory:
+        n, m = len(self.times), len(self.joint_names)
+        for name in ("positions", "velocities", "accelerations"):
+            rows = getattr(self, name)
+            if len(rows) != n or any(len(r) != m for r in rows):
+                raise ValueError(f"{name} must be {n} rows of {m} values")
+        if any(b <= a for a, b in zip(self.times, self.times[1:], strict=False)):
+            raise ValueError("times must increase strictly")
+        return self
+
+
+class MotionPlanRequest(Message):
+    """Plan one action from the given world state."""
+
+    schema_name = "smmp.motion.MotionPlanRequest"
+    request_id: str
+    action: Literal["pick", "place"]
+    object: str
+    target: str | None = Field(
+        default=None,
+        description="place: a support or container (rigid object), or 'open'/'closed' (door)",
+    )
+    world: GroundTruth
+    timeout: float = Field(default=20.0, gt=0, le=600, description="wall-clock budget (s)")
+    seed: int = 0
+
+
+class MotionPlanError(Message):
+    schema_name = "smmp.motion.MotionPlanError"
+    kind: Literal["infeasible", "unknown_object", "invalid_request", "timed_out", "internal"]
+    reason: str
+
+
+class MotionPlanReply(Message):
+    schema_name = "smmp.motion.MotionPlanReply"
+    request_id: str
+    ok: bool
+    trajectory: Trajectory | None = None
+    error: MotionPlanError | None = None
+    planning_time: float = Field(default=0.0, ge=0, description="wall time (s)")
+    iterations: int = 0
+    attempts: int = 0
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> MotionPlanReply:
+        if self.ok != (self.trajectory is not None) or self.ok == (self.error is not None):
+            raise ValueError("a reply carries a trajectory when ok, an error otherwise")
+        return self

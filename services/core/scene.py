@@ -1,0 +1,309 @@
+"""Scenes: which objects stand where, what they afford, and their collision geometry.
+
+A scene file (``robots/scenes/<name>.yaml``, documented in the README) places object URDFs in a
+room and says what each affords: an articulated joint with a handle, a container volume, a
+support surface, or being movable. This module loads it into pinocchio models and coal shapes;
+it holds no mutable world state (the simulator does).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import coal
+import numpy as np
+import pinocchio as pin
+import yaml
+
+from services.core.robot_model import ROBOTS_DIR
+from services.core.se3 import planar_se3, rpy_se3
+
+__all__ = [
+    "Articulation",
+    "CollisionShape",
+    "Container",
+    "Movable",
+    "Scene",
+    "SceneError",
+    "SceneObject",
+    "Support",
+    "Wall",
+    "load_scene",
+]
+
+WALL_THICKNESS = 0.1
+WALL_HEIGHT = 2.5
+
+
+class SceneError(ValueError):
+    """A scene file is malformed or names something that does not exist."""
+
+
+@dataclass(frozen=True)
+class Articulation:
+    joint: str
+    handle: str
+    open: float
+    closed: float
+    open_above: float
+    closed_below: float
+
+
+@dataclass(frozen=True)
+class Container:
+    """Interior volume (object frame, m) and the surfaces inside it."""
+
+    min: np.ndarray
+    max: np.ndarray
+    surface_heights: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class Support:
+    """Top surface at ``height`` (object frame, m) over the footprint [min, max] in x, y."""
+
+    height: float
+    min: np.ndarray
+    max: np.ndarray
+
+
+@dataclass(frozen=True)
+class Movable:
+    half_height: float
+    radius: float
+
+
+@dataclass(frozen=True)
+class CollisionShape:
+    """One coal shape at a world placement. ``owner`` is the object, ``link`` its link."""
+
+    owner: str
+    link: str
+    name: str
+    shape: coal.CollisionGeometry
+    placement: pin.SE3
+
+
+@dataclass
+class SceneObject:
+    name: str
+    urdf: Path
+    pose: pin.SE3
+    joints: dict[str, float]
+    model: pin.Model
+    geom: pin.GeometryModel
+    articulated: Articulation | None = None
+    container: Container | None = None
+    support: Support | None = None
+    movable: Movable | None = None
+    data: pin.Data = field(init=False, repr=False)
+    geom_data: pin.GeometryData = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.data = self.model.createData()
+        self.geom_data = pin.GeometryData(self.geom)
+        for joint in self.joints:
+            if not self.model.existJointName(joint):
+                raise SceneError(f"{self.name}: no joint {joint!r} in {self.urdf.name}")
+
+    @property
+    def joint_names(self) -> list[str]:
+        return list(self.model.names)[1:]
+
+    def joint_limits(self, joint: str) -> tuple[float, float]:
+        jid = self.model.getJointId(joint)
+        idx = self.model.joints[jid].idx_q
+        return float(self.model.lowerPositionLimit[idx]), float(self.model.upperPositionLimit[idx])
+
+    def q_of(self, joints: dict[str, float] | None = None) -> np.ndarray:
+        q = pin.neutral(self.model)
+        for name, value in (joints if joints is not None else self.joints).items():
+            q[self.model.joints[self.model.getJointId(name)].idx_q] = value
+        return q
+
+    def link_pose(self, link: str, pose: pin.SE3, joints: dict[str, float]) -> pin.SE3:
+        """World pose of ``link`` with the object's root at ``pose`` (m, rad)."""
+        if not self.model.existFrame(link):
+            raise SceneError(f"{self.name} has no link {link!r}")
+        pin.framesForwardKinematics(self.model, self.data, self.q_of(joints))
+        return pose * self.data.oMf[self.model.getFrameId(link)]
+
+    def shapes(self, pose: pin.SE3, joints: dict[str, float]) -> list[CollisionShape]:
+        pin.updateGeometryPlacements(
+            self.model, self.data, self.geom, self.geom_data, self.q_of(joints)
+        )
+        out = []
+        for i, obj in enumerate(self.geom.geometryObjects):
+            link = self.model.frames[obj.parentFrame].name
+            out.append(
+                CollisionShape(
+                    self.name, link, obj.name, obj.geometry, pose * self.geom_data.oMg[i]
+                )
+            )
+        return out
+
+
+@dataclass(frozen=True)
+class Wall:
+    name: str
+    center: tuple[float, float]
+    length: float
+    yaw: float
+
+    def shape(self) -> CollisionShape:
+        box = coal.Box(self.length, WALL_THICKNESS, WALL_HEIGHT)
+        placement = planar_se3(self.center[0], self.center[1], self.yaw, WALL_HEIGHT / 2)
+        return CollisionShape("walls", self.name, self.name, box, placement)
+
+    def plane(self, inside: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The wall's face towards ``inside`` (a point in the room): (point, unit normal)."""
+        normal = np.array([-np.sin(self.yaw), np.cos(self.yaw)])
+        center = np.array(self.center)
+        if normal @ (inside - center) < 0:
+            normal = -normal
+        return center + normal * WALL_THICKNESS / 2, normal
+
+
+@dataclass
+class RobotSpec:
+    urdf: Path
+    spheres: Path
+    base: np.ndarray
+    arm: np.ndarray
+
+
+@dataclass
+class Scene:
+    name: str
+    path: Path
+    robot: RobotSpec
+    bounds_min: np.ndarray
+    bounds_max: np.ndarray
+    objects: dict[str, SceneObject]
+    walls: list[Wall]
+
+    def object(self, name: str) -> SceneObject:
+        try:
+            return self.objects[name]
+        except KeyError:
+            raise SceneError(
+                f"unknown object {name!r}; the scene {self.name!r} has {sorted(self.objects)}"
+            ) from None
+
+    @property
+    def movables(self) -> list[str]:
+        return [n for n, o in self.objects.items() if o.movable]
+
+    @property
+    def articulated(self) -> list[str]:
+        return [n for n, o in self.objects.items() if o.articulated]
+
+    @property
+    def supports(self) -> list[str]:
+        return [n for n, o in self.objects.items() if o.support]
+
+    @property
+    def containers(self) -> list[str]:
+        return [n for n, o in self.objects.items() if o.container]
+
+    @property
+    def room_center(self) -> np.ndarray:
+        return (self.bounds_min + self.bounds_max) / 2
+
+    def static_shapes(self) -> list[CollisionShape]:
+        return [w.shape() for w in self.walls]
+
+
+def _array(value: object, n: int, what: str) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.shape != (n,):
+        raise SceneError(f"{what}: expected {n} numbers, got {value!r}")
+    return arr
+
+
+def _object(spec: dict, base: Path) -> SceneObject:
+    name = spec["name"]
+    urdf = (base / spec["urdf"]).resolve()
+    if not urdf.exists():
+        raise SceneError(f"{name}: no URDF at {urdf}")
+    model = pin.buildModelFromUrdf(str(urdf))
+    geom = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
+    pose = spec.get("pose", {})
+    obj = SceneObject(
+        name=name,
+        urdf=urdf,
+        pose=rpy_se3(pose.get("xyz", [0, 0, 0]), pose.get("rpy", [0, 0, 0])),
+        joints={k: float(v) for k, v in spec.get("joints", {}).items()},
+        model=model,
+        geom=geom,
+    )
+    if (a := spec.get("articulated")) is not None:
+        obj.articulated = Articulation(
+            a["joint"],
+            a["handle"],
+            float(a["open"]),
+            float(a["closed"]),
+            float(a["open_above"]),
+            float(a["closed_below"]),
+        )
+        if not model.existFrame(a["handle"]):
+            raise SceneError(f"{name}: no handle link {a['handle']!r}")
+        obj.joints.setdefault(a["joint"], float(a["closed"]))
+    if (c := spec.get("container")) is not None:
+        obj.container = Container(
+            _array(c["min"], 3, f"{name}.container.min"),
+            _array(c["max"], 3, f"{name}.container.max"),
+            tuple(float(s["height"]) for s in c.get("surfaces", [])),
+        )
+    if (s := spec.get("support")) is not None:
+        obj.support = Support(
+            float(s["height"]),
+            _array(s["min"], 2, f"{name}.support.min"),
+            _array(s["max"], 2, f"{name}.support.max"),
+        )
+    if (m := spec.get("movable")) is not None:
+        obj.movable = Movable(float(m["half_height"]), float(m["radius"]))
+    return obj
+
+
+def load_scene(scene: str | Path) -> Scene:
+    """Load ``robots/scenes/<scene>.yaml`` (or a path to a scene file)."""
+    path = Path(scene)
+    if not path.suffix:
+        path = ROBOTS_DIR / "scenes" / f"{scene}.yaml"
+    if not path.exists():
+        available = sorted(p.stem for p in (ROBOTS_DIR / "scenes").glob("*.yaml"))
+        raise SceneError(f"no scene {str(scene)!r}; available: {available}")
+    spec = yaml.safe_load(path.read_text())
+    robots_dir = ROBOTS_DIR
+    robot = spec["robot"]
+    objects = {}
+    for item in spec.get("objects", []):
+        obj = _object(item, robots_dir)
+        if obj.name in objects:
+            raise SceneError(f"duplicate object name {obj.name!r}")
+        objects[obj.name] = obj
+    walls = [
+        Wall(
+            w["name"],
+            (float(w["center"][0]), float(w["center"][1])),
+            float(w["length"]),
+            float(w.get("yaw", 0.0)),
+        )
+        for w in spec.get("walls", [])
+    ]
+    return Scene(
+        name=spec["name"],
+        path=path,
+        robot=RobotSpec(
+            robots_dir / robot["urdf"],
+            robots_dir / robot["spheres"],
+            _array(robot["base"], 3, "robot.base"),
+            _array(robot["arm"], 6, "robot.arm"),
+        ),
+        bounds_min=_array(spec["bounds"]["min"], 2, "bounds.min"),
+        bounds_max=_array(spec["bounds"]["max"], 2, "bounds.max"),
+        objects=objects,
+        walls=walls,
+    )

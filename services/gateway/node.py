@@ -1,0 +1,9 @@
+"""The gateway node (not yet built: it only announces its health)."""
+
+from __future__ import annotations
+
+from services.node import Node
+
+
+class GatewayNode(Node):
+    name = "gateway"

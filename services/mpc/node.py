@@ -1,0 +1,9 @@
+"""The mpc node (not yet built: it only announces its health)."""
+
+from __future__ import annotations
+
+from services.node import Node
+
+
+class MpcNode(Node):
+    name = "mpc"

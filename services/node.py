@@ -1,0 +1,245 @@
+"""The service base: a node is a loop over typed events (after dora-rs).
+
+Bus callbacks only enqueue; the node's own thread runs every handler, so a service core never
+sees two messages at once. A node gets, for free: ``python -m services.<name> --help``,
+settings from the environment and flags, logging, a liveliness token, periodic health
+reports, and a graceful stop on SIGTERM or Ctrl-C.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import queue
+import signal
+import sys
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, TypeVar
+
+from schemas import Event, Health, Message
+from schemas.events import EventKind
+from services import topics
+from services.bus import Bus, Publisher, Responder
+from services.settings import BusSettings, ServiceSettings
+
+__all__ = ["Node", "run_node"]
+
+M = TypeVar("M", bound=Message)
+log = logging.getLogger("smmp.node")
+
+
+@dataclass(order=True)
+class _Timer:
+    due: float
+    period: float = field(compare=False)
+    handler: Callable[[], None] = field(compare=False)
+
+
+class Node:
+    """Base of every service. Subclasses set ``name`` and implement :meth:`setup`."""
+
+    name: ClassVar[str] = "node"
+    description: ClassVar[str] = ""
+
+    def __init__(
+        self,
+        settings: ServiceSettings | None = None,
+        bus_settings: BusSettings | None = None,
+        options: argparse.Namespace | None = None,
+    ) -> None:
+        self.settings = settings or ServiceSettings()
+        self.bus_settings = bus_settings or BusSettings()
+        self.options = options or argparse.Namespace()
+        self.log = logging.getLogger(f"smmp.{self.name}")
+        self._events: queue.Queue[tuple[Callable[..., None], tuple[Any, ...]]] = queue.Queue()
+        self._timers: list[_Timer] = []
+        self._stop = threading.Event()
+        self._started = time.monotonic()
+        self.status: str = "starting"
+        self.detail: dict[str, Any] = {}
+        self.bus: Bus | None = None
+        self._event_pub: Publisher[Event] | None = None
+        self.sim_time = 0.0
+
+    # --- for subclasses ------------------------------------------------------------------
+    @classmethod
+    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        """Service-specific flags."""
+
+    def setup(self) -> None:
+        """Declare subscriptions, publishers, queryables and timers."""
+
+    def teardown(self) -> None:
+        """Release what setup took (the bus is closed after this)."""
+
+    # --- wiring (call from setup) --------------------------------------------------------
+    def key(self, topic: str) -> str:
+        assert self.bus is not None
+        return self.bus.key(topic)
+
+    def publisher(self, topic: str, model: type[M], express: bool = False) -> Publisher[M]:
+        assert self.bus is not None
+        return self.bus.publisher(self.key(topic), model, express=express)
+
+    def subscribe(self, topic: str, model: type[M], handler: Callable[[M], None]) -> None:
+        """``handler`` runs on the node's loop thread."""
+        assert self.bus is not None
+        self.bus.subscribe(self.key(topic), model, lambda m: self._events.put((handler, (m,))))
+
+    def subscribe_now(self, topic: str, model: type[M], handler: Callable[[M], None]) -> None:
+        """``handler`` runs on the bus thread: for latches that only store the latest value."""
+        assert self.bus is not None
+        self.bus.subscribe(self.key(topic), model, handler)
+
+    def queryable(
+        self,
+        topic: str,
+        model: type[M],
+        handler: Callable[[M, Responder], None],
+        on_loop: bool = True,
+    ) -> None:
+        assert self.bus is not None
+        if on_loop:
+            self.bus.queryable(
+                self.key(topic), model, lambda r, resp: self._events.put((handler, (r, resp)))
+            )
+        else:
+            self.bus.queryable(self.key(topic), model, handler)
+
+    def every(self, period: float, handler: Callable[[], None]) -> None:
+        self._timers.append(_Timer(time.monotonic() + period, period, handler))
+
+    def call_soon(self, handler: Callable[..., None], *args: Any) -> None:
+        """Run ``handler(*args)`` on the loop thread (safe from any thread)."""
+        self._events.put((handler, args))
+
+    def emit(self, kind: EventKind, message: str, goal_id: str | None = None, **data: Any) -> None:
+        if self._event_pub is None:
+            return
+        self._event_pub.put(
+            Event(
+                kind=kind,
+                source=self.name,
+                message=message,
+                stamp=self.sim_time,
+                wall_time=time.time(),
+                goal_id=goal_id,
+                data=data,
+            )
+        )
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def stop(self) -> None:
+        self._stop.set()
+        self._events.put((lambda: None, ()))
+
+    @property
+    def stopping(self) -> bool:
+        return self._stop.is_set()
+
+    def health(self) -> Health:
+        invalid = self.bus.stats.invalid if self.bus else 0
+        return Health(
+            service=self.name,
+            status=self.status,
+            pid=os.getpid(),
+            uptime=time.monotonic() - self._started,
+            invalid_payloads=invalid,
+            detail=dict(self.detail),
+        )
+
+    def run(self) -> None:
+        self.bus = Bus(self.bus_settings, self.name)
+        try:
+            self._event_pub = self.publisher(topics.EVENTS, Event)
+            health_pub = self.publisher(f"{topics.STATUS}/{self.name}", Health)
+            self.every(self.settings.health_period, lambda: health_pub.put(self.health()))
+            self.setup()
+            self.bus.declare_token(self.bus.key(topics.ALIVE, self.name))
+            self.status = "ok"
+            health_pub.put(self.health())
+            self.log.info("%s up (pid %d)", self.name, os.getpid())
+            self._loop()
+        finally:
+            self.status = "stopping"
+            try:
+                self.teardown()
+            finally:
+                self.bus.close()
+                self.log.info("%s stopped", self.name)
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            timeout = 0.5
+            if self._timers:
+                self._timers.sort()
+                timeout = max(0.0, min(timeout, self._timers[0].due - time.monotonic()))
+            try:
+                handler, args = self._events.get(timeout=timeout)
+                self._dispatch(handler, args)
+            except queue.Empty:
+                pass
+            now = time.monotonic()
+            for timer in self._timers:
+                if timer.due <= now:
+                    timer.due = max(timer.due + timer.period, now)
+                    self._dispatch(timer.handler, ())
+
+    def _dispatch(self, handler: Callable[..., None], args: tuple[Any, ...]) -> None:
+        try:
+            handler(*args)
+        except Exception:
+            # One bad message must not take the service down; it is logged with its trace.
+            self.log.exception("handler %s failed", getattr(handler, "__name__", handler))
+            self.detail["handler_errors"] = self.detail.get("handler_errors", 0) + 1
+
+
+def _parser(cls: type[Node]) -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog=f"python -m services.{cls.name}",
+        description=cls.description or cls.__doc__,
+    )
+    bus = parser.add_argument_group("bus (env SMMP_ZENOH_*)")
+    bus.add_argument("--mode", choices=["client", "peer", "router"], help="Zenoh mode")
+    bus.add_argument("--connect", action="append", help="router endpoint, e.g. tcp/127.0.0.1:7447")
+    bus.add_argument("--listen", action="append", help="endpoint to listen on")
+    bus.add_argument("--root", help="key expression root (default smmp)")
+    run = parser.add_argument_group("run (env SMMP_*)")
+    run.add_argument("--scene", help="scene name or YAML path (default household)")
+    run.add_argument("--clock", choices=["lockstep", "realtime"], help="simulation clock mode")
+    run.add_argument("--log-level", help="DEBUG, INFO, WARNING...")
+    run.add_argument("--data-dir", help="where the service keeps files")
+    cls.add_arguments(parser)
+    return parser
+
+
+def build_node(cls: type[Node], argv: list[str] | None = None) -> Node:
+    args = _parser(cls).parse_args(argv)
+    bus_over = {k: getattr(args, k) for k in ("mode", "connect", "listen", "root")}
+    run_over = {k: getattr(args, k) for k in ("scene", "clock", "log_level", "data_dir")}
+    bus_settings = BusSettings(**{k: v for k, v in bus_over.items() if v is not None})
+    settings = ServiceSettings(**{k: v for k, v in run_over.items() if v is not None})
+    return cls(settings, bus_settings, args)
+
+
+def run_node(cls: type[Node], argv: list[str] | None = None) -> int:
+    """Entry point of ``python -m services.<name>``."""
+    node = build_node(cls, argv)
+    logging.basicConfig(
+        level=node.settings.log_level.upper(),
+        format=f"%(asctime)s {cls.name} %(levelname)s %(name)s: %(message)s",
+        stream=sys.stderr,
+    )
+
+    def on_signal(signum: int, _frame: object) -> None:
+        log.info("signal %d: stopping", signum)
+        node.stop()
+
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
+    node.run()
+    return 0

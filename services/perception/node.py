@@ -1,0 +1,9 @@
+"""The perception node (not yet built: it only announces its health)."""
+
+from __future__ import annotations
+
+from services.node import Node
+
+
+class PerceptionNode(Node):
+    name = "perception"

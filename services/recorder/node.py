@@ -1,0 +1,9 @@
+"""The recorder node (not yet built: it only announces its health)."""
+
+from __future__ import annotations
+
+from services.node import Node
+
+
+class RecorderNode(Node):
+    name = "recorder"

@@ -1,0 +1,189 @@
+"""The typed Zenoh bus, in-process and between service processes over loopback."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+from schemas import Health, Pose
+from services.bus import Bus, BusTimeout, RemoteError
+from services.settings import REPO_ROOT, BusSettings
+from tests.conftest import wait_for
+
+
+def test_typed_publish_subscribe_in_process(client):
+    got: list[Pose] = []
+    client.subscribe("smmp/test/pose", Pose, got.append)
+    pub = client.publisher("smmp/test/pose", Pose)
+    time.sleep(0.2)
+    pub.put(Pose(position=[1.0, 2.0, 3.0]))
+    wait_for(lambda: got, 5, "the pose")
+    assert got[0].position == [1.0, 2.0, 3.0]
+    with pytest.raises(TypeError):
+        pub.put(Health(service="x", status="ok", pid=1, uptime=0))
+
+
+def test_invalid_payload_is_counted_and_never_reaches_the_callback(client):
+    got: list[Pose] = []
+    client.subscribe("smmp/test/pose", Pose, got.append)
+    time.sleep(0.2)
+    client.session.put("smmp/test/pose", b'{"position": [1, 2], "orientation": [0, 0, 0, 1]}')
+    client.session.put("smmp/test/pose", b"not json at all")
+    client.publisher("smmp/test/pose", Pose).put(Pose(position=[0.0, 0.0, 1.0]))
+    wait_for(lambda: got, 5, "the valid pose")
+    wait_for(lambda: client.stats.invalid >= 2, 5, "two invalid payloads counted")
+    assert [p.position for p in got] == [[0.0, 0.0, 1.0]]
+    assert "Invalid JSON" in (client.stats.last_invalid or "")
+
+
+def test_a_payload_claiming_another_schema_is_invalid(client):
+    got: list[Pose] = []
+    client.subscribe("smmp/test/h", Pose, got.append)
+    time.sleep(0.2)
+    client.publisher("smmp/test/h", Health).put(Health(service="x", status="ok", pid=1, uptime=0))
+    wait_for(lambda: client.stats.invalid >= 1, 5, "schema mismatch counted")
+    assert not got
+    assert "smmp.events.Health/1" in client.stats.last_invalid
+
+
+def test_query_reply_error_and_timeout(client):
+    def double(req: Pose, responder) -> None:
+        if req.position[0] < 0:
+            raise ValueError("negative x")
+        responder.reply(Pose(position=[2 * v for v in req.position]))
+
+    client.queryable("smmp/test/double", Pose, double)
+    time.sleep(0.2)
+    assert client.query("smmp/test/double", Pose(position=[1, 2, 3]), Pose).position == [2, 4, 6]
+    with pytest.raises(RemoteError, match="negative x"):
+        client.query("smmp/test/double", Pose(position=[-1, 2, 3]), Pose)
+    with pytest.raises(RemoteError, match="invalid"):
+        client.query("smmp/test/double", Health(service="x", status="ok", pid=1, uptime=0), Pose)
+    with pytest.raises(BusTimeout):
+        client.query("smmp/test/nobody", Pose(position=[1, 2, 3]), Pose, timeout=0.3)
+
+
+def test_deferred_reply_does_not_block_other_queries(client):
+    def slow(req: Pose, responder) -> None:
+        threading.Timer(0.8, responder.reply, args=(req,)).start()
+
+    def fast(req: Pose, responder) -> None:
+        responder.reply(req)
+
+    client.queryable("smmp/test/slow", Pose, slow)
+    client.queryable("smmp/test/fast", Pose, fast)
+    time.sleep(0.2)
+    result: dict[str, float] = {}
+
+    def ask_slow() -> None:
+        client.query("smmp/test/slow", Pose(position=[1, 1, 1]), Pose, timeout=3)
+        result["slow"] = time.monotonic()
+
+    t = threading.Thread(target=ask_slow)
+    t.start()
+    time.sleep(0.1)
+    client.query("smmp/test/fast", Pose(position=[1, 1, 1]), Pose, timeout=3)
+    result["fast"] = time.monotonic()
+    t.join()
+    assert result["fast"] < result["slow"]
+
+
+def test_close_never_hangs_even_when_the_router_is_gone(router):
+    bus = Bus(BusSettings(mode="client", connect=router.listen, close_timeout=2.0), "t")
+    bus.subscribe("smmp/x", Pose, lambda m: None)
+    bus.declare_token("smmp/health/t")
+    router.close()
+    start = time.monotonic()
+    bus.close()
+    assert time.monotonic() - start < 4.0
+
+
+@pytest.mark.service
+def test_two_service_processes_talk_both_ways_and_liveliness_follows_them(router, client, spawn):
+    health: dict[str, Health] = {}
+    client.subscribe("smmp/status/*", Health, lambda h: health.__setitem__(h.service, h))
+    alive: dict[str, bool] = {}
+    client.watch_liveliness("smmp/health/*", lambda k, up: alive.__setitem__(k, up))
+
+    a = spawn("tests.nodes.echo", "--name", "a", "--peer", "b")
+    spawn("tests.nodes.echo", "--name", "b", "--peer", "a")
+
+    def both_talked() -> bool:
+        return all(
+            n in health
+            and health[n].detail.get("peer_messages", 0) > 2
+            and health[n].detail.get("queries_ok", 0) > 2
+            for n in ("a", "b")
+        )
+
+    wait_for(both_talked, 30, "both nodes to receive messages and query answers")
+    assert alive.get("smmp/health/a") and alive.get("smmp/health/b")
+    assert client.alive("smmp/health/*") == ["smmp/health/a", "smmp/health/b"]
+
+    # a bad payload aimed at b is counted by b, which keeps going
+    client.session.put("smmp/test/a/pose", b'{"position": "nowhere"}')
+    wait_for(lambda: health["b"].invalid_payloads >= 1, 10, "b to count the bad payload")
+    seen = health["b"].detail["peer_messages"]
+    wait_for(lambda: health["b"].detail["peer_messages"] > seen, 10, "b to keep receiving")
+
+    os.kill(a.pid, signal.SIGKILL)
+    wait_for(lambda: alive.get("smmp/health/a") is False, 10, "a's token to vanish")
+    assert alive["smmp/health/b"] is True
+
+
+@pytest.mark.service
+def test_sigterm_stops_a_service_gracefully(router, client, spawn):
+    proc = spawn("tests.nodes.echo", "--name", "a", "--peer", "b")
+    wait_for(lambda: client.alive("smmp/health/a"), 30, "a's token")
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=10) == 0
+
+
+@pytest.mark.service
+def test_zenoh_cli_shows_the_json_of_a_published_message(router, client):
+    """As a user would: ``zenoh subscribe -k 'smmp/**' --decoder json`` (PyPI zenoh-cli)."""
+    cli = os.path.join(os.path.dirname(sys.executable), "zenoh")
+    proc = subprocess.Popen(
+        [
+            cli,
+            "--mode",
+            "client",
+            "--connect",
+            router.listen[0],
+            "subscribe",
+            "-k",
+            "smmp/**",
+            "--decoder",
+            "json",
+        ],
+        cwd=REPO_ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    try:
+        pub = client.publisher("smmp/world/test/pose", Pose)
+        lines: list[str] = []
+        reader = threading.Thread(
+            target=lambda: lines.extend(iter(proc.stdout.readline, "")), daemon=True
+        )
+        reader.start()
+
+        def shown() -> bool:
+            pub.put(Pose(position=[4.25, 1.0, 0.5]))
+            return any("4.25" in line for line in lines)
+
+        wait_for(shown, 30, "zenoh subscribe to print the pose")
+        line = next(line for line in lines if "4.25" in line)
+        payload = json.loads(line[line.index("{") :])
+        assert payload["position"] == [4.25, 1.0, 0.5]
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)

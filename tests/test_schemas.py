@@ -1,0 +1,77 @@
+"""Every message model round-trips through JSON, names the field a bad payload gets wrong,
+and exports its JSON Schema."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from pydantic import ValidationError
+
+from schemas import ALL_MODELS, MODELS_BY_ID, GoalRequest, MotionPlanReply, Pose, Trajectory
+from schemas.__main__ import export
+from tests.samples import SAMPLES, TRAJECTORY
+
+
+def test_every_model_has_a_sample():
+    assert {type(s) for s in SAMPLES} == set(ALL_MODELS)
+
+
+def test_schema_ids_are_unique_and_versioned():
+    assert len(MODELS_BY_ID) == len(ALL_MODELS)
+    for model in ALL_MODELS:
+        name, version = model.schema_id().rsplit("/", 1)
+        assert name.startswith("smmp.") and int(version) >= 1
+
+
+@pytest.mark.parametrize("sample", SAMPLES, ids=lambda s: type(s).__name__)
+def test_round_trip_through_json(sample):
+    model = type(sample)
+    again = model.model_validate_json(sample.model_dump_json())
+    assert again == sample
+    assert again.model_dump() == sample.model_dump()
+
+
+@pytest.mark.parametrize("sample", SAMPLES, ids=lambda s: type(s).__name__)
+def test_unknown_field_is_refused_by_name(sample):
+    data = json.loads(sample.model_dump_json())
+    data["bogus_field"] = 1
+    with pytest.raises(ValidationError) as err:
+        type(sample).model_validate(data)
+    assert "bogus_field" in str(err.value)
+
+
+def test_wrong_type_names_the_field():
+    with pytest.raises(ValidationError) as err:
+        Pose.model_validate({"position": [1, 2, "three"], "orientation": [0, 0, 0, 1]})
+    assert "position" in str(err.value)
+    with pytest.raises(ValidationError) as err:
+        Pose.model_validate({"position": [1, 2, 3], "orientation": [0, 0, 0, 5]})
+    assert "orientation" in str(err.value) and "unit norm" in str(err.value)
+
+
+def test_malformed_fact_is_refused():
+    with pytest.raises(ValidationError) as err:
+        GoalRequest(facts=["on tea_can desk"])
+    assert "facts" in str(err.value)
+
+
+def test_trajectory_rows_must_match_names():
+    data = TRAJECTORY.model_dump()
+    data["positions"] = [[0.0] * 8, [0.0] * 9]
+    with pytest.raises(ValidationError) as err:
+        Trajectory.model_validate(data)
+    assert "positions" in str(err.value)
+
+
+def test_reply_carries_exactly_one_of_trajectory_and_error():
+    with pytest.raises(ValidationError):
+        MotionPlanReply(request_id="r", ok=True)
+
+
+def test_export_writes_every_schema(tmp_path):
+    written = export(tmp_path)
+    assert len(written) == len(ALL_MODELS)
+    schema = json.loads((tmp_path / "smmp.geometry.Pose.v1.json").read_text())
+    assert schema["x-schema-name"] == "smmp.geometry.Pose"
+    assert "position" in schema["properties"]
