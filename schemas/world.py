@@ -80,6 +80,9 @@ class GroundTruth(Message):
     robot: RobotState
     objects: list[ObjectState]
     pedestrians: list[PedestrianState] = Field(default_factory=list)
+    clamped: list[str] = Field(
+        default_factory=list, description="command components clamped to a limit this step"
+    )
 
 
 class ClockTick(Message):

@@ -1,9 +1,235 @@
-"""The sim node (not yet built: it only announces its health)."""
+"""The sim node: steps the world on the wall clock (realtime) or in lockstep with the MPC.
+
+Lockstep: every ``control_every``-th step is a control tick; the sim publishes it and waits
+until the controller answers with a command for that tick (or ``lockstep_timeout`` passes, in
+which case it applies zero velocity). While no controller is alive the world stands still, so
+the same commands always give the same world, step for step.
+"""
 
 from __future__ import annotations
 
+import argparse
+import time
+
+import numpy as np
+
+from schemas import (
+    AttachReply,
+    AttachRequest,
+    ClockTick,
+    Contact,
+    ContactReport,
+    GroundTruth,
+    InterventionCommand,
+    InterventionReply,
+    VelocityCommand,
+)
+from services import topics
+from services.bus import Responder
+from services.core.scene import load_scene
 from services.node import Node
+from services.sim.interventions import apply_intervention
+from services.sim.world import Refused, StepReport, World
+
+__all__ = ["SimNode"]
 
 
 class SimNode(Node):
     name = "sim"
+    description = "Kinematic simulator of the robot, the objects and the pedestrians."
+
+    @classmethod
+    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("--dt", type=float, default=0.005, help="step (s); 200 Hz default")
+        parser.add_argument(
+            "--control-every",
+            type=int,
+            default=10,
+            help="steps per control tick (10 x 5 ms = 20 Hz)",
+        )
+        parser.add_argument(
+            "--lockstep-timeout",
+            type=float,
+            default=1.0,
+            help="wall s to wait for the controller's answer to a tick",
+        )
+        parser.add_argument(
+            "--command-timeout",
+            type=float,
+            default=0.25,
+            help="realtime: wall s after which a stale command becomes zero",
+        )
+        parser.add_argument("--base", type=float, nargs=3, metavar=("X", "Y", "THETA"))
+        parser.add_argument("--arm", type=float, nargs=6)
+        parser.add_argument("--no-contacts", action="store_true")
+
+    def setup(self) -> None:
+        opts = self.options
+        self.dt = getattr(opts, "dt", 0.005)
+        self.control_every = getattr(opts, "control_every", 10)
+        self.lockstep = self.settings.clock == "lockstep"
+        self.lockstep_timeout = getattr(opts, "lockstep_timeout", 1.0)
+        self.command_timeout = getattr(opts, "command_timeout", 0.25)
+        self.world = World(
+            load_scene(self.settings.scene), check_contacts=not getattr(opts, "no_contacts", False)
+        )
+        if getattr(opts, "base", None):
+            self.world.base = np.array(opts.base, float)
+        if getattr(opts, "arm", None):
+            self.world.arm = np.array(opts.arm, float)
+        self.truth_pub = self.publisher(topics.GROUND_TRUTH, GroundTruth)
+        self.clock_pub = self.publisher(topics.CLOCK, ClockTick)
+        self.contact_pub = self.publisher(topics.CONTACTS, ContactReport)
+        self.subscribe(topics.MPC_COMMAND, VelocityCommand, self.on_command)
+        self.queryable(topics.ATTACH, AttachRequest, self.on_attach)
+        self.queryable(topics.INTERVENE, InterventionCommand, self.on_intervention)
+        self.controller_alive = False
+        self.bus.watch_liveliness(
+            self.bus.key(topics.ALIVE, "mpc"), lambda _k, up: self.call_soon(self._controller, up)
+        )
+        self.awaiting: int | None = 0 if self.lockstep else None
+        self.deadline = float("inf")
+        self.last_command_wall = 0.0
+        self.in_contact: set[tuple[str, str]] = set()
+        self.detail.update(steps=0, tick_timeouts=0, clamped_commands=0, contacts=0)
+        self.wall_start = time.monotonic()
+        self.step_at_start = 0
+        self.every(0.01, self._pace)
+        self._publish(StepReport())
+
+    # --- stepping ------------------------------------------------------------------------
+    def _controller(self, up: bool) -> None:
+        if up == self.controller_alive:
+            return
+        self.controller_alive = up
+        self.log.info("controller %s", "up" if up else "down")
+        self.wall_start, self.step_at_start = time.monotonic(), self.world.step_index
+        if not self.lockstep:
+            return
+        if up:
+            # the new controller missed the pending tick: show it again and wait for its answer
+            self.deadline = time.monotonic() + self.lockstep_timeout
+            self._publish(StepReport())
+        else:
+            self.world.set_command(np.zeros(3), np.zeros(6))
+            self.deadline = float("inf")
+
+    def _step(self) -> None:
+        report = self.world.step(self.dt)
+        self.sim_time = self.world.time
+        self.detail["steps"] = self.world.step_index
+        if report.clamped:
+            self.detail["clamped_commands"] += 1
+        for event in report.events:
+            self.emit("warning", event)
+        self._publish(report)
+
+    def _publish(self, report: StepReport, tick: bool = True) -> None:
+        w = self.world
+        self.truth_pub.put(w.ground_truth(report.clamped))
+        control = w.step_index % self.control_every == 0
+        if tick:
+            self.clock_pub.put(
+                ClockTick(
+                    step=w.step_index,
+                    stamp=w.time,
+                    dt=self.dt,
+                    lockstep=self.lockstep,
+                    control=control,
+                )
+            )
+        pairs = {(c.a, c.b) for c in report.contacts}
+        for c in report.contacts:
+            if (c.a, c.b) not in self.in_contact:
+                self.detail["contacts"] += 1
+                self.emit(
+                    "collision",
+                    f"contact {c.a} - {c.b}: {-c.distance:.3f} m deep",
+                    pair=[c.a, c.b],
+                    penetration=-c.distance,
+                )
+        self.in_contact = pairs
+        if report.contacts or control:
+            self.contact_pub.put(
+                ContactReport(
+                    step=w.step_index,
+                    stamp=w.time,
+                    contacts=[Contact(a=c.a, b=c.b, distance=c.distance) for c in report.contacts],
+                    min_distance=min(report.min_distance, 1e3),
+                )
+            )
+
+    def _advance_lockstep(self) -> None:
+        if self.awaiting is not None:
+            return
+        self._step()
+        if self.world.step_index % self.control_every == 0:
+            self.awaiting = self.world.step_index
+            self.deadline = (
+                time.monotonic() + self.lockstep_timeout if self.controller_alive else float("inf")
+            )
+        else:
+            self.call_soon(self._advance_lockstep)
+
+    def _pace(self) -> None:
+        """Wall-clock stepping in realtime; the answer timeout in lockstep."""
+        now = time.monotonic()
+        if self.lockstep:
+            if self.awaiting is not None and now > self.deadline:
+                self.detail["tick_timeouts"] += 1
+                self.log.warning(
+                    "no answer to tick %d within %.2f s: zero command",
+                    self.awaiting,
+                    self.lockstep_timeout,
+                )
+                self.world.set_command(np.zeros(3), np.zeros(6))
+                self.awaiting = None
+                self.call_soon(self._advance_lockstep)
+            return
+        if now - self.last_command_wall > self.command_timeout:
+            self.world.set_command(np.zeros(3), np.zeros(6))
+        due = int((now - self.wall_start) / self.dt) + self.step_at_start
+        for _ in range(min(due - self.world.step_index, 20)):
+            self._step()
+
+    # --- inputs --------------------------------------------------------------------------
+    def on_command(self, cmd: VelocityCommand) -> None:
+        if self.lockstep:
+            if cmd.tick != self.awaiting:
+                return  # a late answer to a tick that timed out: the world has moved on
+            self.awaiting = None
+            self.call_soon(self._advance_lockstep)
+        self.world.set_command(cmd.base, cmd.arm)
+        self.last_command_wall = time.monotonic()
+
+    def on_attach(self, req: AttachRequest, responder: Responder) -> None:
+        try:
+            if req.op == "attach":
+                distance = self.world.attach(req.object, req.link, req.tolerance)
+                msg = f"grasped {self.world.attachment.label} ({distance:.3f} m)"
+                responder.reply(AttachReply(ok=True, reason=msg, distance=distance))
+            else:
+                msg = self.world.detach(req.object)
+                responder.reply(AttachReply(ok=True, reason=msg))
+            self.emit("service", msg)
+        except Refused as err:
+            responder.reply(AttachReply(ok=False, reason=err.reason, distance=err.distance))
+
+    def on_intervention(self, cmd: InterventionCommand, responder: Responder) -> None:
+        try:
+            msg = apply_intervention(self.world, cmd.intervention)
+        except Refused as err:
+            responder.reply(
+                InterventionReply(accepted=False, reason=err.reason, stamp=self.world.time)
+            )
+            self.emit("intervention", f"refused: {err.reason}", accepted=False)
+            return
+        responder.reply(InterventionReply(accepted=True, reason=msg, stamp=self.world.time))
+        self.emit(
+            "intervention",
+            msg,
+            accepted=True,
+            source=cmd.source,
+            intervention=cmd.intervention.model_dump(),
+        )
+        self._publish(StepReport(), tick=False)

@@ -1,0 +1,71 @@
+"""Distances between coal shapes, with a cheap bounding-sphere broadphase in front of coal.
+
+coal computes every exact distance; the broadphase only skips pairs whose bounding spheres are
+farther apart than the query's range, which is most pairs in a room.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+__all__ = ["DistanceResult", "bounding_radius", "pair_distance", "to_coal"]
+
+
+@dataclass(frozen=True)
+class DistanceResult:
+    """Signed distance (m; negative: penetration depth) and witness points in the world."""
+
+    distance: float
+    point_a: np.ndarray
+    point_b: np.ndarray
+    normal: np.ndarray  # unit, from b towards a
+
+
+def to_coal(placement: pin.SE3) -> coal.Transform3s:
+    return coal.Transform3s(placement.rotation, placement.translation)
+
+
+def bounding_radius(shape: coal.CollisionGeometry) -> float:
+    """Radius of a sphere about the shape's origin that contains it (m)."""
+    if isinstance(shape, coal.Sphere):
+        return float(shape.radius)
+    if isinstance(shape, coal.Box):
+        return float(np.linalg.norm(shape.halfSide))
+    if isinstance(shape, coal.Cylinder | coal.Capsule):
+        extra = shape.radius if isinstance(shape, coal.Capsule) else 0.0
+        return float(np.hypot(shape.radius, shape.halfLength) + extra)
+    shape.computeLocalAABB()
+    aabb = shape.aabb_local
+    return float(max(np.linalg.norm(aabb.min_), np.linalg.norm(aabb.max_)))
+
+
+_REQUEST = coal.DistanceRequest()
+_REQUEST.enable_signed_distance = True
+
+
+def pair_distance(
+    shape_a: coal.CollisionGeometry,
+    placement_a: pin.SE3,
+    shape_b: coal.CollisionGeometry,
+    placement_b: pin.SE3,
+) -> DistanceResult:
+    result = coal.DistanceResult()
+    coal.distance(shape_a, to_coal(placement_a), shape_b, to_coal(placement_b), _REQUEST, result)
+    pa = np.array(result.getNearestPoint1())
+    pb = np.array(result.getNearestPoint2())
+    d = float(result.min_distance)
+    normal = np.array(result.normal)
+    # coal's normal points from a to b; flip it so that moving a along it increases distance.
+    normal = -normal
+    norm = np.linalg.norm(normal)
+    if norm < 1e-12:
+        gap = pa - pb
+        norm = np.linalg.norm(gap)
+        normal = gap / norm if norm > 1e-12 else np.array([0.0, 0.0, 1.0])
+    else:
+        normal = normal / norm
+    return DistanceResult(d, pa, pb, normal)

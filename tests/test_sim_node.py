@@ -1,0 +1,89 @@
+"""The sim as a process over loopback Zenoh: lockstep determinism, realtime, queries."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from schemas import (
+    AddPedestrian,
+    AttachReply,
+    AttachRequest,
+    ClockTick,
+    GroundTruth,
+    InterventionCommand,
+    InterventionReply,
+    MoveObject,
+)
+from tests.conftest import wait_for
+
+STEPS = 1500
+
+
+def _run_lockstep(client, spawn) -> dict[int, str]:
+    truths: dict[int, str] = {}
+    client.subscribe(
+        "smmp/world/sim/ground_truth",
+        GroundTruth,
+        lambda t: truths.__setitem__(t.step, t.model_dump_json()),
+    )
+    sim = spawn("services.sim", "--clock", "lockstep")
+    wait_for(lambda: client.alive("smmp/health/sim"), 30, "the sim")
+    reply = client.query(
+        "smmp/world/sim/intervene",
+        InterventionCommand(
+            intervention=AddPedestrian(
+                kind="add_pedestrian", id="p1", position=[3.0, 1.0], velocity=[-0.2, -0.1]
+            )
+        ),
+        InterventionReply,
+    )
+    assert reply.accepted, reply.reason
+    time.sleep(0.5)
+    assert max(truths) == 0, "lockstep without a controller must not advance"
+    ticker = spawn("tests.nodes.ticker")
+    wait_for(lambda: truths and max(truths) >= STEPS, 120, f"{STEPS} lockstep steps")
+    ticker.terminate()
+    ticker.wait(10)
+    sim.terminate()
+    sim.wait(10)
+    return {k: v for k, v in truths.items() if k <= STEPS}
+
+
+@pytest.mark.service
+def test_lockstep_is_deterministic(router, client, spawn):
+    first = _run_lockstep(client, spawn)
+    second = _run_lockstep(client, spawn)
+    assert sorted(first) == list(range(STEPS + 1))
+    assert first == second
+    start, end = (
+        GroundTruth.model_validate_json(first[0]),
+        GroundTruth.model_validate_json(first[STEPS]),
+    )
+    assert start.robot.base != end.robot.base, "the robot must have moved"
+    assert end.pedestrians[0].position != start.pedestrians[0].position
+
+
+@pytest.mark.service
+def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, spawn):
+    ticks: list[ClockTick] = []
+    client.subscribe("smmp/world/sim/clock", ClockTick, ticks.append)
+    spawn("services.sim", "--clock", "realtime")
+    wait_for(lambda: len(ticks) > 10, 30, "clock ticks")
+    t0, s0 = time.monotonic(), ticks[-1].stamp
+    time.sleep(2.0)
+    rate = (ticks[-1].stamp - s0) / (time.monotonic() - t0)
+    assert 0.8 < rate < 1.2, f"sim time ran at {rate:.2f}x the wall clock"
+    reply = client.query(
+        "smmp/world/sim/attach", AttachRequest(op="attach", object="tea_can"), AttachReply
+    )
+    assert not reply.ok and "from tea_can/tea_can" in reply.reason
+    reply = client.query(
+        "smmp/world/sim/intervene",
+        InterventionCommand(
+            intervention=MoveObject(kind="move_object", object="sofa", position=[0, 0, 0])
+        ),
+        InterventionReply,
+    )
+    assert not reply.accepted and "unknown object 'sofa'" in reply.reason

@@ -1,0 +1,241 @@
+"""The simulator's core: Eq. 1, attachments, doors, interventions, clamping, contacts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from scipy.integrate import solve_ivp
+
+from schemas import AddPedestrian, MoveObject, RemovePedestrian, SetJoint
+from services.core.ik import solve_ik
+from services.core.scene import load_scene
+from services.sim.interventions import apply_intervention
+from services.sim.kinematics import integrate_base
+from services.sim.world import Refused, World
+
+HANDLE_GRASP = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])  # tcp z into the door
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("household")
+
+
+def _eq1(_t, z, vx, vy, w):
+    th = z[2]
+    return [np.cos(th) * vx - np.sin(th) * vy, np.sin(th) * vx + np.cos(th) * vy, w]
+
+
+@pytest.mark.parametrize("cmd", [(0.3, -0.2, 0.4), (0.5, 0.0, 0.0), (0.0, 0.4, -0.5)])
+def test_eq1_integration_matches_the_closed_form(cmd):
+    start = np.array([1.0, -0.5, 0.3])
+    ode = solve_ivp(_eq1, (0, 4.0), start, args=cmd, rtol=1e-11, atol=1e-12)
+    pose = start.copy()
+    for _ in range(800):
+        pose = integrate_base(pose, np.array(cmd), 0.005)
+    np.testing.assert_allclose(pose, ode.y[:, -1], atol=1e-8)
+    np.testing.assert_allclose(pose, integrate_base(start, np.array(cmd), 4.0), atol=1e-12)
+
+
+def test_world_step_follows_eq1_and_clamps_commands(scene):
+    world = World(scene, check_contacts=False)
+    start = world.base.copy()
+    world.set_command([2.0, 0.0, 0.3], [0.0, 0.0, 0.0, 0.0, 0.0, 9.0])
+    report = world.step(0.01)
+    assert set(report.clamped) == {"vx", "arm6"}
+    for _ in range(99):
+        assert world.step(0.01).clamped == []
+    np.testing.assert_allclose(
+        world.base, integrate_base(start, np.array([0.8, 0, 0.3]), 1.0), atol=1e-12
+    )
+    assert world.arm[5] == pytest.approx(scene.robot.arm[5] + 0.5 * 1.0)
+
+
+def test_joint_position_limit_stops_the_arm(scene):
+    world = World(scene, check_contacts=False)
+    world.arm[2] = np.pi - 0.01
+    world.set_command([0, 0, 0], [0, 0, 0.5, 0, 0, 0])
+    clamped = []
+    for _ in range(20):
+        clamped += world.step(0.01).clamped
+    assert world.arm[2] == pytest.approx(np.pi)
+    assert "q3_position" in clamped
+
+
+def _grasp(world: World, target: pin.SE3, base_guess) -> None:
+    q0 = world.robot.q_of(base_guess, [0.0, -1.2, 1.6, -1.9, -1.57, 0.0])
+    res = solve_ik(world.robot.model, world.robot.data, world.robot.tcp_frame, target, q0)
+    assert res.success
+    world.base, world.arm = res.q[:3].copy(), res.q[3:].copy()
+
+
+def test_attached_can_follows_the_gripper_exactly(scene):
+    world = World(scene, check_contacts=False)
+    apply_intervention(
+        world, MoveObject(kind="move_object", object="tea_can", position=[2.2, -1.9, 0.51])
+    )
+    can = world.poses["tea_can"]
+    grasp = pin.SE3(pin.rpy.rpyToMatrix(0, np.pi / 2, 0), np.zeros(3))
+    _grasp(world, can * grasp, [1.6, -1.2, -0.8])
+    world.attach("tea_can", None, tolerance=0.01)
+    offset = world.tcp().actInv(world.poses["tea_can"])
+    world.set_command([0.2, 0.1, 0.3], [0.2, -0.1, 0.3, 0.1, -0.2, 0.4])
+    for _ in range(200):
+        world.step(0.005)
+        expected = world.tcp() * offset
+        np.testing.assert_allclose(
+            world.poses["tea_can"].homogeneous, expected.homogeneous, atol=1e-12
+        )
+    moved = np.linalg.norm(world.poses["tea_can"].translation - can.translation)
+    assert moved > 0.1
+
+
+def test_released_can_settles_on_the_surface_below(scene):
+    world = World(scene, check_contacts=False)
+    apply_intervention(
+        world, MoveObject(kind="move_object", object="tea_can", position=[2.2, -1.9, 0.51])
+    )
+    can = world.poses["tea_can"]
+    _grasp(
+        world, can * pin.SE3(pin.rpy.rpyToMatrix(0, np.pi / 2, 0), np.zeros(3)), [1.6, -1.2, -0.8]
+    )
+    world.attach("tea_can", None, tolerance=0.01)
+    world.set_command([0, 0, 0], [0, 0, 0, 0, 0, 0])
+    world.poses["tea_can"] = pin.SE3(np.eye(3), np.array([2.2, -1.9, 0.53]))
+    world.detach("tea_can")
+    assert world.poses["tea_can"].translation[2] == pytest.approx(0.45 + 0.06)
+
+
+def test_door_held_at_its_handle_stays_on_its_arc_and_stops_at_its_limit(scene):
+    world = World(scene, check_contacts=False)
+    cabinet = world.scene.object("cabinet")
+    handle = world.link_pose("cabinet", "handle")
+    _grasp(world, handle * pin.SE3(HANDLE_GRASP, np.zeros(3)), [3.5, 0.3, 0.0])
+    world.attach("cabinet", "handle", tolerance=0.01)
+    hinge = cabinet.pose * cabinet.model.jointPlacements[1]
+    radius0 = np.linalg.norm(hinge.actInv(handle.translation)[:2])
+    lo, hi = cabinet.joint_limits("door_joint")
+    # drive the base along the arc's tangent (as an opening controller would), past the limit
+    values, slipped_at = [], None
+    for k in range(4000):
+        value = world.joints["cabinet"]["door_joint"]
+        h = hinge.actInv(world.link_pose("cabinet", "handle").translation)
+        tangent = hinge.rotation @ np.array([-h[1], h[0], 0.0]) / np.linalg.norm(h[:2])
+        c, s_ = np.cos(world.base[2]), np.sin(world.base[2])
+        world.set_command(
+            [
+                0.3 * (c * tangent[0] + s_ * tangent[1]),
+                0.3 * (-s_ * tangent[0] + c * tangent[1]),
+                0.0,
+            ],
+            [0.0] * 6,
+        )
+        report = world.step(0.005)
+        value = world.joints["cabinet"]["door_joint"]
+        values.append(value)
+        local = hinge.actInv(world.link_pose("cabinet", "handle").translation)
+        assert np.linalg.norm(local[:2]) == pytest.approx(radius0, abs=1e-9)
+        assert local[2] == pytest.approx(hinge.actInv(handle.translation)[2], abs=1e-9)
+        assert lo <= value <= hi
+        if report.events:
+            slipped_at = k
+            break
+    assert max(values) == pytest.approx(hi), "the door must open up to its limit and stop there"
+    assert slipped_at is not None and world.attachment is None
+    assert values[-1] == pytest.approx(hi)
+
+
+def test_attach_refuses_when_the_gripper_is_far(scene):
+    world = World(scene, check_contacts=False)
+    with pytest.raises(Refused, match="from tea_can/tea_can") as err:
+        world.attach("tea_can", None, tolerance=0.03)
+    assert err.value.distance > 1.0
+    with pytest.raises(Refused, match="cannot be grasped"):
+        world.attach("desk", None, tolerance=0.03)
+    with pytest.raises(Refused, match="unknown object"):
+        world.attach("teapot", None, tolerance=0.03)
+
+
+def test_interventions_move_what_they_say(scene):
+    world = World(scene, check_contacts=False)
+    msg = apply_intervention(
+        world, MoveObject(kind="move_object", object="tea_can", position=[1.8, 2.35, 0.9])
+    )
+    assert "moved tea_can" in msg
+    np.testing.assert_allclose(world.poses["tea_can"].translation, [1.8, 2.35, 0.74 + 0.06])
+    apply_intervention(world, SetJoint(kind="set_joint", object="cabinet", value=1.5))
+    assert world.joints["cabinet"]["door_joint"] == 1.5
+    apply_intervention(
+        world,
+        AddPedestrian(kind="add_pedestrian", id="p1", position=[0.0, 2.0], velocity=[0.5, 0.0]),
+    )
+    for _ in range(100):
+        world.step(0.01)
+    np.testing.assert_allclose(world.pedestrians["p1"].position, [0.5, 2.0], atol=1e-12)
+    apply_intervention(world, RemovePedestrian(kind="remove_pedestrian", id="p1"))
+    assert not world.pedestrians
+
+
+def test_pedestrian_walks_its_waypoints_and_stops(scene):
+    world = World(scene, check_contacts=False)
+    apply_intervention(
+        world,
+        AddPedestrian(
+            kind="add_pedestrian",
+            id="p",
+            position=[0.0, 2.0],
+            waypoints=[[1.0, 2.0], [1.0, 1.0]],
+            speed=0.5,
+        ),
+    )
+    for _ in range(500):
+        world.step(0.01)
+    np.testing.assert_allclose(world.pedestrians["p"].position, [1.0, 1.0], atol=1e-9)
+    assert np.all(world.pedestrians["p"].velocity == 0)
+
+
+@pytest.mark.parametrize(
+    ("intervention", "reason"),
+    [
+        (MoveObject(kind="move_object", object="teapot", position=[0, 0, 1]), "unknown object"),
+        (
+            MoveObject(kind="move_object", object="tea_can", position=[1.8, 2.35, 0.715]),
+            "inside desk",
+        ),
+        (
+            MoveObject(kind="move_object", object="tea_can", position=[1.25, 0.0, 0.2]),
+            "inside robot",
+        ),
+        (MoveObject(kind="move_object", object="desk", position=[0, 0, 0]), "furniture"),
+        (SetJoint(kind="set_joint", object="cabinet", value=3.0), "outside its limits"),
+        (SetJoint(kind="set_joint", object="desk", value=1.0), "no articulated joint"),
+        (AddPedestrian(kind="add_pedestrian", id="p", position=[1.0, 0.0]), "inside the robot"),
+        (RemovePedestrian(kind="remove_pedestrian", id="ghost"), "unknown pedestrian"),
+    ],
+)
+def test_interventions_refuse_what_they_must(scene, intervention, reason):
+    world = World(scene, check_contacts=False)
+    before = world.ground_truth()
+    with pytest.raises(Refused, match=reason):
+        apply_intervention(world, intervention)
+    assert world.ground_truth() == before
+
+
+def test_contacts_report_a_pedestrian_inside_a_sphere(scene):
+    world = World(scene)
+    apply_intervention(
+        world,
+        AddPedestrian(kind="add_pedestrian", id="p", position=[2.5, 0.0], velocity=[-1.0, 0.0]),
+    )
+    seen = []
+    for _ in range(100):
+        seen += world.step(0.01).contacts
+    assert any(c.b == "pedestrian:p" and c.distance < 0 for c in seen)
+
+
+def test_no_contacts_in_the_initial_scene(scene):
+    world = World(scene)
+    report = world.step(0.005)
+    assert report.contacts == []
+    assert report.min_distance > 0
