@@ -12,7 +12,14 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-__all__ = ["DistanceResult", "bounding_radius", "pair_distance", "to_coal"]
+__all__ = [
+    "DistanceResult",
+    "bounding_radius",
+    "coal_distance",
+    "distance_result",
+    "pair_distance",
+    "to_coal",
+]
 
 
 @dataclass(frozen=True)
@@ -47,20 +54,11 @@ _REQUEST = coal.DistanceRequest()
 _REQUEST.enable_signed_distance = True
 
 
-def pair_distance(
-    shape_a: coal.CollisionGeometry,
-    placement_a: pin.SE3,
-    shape_b: coal.CollisionGeometry,
-    placement_b: pin.SE3,
-) -> DistanceResult:
-    result = coal.DistanceResult()
-    coal.distance(shape_a, to_coal(placement_a), shape_b, to_coal(placement_b), _REQUEST, result)
+def distance_result(result: coal.DistanceResult) -> DistanceResult:
+    """Our view of coal's answer: the normal points from b to a (moving a along it separates)."""
     pa = np.array(result.getNearestPoint1())
     pb = np.array(result.getNearestPoint2())
-    d = float(result.min_distance)
-    normal = np.array(result.normal)
-    # coal's normal points from a to b; flip it so that moving a along it increases distance.
-    normal = -normal
+    normal = -np.array(result.normal)  # coal's normal points from a to b
     norm = np.linalg.norm(normal)
     if norm < 1e-12:
         gap = pa - pb
@@ -68,4 +66,24 @@ def pair_distance(
         normal = gap / norm if norm > 1e-12 else np.array([0.0, 0.0, 1.0])
     else:
         normal = normal / norm
-    return DistanceResult(d, pa, pb, normal)
+    return DistanceResult(float(result.min_distance), pa, pb, normal)
+
+
+def coal_distance(
+    shape_a: coal.CollisionGeometry,
+    tf_a: coal.Transform3s,
+    shape_b: coal.CollisionGeometry,
+    tf_b: coal.Transform3s,
+) -> DistanceResult:
+    result = coal.DistanceResult()
+    coal.distance(shape_a, tf_a, shape_b, tf_b, _REQUEST, result)
+    return distance_result(result)
+
+
+def pair_distance(
+    shape_a: coal.CollisionGeometry,
+    placement_a: pin.SE3,
+    shape_b: coal.CollisionGeometry,
+    placement_b: pin.SE3,
+) -> DistanceResult:
+    return coal_distance(shape_a, to_coal(placement_a), shape_b, to_coal(placement_b))

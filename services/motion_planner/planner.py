@@ -1,0 +1,622 @@
+"""The motion planner: an action on the world -> a collision-free, time-parameterized VKC
+trajectory, or a typed failure.
+
+For each goal candidate (grasp or placement, best first): IK of the goal from several seeds,
+a seed trajectory through the grid base path, sequential convex optimization on the VKC,
+time parameterization, and a dense coal check of the timed path. The first candidate that
+passes every step is the plan.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import pinocchio as pin
+
+from schemas import GroundTruth, Trajectory
+from services.core.ik import IkOptions, solve_ik
+from services.core.robot_model import ARM_JOINTS, BASE_JOINTS, RobotModel, load_robot
+from services.core.scene import CollisionShape, Scene
+from services.core.se3 import pose_to_se3
+from services.motion_planner.base_path import plan_base_path
+from services.motion_planner.collisions import CollisionModel, CollisionOptions
+from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
+from services.motion_planner.grasps import APPROACH_DISTANCE, handle_grasps, side_grasps
+from services.motion_planner.placements import placement_candidates
+from services.motion_planner.sco import ScoOptions, ScoResult, optimize
+from services.motion_planner.seed import ARM_MOUNT_X, base_placements, find_goal, interpolate
+from services.motion_planner.timing import TimedPath, TimingLimits, time_parameterize
+from services.motion_planner.vkc import Vkc, build_vkc
+
+__all__ = ["MotionPlanner", "PlanFailure", "PlanOutcome", "PlannerOptions"]
+
+log = logging.getLogger("smmp.motion_planner")
+
+DOOR_TARGETS = {"open": "open", "open_pose": "open", "closed": "closed", "closed_pose": "closed"}
+
+
+class PlanFailure(Exception):
+    """No plan: ``kind`` is infeasible, unknown_object, invalid_request or timed_out."""
+
+    def __init__(self, kind: str, reason: str) -> None:
+        super().__init__(f"{kind}: {reason}")
+        self.kind, self.reason = kind, reason
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    sco: ScoOptions = field(default_factory=ScoOptions)
+    collision: CollisionOptions = field(default_factory=CollisionOptions)
+    pick_speed: float = 0.8  # m/s, Table I
+    place_speed: float = 0.5  # m/s, Table I
+    max_candidates: int = 5
+    transit_spacing: float = 0.15  # m of base path per waypoint
+    joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
+    max_transit: int = 26  # waypoints of the transit segment at most
+    door_step: float = 0.06  # rad of door per waypoint
+    retreat: float = 0.08  # m the gripper backs off before transit
+    dense_step: float = 0.015  # m or rad between densely checked configurations
+    dt: float = 0.05  # s between trajectory samples (the MPC's period)
+
+
+@dataclass
+class PlanOutcome:
+    trajectory: Trajectory
+    timed: TimedPath
+    waypoints: np.ndarray
+    vkc: Vkc
+    collisions: CollisionModel
+    sco: ScoResult
+    attempts: int
+    planning_time: float
+
+
+@dataclass
+class _Snapshot:
+    x0: np.ndarray
+    poses: dict[str, pin.SE3]
+    joints: dict[str, dict[str, float]]
+    holding: str | None
+
+
+def _snapshot(world: GroundTruth) -> _Snapshot:
+    poses = {o.name: pose_to_se3(o.pose.position, o.pose.orientation) for o in world.objects}
+    joints = {o.name: dict(o.joints) for o in world.objects}
+    x0 = np.concatenate([world.robot.base, world.robot.arm])
+    return _Snapshot(x0, poses, joints, world.robot.holding)
+
+
+TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over the base
+
+
+def _seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
+    return float(sum(collisions.violation(x) for x in seed[1:]))
+
+
+class _Hit(Exception):
+    """A dense check met a penetration."""
+
+
+class MotionPlanner:
+    def __init__(
+        self, scene: Scene, robot: RobotModel | None = None, options: PlannerOptions | None = None
+    ) -> None:
+        self.scene = scene
+        self.robot = robot or load_robot(scene.robot.urdf, scene.robot.spheres)
+        self.options = options or PlannerOptions()
+
+    # --- the world as obstacles ----------------------------------------------------------
+    def _shapes(self, snap: _Snapshot, skip: dict[str, set[str] | None]) -> list[CollisionShape]:
+        """Scene shapes; ``skip`` maps an object to the links to leave out (None: all)."""
+        out = self.scene.static_shapes()
+        for name, obj in self.scene.objects.items():
+            if name not in snap.poses:
+                raise PlanFailure("invalid_request", f"the world snapshot lacks {name!r}")
+            links = skip.get(name, set())
+            if links is None:
+                continue
+            out += [
+                s for s in obj.shapes(snap.poses[name], snap.joints[name]) if s.link not in links
+            ]
+        return out
+
+    # --- entry point ---------------------------------------------------------------------
+    def plan(
+        self,
+        action: str,
+        name: str,
+        target: str | None,
+        world: GroundTruth,
+        deadline: float | None = None,
+        seed: int = 0,
+    ) -> PlanOutcome:
+        start = time.monotonic()
+        if name not in self.scene.objects:
+            raise PlanFailure(
+                "unknown_object",
+                f"unknown object {name!r}; the scene has {sorted(self.scene.objects)}",
+            )
+        snap = _snapshot(world)
+        obj = self.scene.objects[name]
+        rng = np.random.default_rng(seed)
+        if action == "pick":
+            outcome = self._pick(name, snap, deadline, rng)
+        elif action == "place" and obj.articulated is not None:
+            outcome = self._place_door(name, target, snap, deadline)
+        elif action == "place":
+            outcome = self._place_rigid(name, target, snap, deadline, rng)
+        else:
+            raise PlanFailure("invalid_request", f"unknown action {action!r}")
+        outcome.planning_time = time.monotonic() - start
+        return outcome
+
+    # --- pick ----------------------------------------------------------------------------
+    def _pick(
+        self, name: str, snap: _Snapshot, deadline: float | None, rng: np.random.Generator
+    ) -> PlanOutcome:
+        if snap.holding is not None:
+            raise PlanFailure("invalid_request", f"the gripper already holds {snap.holding}")
+        obj = self.scene.objects[name]
+        if obj.articulated is not None:
+            link = obj.articulated.handle
+            link_pose = obj.link_pose(link, snap.poses[name], snap.joints[name])
+            grasps = handle_grasps()
+        elif obj.movable is not None:
+            link, link_pose, grasps = name, snap.poses[name], side_grasps()
+        else:
+            raise PlanFailure("invalid_request", f"{name} is furniture; it cannot be picked")
+        vkc = build_vkc(self.robot)
+        shapes = self._shapes(snap, {})
+        collisions = CollisionModel(vkc, shapes, frozenset({name}), self.options.collision)
+        arm_base = self._arm_base(snap.x0)
+        toward = link_pose.translation[:2] - arm_base[:2]
+        toward /= max(np.linalg.norm(toward), 1e-9)
+        into = self._container_inward(name, link_pose.translation, snap)
+
+        def score(g: pin.SE3) -> float:
+            approach = (link_pose * g).rotation[:2, 2]
+            if into is not None:  # in a cabinet, come in through its opening
+                return -float(approach @ into) * 10 - float(approach @ toward)
+            return -float(approach @ toward)
+
+        goals = []
+        for grasp in sorted(grasps, key=score)[: self.options.max_candidates]:
+            tcp_goal = link_pose * grasp
+            pre = tcp_goal * pin.SE3(np.eye(3), np.array([0, 0, -APPROACH_DISTANCE]))
+            goals.append(
+                GoalSet(
+                    [FrameGoal(vkc.tcp_frame, tcp_goal)],
+                    [FrameGoal(vkc.tcp_frame, pre)],
+                    pre_index=4,
+                )
+            )
+        return self._solve(
+            vkc,
+            collisions,
+            goals,
+            snap,
+            deadline,
+            self.options.pick_speed,
+            "pick",
+            name,
+            link,
+            None,
+            rng,
+            retreat=True,
+        )
+
+    def _container_inward(self, name: str, point: np.ndarray, snap: _Snapshot) -> np.ndarray | None:
+        """The horizontal direction into the container ``point`` is in (its -x), if any."""
+        for other, obj in self.scene.objects.items():
+            if other == name or obj.container is None:
+                continue
+            local = snap.poses[other].actInv(point)
+            if np.all(local >= obj.container.min) and np.all(local <= obj.container.max):
+                inward = -snap.poses[other].rotation[:2, 0]
+                return inward / np.linalg.norm(inward)
+        return None
+
+    # --- place of a rigid object ---------------------------------------------------------
+    def _place_rigid(
+        self,
+        name: str,
+        target: str | None,
+        snap: _Snapshot,
+        deadline: float | None,
+        rng: np.random.Generator,
+    ) -> PlanOutcome:
+        obj = self.scene.objects[name]
+        if snap.holding != f"{name}/{name}":
+            raise PlanFailure(
+                "invalid_request", f"the gripper holds {snap.holding or 'nothing'}, not {name}"
+            )
+        if target is None or target not in self.scene.objects:
+            raise PlanFailure("unknown_object", f"unknown place target {target!r}")
+        dest = self.scene.objects[target]
+        if dest.support is None and dest.container is None:
+            raise PlanFailure("invalid_request", f"{target} is neither a support nor a container")
+        tcp0 = self.robot.tcp_pose(snap.x0)
+        grasp = tcp0.actInv(snap.poses[name])
+        vkc = build_vkc(self.robot, obj, grasp)
+        shapes = self._shapes(snap, {name: None})
+        collisions = CollisionModel(vkc, shapes, frozenset(), self.options.collision)
+        arm_base = self._arm_base(snap.x0)
+        occupied = [snap.poses[o].translation for o in self.scene.movables if o != name]
+        assert obj.movable is not None
+        spots = placement_candidates(
+            dest,
+            snap.poses[target],
+            obj.movable.half_height,
+            obj.movable.radius,
+            arm_base,
+            occupied,
+        )
+        if not spots:
+            raise PlanFailure("infeasible", f"no free placement on {target}")
+        goals = []
+        for spot in spots[: self.options.max_candidates]:
+            above = pin.SE3(spot.rotation, spot.translation + np.array([0, 0, 0.06]))
+            goals.append(
+                GoalSet(
+                    [FrameGoal(vkc.object_frame, spot, "upright")],
+                    [FrameGoal(vkc.object_frame, above, "upright")],
+                    pre_index=4,
+                )
+            )
+        return self._solve(
+            vkc,
+            collisions,
+            goals,
+            snap,
+            deadline,
+            self.options.place_speed,
+            "place",
+            name,
+            name,
+            target,
+            rng,
+            retreat=True,
+            lift=0.04,
+        )
+
+    # --- place of an articulated object (open / close) -----------------------------------
+    def _place_door(
+        self, name: str, target: str | None, snap: _Snapshot, deadline: float | None
+    ) -> PlanOutcome:
+        obj = self.scene.objects[name]
+        spec = obj.articulated
+        assert spec is not None
+        if snap.holding != f"{name}/{spec.handle}":
+            raise PlanFailure(
+                "invalid_request",
+                f"the gripper holds {snap.holding or 'nothing'}, not {name}'s handle",
+            )
+        if target not in DOOR_TARGETS:
+            raise PlanFailure(
+                "invalid_request", f"place {name} needs 'open' or 'closed', not {target!r}"
+            )
+        value = spec.open if DOOR_TARGETS[target] == "open" else spec.closed
+        handle = obj.link_pose(spec.handle, snap.poses[name], snap.joints[name])
+        grasp = self.robot.tcp_pose(snap.x0).actInv(handle)
+        vkc = build_vkc(self.robot, obj, grasp, snap.poses[name])
+        door_links = {f.name for f in obj.model.frames if f.parentJoint != 0}
+        shapes = self._shapes(snap, {name: door_links})
+        collisions = CollisionModel(vkc, shapes, frozenset({name}), self.options.collision)
+        q0 = snap.joints[name][spec.joint]
+        x0 = np.append(snap.x0, q0)
+        closure = FrameGoal(vkc.object_frame, vkc.closure_target)
+        goal = GoalSet([JointGoal(vkc.nq - 1, value)], [], closure=closure)
+        n = int(np.clip(np.ceil(abs(value - q0) / self.options.door_step), 8, 40))
+        active = np.ones(vkc.nq, bool)
+        active[-1] = False
+        rows, x = [x0], x0.copy()
+        ik = IkOptions(
+            max_iterations=100,
+            damping=1e-4,
+            position_tolerance=1e-4,
+            rotation_tolerance=1e-3,
+            posture_weight=0.0,
+        )
+        for q in np.linspace(q0, value, n + 1)[1:]:
+            guess = x.copy()
+            guess[-1] = q
+            res = solve_ik(
+                vkc.model, vkc.data, vkc.object_frame, vkc.closure_target, guess, ik, active
+            )
+            if not res.success:
+                raise PlanFailure(
+                    "infeasible", f"the arm cannot follow {name}'s handle to {q:.2f} rad"
+                )
+            x = res.q
+            rows.append(x)
+        seed = np.array(rows)
+        return self._optimize_and_time(
+            vkc,
+            collisions,
+            goal,
+            seed,
+            deadline,
+            self.options.place_speed,
+            "place",
+            name,
+            spec.handle,
+            DOOR_TARGETS[target],
+            attempts=1,
+        )
+
+    # --- shared --------------------------------------------------------------------------
+    def _arm_base(self, x: np.ndarray) -> np.ndarray:
+        c, s = np.cos(x[2]), np.sin(x[2])
+        return np.array([x[0] + ARM_MOUNT_X * c, x[1] + ARM_MOUNT_X * s, 0.0])
+
+    def _retreat_key(self, vkc: Vkc, x0: np.ndarray, lift: float) -> np.ndarray | None:
+        tcp = vkc.frame_pose(x0, vkc.tcp_frame)
+        back = tcp * pin.SE3(np.eye(3), np.array([0, 0, -self.options.retreat]))
+        back.translation[2] += lift
+        active = np.ones(vkc.nq, bool)
+        active[:3] = False
+        res = solve_ik(
+            vkc.model,
+            vkc.data,
+            vkc.tcp_frame,
+            back,
+            x0,
+            IkOptions(max_iterations=80, damping=1e-4),
+            active,
+        )
+        return res.q if res.success else None
+
+    def _solve(
+        self,
+        vkc: Vkc,
+        collisions: CollisionModel,
+        goals: list[GoalSet],
+        snap: _Snapshot,
+        deadline: float | None,
+        speed: float,
+        action: str,
+        name: str,
+        link: str,
+        target: str | None,
+        rng: np.random.Generator,
+        retreat: bool,
+        lift: float = 0.0,
+    ) -> PlanOutcome:
+        x0 = snap.x0
+        keys0 = [x0]
+        counts0: list[int] = []
+        if retreat:
+            back = self._retreat_key(vkc, x0, lift)
+            if back is not None and collisions.clearance(back)[0] > -0.005:
+                keys0.append(back)
+                counts0.append(3)
+        failures = []
+        for attempt, goal in enumerate(goals, start=1):
+            if deadline is not None and time.monotonic() > deadline:
+                raise PlanFailure("timed_out", "the planning budget ran out")
+            final, pre = goal.final[0], goal.pre[0]
+            assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
+            approach = (
+                final.target.rotation[:, 2]
+                if action == "pick"
+                else (final.target.translation - self._arm_base(keys0[-1]))
+            )
+            bases = base_placements(final.target, approach, keys0[-1], collisions, rng)
+            found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
+            if found is None:
+                failures.append(f"candidate {attempt}: no collision-free IK of the goal")
+                continue
+            path = plan_base_path(
+                collisions.scene,
+                (self.scene.bounds_min, self.scene.bounds_max),
+                keys0[-1][:2],
+                found.x_pre[:2],
+            )
+            length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
+            joint_span = float(np.abs(found.x_pre[2:9] - keys0[-1][2:9]).max())
+            n_transit = int(
+                np.clip(
+                    np.ceil(
+                        max(
+                            length / self.options.transit_spacing,
+                            joint_span / self.options.joint_spacing,
+                        )
+                    ),
+                    6,
+                    self.options.max_transit,
+                )
+            )
+            keys = [*keys0, found.x_pre, found.x_goal]
+            counts = [*counts0, n_transit, goal.pre_index]
+            seed = interpolate(keys, counts, path, base_segment=len(counts0))
+            if _seed_violation(collisions, seed) > 0.05:
+                # straight joint-space interpolation folds the arm into the base: carry it
+                # tucked instead (tuck, drive, unfold)
+                tucked = self._tucked_seed(
+                    keys0, counts0, found.x_pre, found.x_goal, path, length, goal.pre_index
+                )
+                if _seed_violation(collisions, tucked) < _seed_violation(collisions, seed):
+                    seed = tucked
+            try:
+                return self._optimize_and_time(
+                    vkc,
+                    collisions,
+                    goal,
+                    seed,
+                    deadline,
+                    speed,
+                    action,
+                    name,
+                    link,
+                    target,
+                    attempt,
+                )
+            except PlanFailure as failure:
+                if failure.kind == "timed_out":
+                    raise
+                failures.append(f"candidate {attempt}: {failure.reason}")
+        raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
+
+    def _tucked_seed(
+        self,
+        keys0: list[np.ndarray],
+        counts0: list[int],
+        x_pre: np.ndarray,
+        x_goal: np.ndarray,
+        path: list[np.ndarray],
+        length: float,
+        pre_index: int,
+    ) -> np.ndarray:
+        start, end = keys0[-1].copy(), x_pre.copy()
+        tuck_start, tuck_end = start.copy(), end.copy()
+        tuck_start[3:9] = TUCK
+        tuck_end[3:9] = TUCK
+        spacing = self.options.joint_spacing
+
+        def n_arm(a: np.ndarray, b: np.ndarray) -> int:
+            return int(np.clip(np.ceil(np.abs(b[3:9] - a[3:9]).max() / spacing), 2, 8))
+
+        n_transit = int(
+            np.clip(
+                np.ceil(
+                    max(length / self.options.transit_spacing, abs(end[2] - start[2]) / spacing)
+                ),
+                4,
+                self.options.max_transit - 8,
+            )
+        )
+        keys = [*keys0, tuck_start, tuck_end, x_pre, x_goal]
+        counts = [*counts0, n_arm(start, tuck_start), n_transit, n_arm(tuck_end, end), pre_index]
+        return interpolate(keys, counts, path, base_segment=len(counts0) + 1)
+
+    def _optimize_and_time(
+        self,
+        vkc: Vkc,
+        collisions: CollisionModel,
+        goal: GoalSet,
+        seed: np.ndarray,
+        deadline: float | None,
+        speed: float,
+        action: str,
+        name: str,
+        link: str,
+        target: str | None,
+        attempts: int,
+    ) -> PlanOutcome:
+        X = seed
+        sco = self.options.sco
+        for _refine in range(3):
+            result = optimize(vkc, collisions, goal, X, sco, deadline)
+            if result.status == "timed out":
+                raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
+            if not result.success:
+                raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
+            timed = time_parameterize(
+                result.X,
+                TimingLimits(base_speed=speed),
+                self.options.dt,
+                bounds=(vkc.lower, vkc.upper),
+            )
+            bad = self._dense_check(collisions, timed.positions)
+            if bad is None:
+                traj = self._trajectory(vkc, timed, action, name, link, target, speed)
+                return PlanOutcome(traj, timed, result.X, vkc, collisions, result, attempts, 0.0)
+            log.info("dense check: %s; re-optimizing with denser continuous checks", bad)
+            # the continuous path grazes something between the optimizer's samples: sample
+            # segments twice as densely and go on from this solution
+            X = result.X
+            sco = replace(sco, sweep_step=sco.sweep_step / 2, max_interior=2 * sco.max_interior)
+        raise PlanFailure("infeasible", f"the timed path stays in collision: {bad}")
+
+    def _dense_check(self, collisions: CollisionModel, positions: np.ndarray) -> str | None:
+        """Check the whole timed path, not only its samples, by conservative advancement.
+
+        Between samples i and j a pair's distance changes by at most w . L(i, j), where L is
+        the per-joint path length from i to j and w the pair's sweep weights; the stretch is
+        clear when d(i) + d(j) exceeds that. Stretches not proven clear are split, and a
+        single step is subdivided down to ``dense_step``.
+        """
+        horizon = 0.5
+        weights = collisions.sweep_weights
+        travel = np.vstack(
+            [np.zeros(positions.shape[1]), np.cumsum(np.abs(np.diff(positions, axis=0)), axis=0)]
+        )
+        # a contact the world started in (a released handle between the fingers) may stay,
+        # but not deepen
+        floor = np.minimum(collisions.pair_distances(positions[0], horizon) - 1e-3, 0.0)
+        cache: dict[tuple[int, float], np.ndarray] = {}
+
+        def at(i: int, t: float = 0.0) -> np.ndarray:
+            key = (i, t)
+            if key not in cache:
+                x = (
+                    positions[i]
+                    if t == 0.0
+                    else positions[i] + t * (positions[i + 1] - positions[i])
+                )
+                d = collisions.pair_distances(x, horizon) - floor
+                if d.min() < 0.0:
+                    k = int(np.argmin(d))
+                    raise _Hit(f"{collisions.pairs[k].label} at {d[k] + floor[k]:.3f} m")
+                cache[key] = d
+            return cache[key]
+
+        stack: list[tuple[int, float, int, float]] = []
+        step = 16
+        for i in range(0, len(positions) - 1, step):
+            stack.append((i, 0.0, min(i + step, len(positions) - 1), 0.0))
+        try:
+            while stack:
+                i, ti, j, tj = stack.pop()
+                di, dj = at(i, ti), at(j, tj)
+                xi = positions[i] + ti * (positions[min(i + 1, len(positions) - 1)] - positions[i])
+                xj = positions[j] + tj * (positions[min(j + 1, len(positions) - 1)] - positions[j])
+                if j > i + 1 or (j == i + 1 and ti == 0.0 and tj == 0.0):
+                    sweep = weights @ (travel[j] - travel[i])
+                else:
+                    sweep = weights @ np.abs(xj - xi)
+                if np.all(di + dj > sweep):
+                    continue
+                if j - i >= 2:
+                    m = (i + j) // 2
+                    stack += [(i, ti, m, 0.0), (m, 0.0, j, tj)]
+                elif np.abs(xj - xi).max() >= self.options.dense_step:
+                    # one step: subdivide the chord between the two samples
+                    if j == i + 1 and tj == 0.0:
+                        j, tj = i, 1.0
+                    mid = (ti + tj) / 2
+                    stack += [(i, ti, i, mid), (i, mid, i, tj)]
+        except _Hit as hit:
+            return str(hit)
+        return None
+
+    def _trajectory(
+        self,
+        vkc: Vkc,
+        timed: TimedPath,
+        action: str,
+        name: str,
+        link: str,
+        target: str | None,
+        speed: float,
+    ) -> Trajectory:
+        names = list(BASE_JOINTS + ARM_JOINTS)
+        if vkc.nq > 9:
+            names.append(f"{name}/{vkc.object_joint}")
+        return Trajectory(
+            joint_names=names,
+            times=timed.times.tolist(),
+            positions=timed.positions.tolist(),
+            velocities=timed.velocities.tolist(),
+            accelerations=timed.accelerations.tolist(),
+            action=action,
+            object=name,
+            link=link,
+            target=target,
+            articulated=vkc.nq > 9,
+            base_speed_limit=speed,
+        )

@@ -1,0 +1,159 @@
+"""Convex QP sub-problems of the optimizer, and the backends that solve them.
+
+    min 1/2 z'Hz + g'z   s.t.  A z = b,  l <= C z <= u,  lb <= z <= ub
+
+Backends: proxsuite (dense, with box constraints, warm-started) and OSQP (sparse ADMM). The
+README gives the measurements behind the default.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+import scipy.sparse as sp
+
+__all__ = ["QpProblem", "QpResult", "QpSolver", "make_solver"]
+
+
+@dataclass
+class QpProblem:
+    H: np.ndarray
+    g: np.ndarray
+    A: np.ndarray
+    b: np.ndarray
+    C: np.ndarray
+    l: np.ndarray
+    u: np.ndarray
+    lb: np.ndarray
+    ub: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return self.g.size
+
+
+@dataclass
+class QpResult:
+    z: np.ndarray
+    ok: bool
+    status: str
+    iterations: int
+
+
+class QpSolver(Protocol):
+    name: str
+
+    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult: ...
+
+
+class ProxsuiteDense:
+    name = "proxsuite-dense"
+
+    def __init__(self, eps_abs: float = 1e-6, max_iter: int = 60, max_iter_in: int = 30) -> None:
+        import proxsuite
+
+        self._proxsuite = proxsuite
+        self.eps_abs, self.max_iter, self.max_iter_in = eps_abs, max_iter, max_iter_in
+
+    def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        proxqp = self._proxsuite.proxqp
+        qp = proxqp.dense.QP(p.n, p.b.size, p.l.size, True)
+        qp.settings.eps_abs = self.eps_abs
+        qp.settings.eps_rel = 0.0
+        qp.settings.max_iter = self.max_iter
+        qp.settings.max_iter_in = self.max_iter_in  # the defaults allow 15 million steps
+        qp.settings.verbose = False
+        qp.settings.initial_guess = (
+            proxqp.InitialGuess.WARM_START
+            if z0 is not None
+            else proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
+        )
+        A = p.A if p.b.size else None
+        C = p.C if p.l.size else None
+        qp.init(
+            p.H,
+            p.g,
+            A,
+            p.b if p.b.size else None,
+            C,
+            p.l if p.l.size else None,
+            p.u if p.l.size else None,
+            p.lb,
+            p.ub,
+        )
+        if z0 is not None:
+            qp.solve(z0, None, None)
+        else:
+            qp.solve()
+        status = qp.results.info.status
+        ok = status == proxqp.QPSolverOutput.PROXQP_SOLVED
+        return QpResult(
+            np.array(qp.results.x), ok, str(status).split(".")[-1], int(qp.results.info.iter)
+        )
+
+
+class Osqp:
+    name = "osqp"
+
+    def __init__(self, eps: float = 1e-6, max_iter: int = 10000, time_limit: float = 0.1) -> None:
+        import osqp
+
+        self._osqp = osqp
+        self.eps, self.max_iter, self.time_limit = eps, max_iter, time_limit
+
+    def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        n = p.n
+        P = sp.triu(sp.csc_matrix(p.H), format="csc")
+        rows = [sp.csc_matrix(p.A), sp.csc_matrix(p.C), sp.eye(n, format="csc")]
+        A = sp.vstack(rows, format="csc")
+        lo = np.concatenate([p.b, p.l, p.lb])
+        hi = np.concatenate([p.b, p.u, p.ub])
+        solver = self._osqp.OSQP()
+        solver.setup(
+            P=P,
+            q=p.g,
+            A=A,
+            l=lo,
+            u=hi,
+            eps_abs=self.eps,
+            eps_rel=self.eps,
+            max_iter=self.max_iter,
+            time_limit=self.time_limit,
+            polishing=False,
+            verbose=False,
+        )
+        if z0 is not None:
+            solver.warm_start(x=z0)
+        res = solver.solve()
+        status = str(res.info.status)
+        ok = res.info.status_val in (1, 2)  # solved, solved inaccurate
+        z = np.array(res.x) if res.x is not None else np.zeros(n)
+        return QpResult(z, ok and np.all(np.isfinite(z)), status, int(res.info.iter))
+
+
+class WithFallback:
+    """The first solver, and the second where the first does not converge."""
+
+    def __init__(self, first: QpSolver, second: QpSolver) -> None:
+        self.first, self.second = first, second
+        self.name = f"{first.name}+{second.name}"
+        self.fallbacks = 0
+
+    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        result = self.first.solve(problem, z0)
+        if result.ok:
+            return result
+        self.fallbacks += 1
+        return self.second.solve(problem, z0)
+
+
+def make_solver(name: str) -> QpSolver:
+    if name == "proxsuite":
+        return WithFallback(ProxsuiteDense(), Osqp())
+    if name == "proxsuite-only":
+        return ProxsuiteDense()
+    if name == "osqp":
+        return Osqp()
+    raise ValueError(f"unknown QP solver {name!r}; choose proxsuite, proxsuite-only or osqp")

@@ -1,0 +1,121 @@
+"""Start states of the household's standard actions, from a seeded random base pose.
+
+Used by the tests and by ``make bench``: pick-handle, open-door, close-door, pick-can (from
+the open cabinet) and place-can-on-table (the can in the gripper).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from schemas import GroundTruth
+from services.core.ik import IkOptions, solve_ik
+from services.core.scene import Scene
+from services.motion_planner.grasps import handle_grasps, side_grasps
+from services.sim.world import World
+
+__all__ = ["ACTIONS", "ActionCase", "make_case"]
+
+ACTIONS = ("pick-handle", "open-door", "close-door", "pick-can", "place-can-on-table")
+
+
+@dataclass
+class ActionCase:
+    name: str
+    action: str
+    object: str
+    target: str | None
+    world: GroundTruth
+
+
+def _free_base(world: World, rng: np.random.Generator, region=None) -> np.ndarray:
+    lo = np.array(region[0]) if region else world.scene.bounds_min + 0.7
+    hi = np.array(region[1]) if region else world.scene.bounds_max - 0.7
+    for _ in range(500):
+        base = np.array([*rng.uniform(lo, hi), rng.uniform(-np.pi, np.pi)])
+        world.base = base
+        _, clearance = world.contacts.check(world.q, world.shapes(), [])
+        if clearance > 0.05 and _spheres_clear(world, world.robot.sphere_centers(world.q)[:4]):
+            return base
+    raise RuntimeError("no free base pose found")
+
+
+def _spheres_clear(world: World, centers: np.ndarray) -> bool:
+    import coal
+
+    from services.core.collision import pair_distance
+
+    sphere = coal.Sphere(0.4)
+    for c in centers:
+        for shape in world.shapes():
+            if (
+                pair_distance(sphere, pin.SE3(np.eye(3), c), shape.shape, shape.placement).distance
+                < 0.05
+            ):
+                return False
+    return True
+
+
+def _grasp_handle(world: World, rng: np.random.Generator) -> None:
+    """Put the gripper on the cabinet handle from a random nearby base pose."""
+    handle = world.link_pose("cabinet", "handle")
+    normal = handle.rotation[:, 0]  # the door's outward normal
+    for _ in range(200):
+        grasp = handle_grasps()[int(rng.integers(0, 2))]
+        target = handle * grasp
+        yaw = np.arctan2(-normal[1], -normal[0]) + rng.uniform(-0.6, 0.6)
+        dist = rng.uniform(0.75, 1.0)
+        center = handle.translation[:2] - dist * np.array([np.cos(yaw), np.sin(yaw)])
+        q0 = world.robot.q_of([*center, yaw], [0.0, -1.26, 2.34, -1.09, 1.17, -1.57])
+        res = solve_ik(
+            world.robot.model,
+            world.robot.data,
+            world.robot.tcp_frame,
+            target,
+            q0,
+            IkOptions(max_iterations=150),
+        )
+        if not res.success:
+            continue
+        world.base, world.arm = res.q[:3].copy(), res.q[3:].copy()
+        if _spheres_clear(world, world.robot.sphere_centers(world.q)[:4]):
+            _, clearance = world.contacts.check(world.q, world.shapes(), [], frozenset({"cabinet"}))
+            if clearance > 0.0:
+                world.attach("cabinet", "handle", tolerance=0.005)
+                return
+    raise RuntimeError("no grasp of the handle found")
+
+
+def make_case(scene: Scene, name: str, seed: int) -> ActionCase:
+    rng = np.random.default_rng(seed)
+    world = World(scene, check_contacts=True)
+    if name == "pick-handle":
+        _free_base(world, rng)
+        return ActionCase(name, "pick", "cabinet", None, world.ground_truth())
+    if name == "open-door":
+        _grasp_handle(world, rng)
+        return ActionCase(name, "place", "cabinet", "open", world.ground_truth())
+    if name == "close-door":
+        world.joints["cabinet"]["door_joint"] = scene.object("cabinet").articulated.open
+        world._moved("cabinet")
+        _grasp_handle(world, rng)
+        return ActionCase(name, "place", "cabinet", "closed", world.ground_truth())
+    if name == "pick-can":
+        world.joints["cabinet"]["door_joint"] = scene.object("cabinet").articulated.open
+        world._moved("cabinet")
+        _free_base(world, rng)
+        return ActionCase(name, "pick", "tea_can", None, world.ground_truth())
+    if name == "place-can-on-table":
+        world.joints["cabinet"]["door_joint"] = scene.object("cabinet").articulated.open
+        world._moved("cabinet")
+        _free_base(world, rng)
+        tcp = world.tcp()
+        grasp = side_grasps()[0]
+        world.poses["tea_can"] = tcp * grasp.inverse()
+        world._moved("tea_can")
+        world.attach("tea_can", None, tolerance=0.01)
+        return ActionCase(name, "place", "tea_can", "tea_table", world.ground_truth())
+    raise ValueError(f"unknown action case {name!r}; choose from {ACTIONS}")

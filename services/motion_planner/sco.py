@@ -1,0 +1,430 @@
+"""Sequential convex optimization of a VKC trajectory, as TrajOpt does it.
+
+T waypoints x_0..x_{T-1} (x_0 fixed at the start). Cost: squared velocities and
+accelerations (weighted per joint). Constraints: joint limits, step limits, the goal terms at
+the last and the pre-goal waypoint, the closure at every waypoint (articulated objects),
+and signed distances >= margin, linearized from coal (l1 exact penalty with slacks). Each
+iteration convexifies at the current trajectory and solves a QP inside a trust region; a
+step is kept when the true merit improves by a fair share of what the model promised.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from services.motion_planner.collisions import CollisionModel, DistanceRow
+from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal, residual_and_jacobian
+from services.motion_planner.qp import QpProblem, make_solver
+from services.motion_planner.vkc import Vkc
+
+__all__ = ["ScoOptions", "ScoResult", "optimize"]
+
+NEAR_RANGE = 0.08  # m: rows this close to their margin at interior samples enter the QP
+LIMIT_MARGIN = 0.01  # rad or m inside the joint limits
+MAX_SLACKS = 150  # violated rows given a slack at most; the rest wait for the next iteration
+
+
+@dataclass(frozen=True)
+class ScoOptions:
+    base_weight: float = 1.0  # per m^2 of base step
+    heading_weight: float = 0.3  # per rad^2
+    arm_weight: float = 0.1  # per rad^2
+    object_weight: float = 0.0
+    acceleration_weight: float = 0.5
+    step_limit_base: float = 0.25  # m per waypoint
+    step_limit_joint: float = 0.35  # rad per waypoint
+    trust_init: float = 0.3
+    trust_min: float = 2e-4
+    trust_max: float = 1.0
+    improve_ratio: float = 0.15
+    mu_init: float = 20.0
+    mu_factor: float = 10.0
+    mu_max: float = 2e4
+    max_iterations: int = 40
+    relative_tolerance: float = 3e-3
+    equality_tolerance: float = 2e-4
+    collision_tolerance: float = 1e-3
+    slack_regularization: float = 1e-3
+    proximal_weight: float = 1e-3
+    row_range: float = 0.06  # a distance row enters the QP when a step this long can reach it
+    solver: str = "proxsuite"
+    sweep_step: float = 0.03  # m a point may move between continuous-collision samples
+    max_interior: int = 4  # samples inside one segment at most
+
+
+@dataclass
+class ScoResult:
+    X: np.ndarray
+    success: bool
+    status: str
+    iterations: int
+    qp_solves: int
+    merit: float
+    violation: float
+    equality_residual: float
+    qp_time: float = 0.0
+    linearize_time: float = 0.0
+    history: list[float] = field(default_factory=list)
+
+
+class _Problem:
+    def __init__(
+        self, vkc: Vkc, collisions: CollisionModel, goals: GoalSet, T: int, opts: ScoOptions
+    ) -> None:
+        self.vkc, self.collisions, self.goals, self.T, self.opts = vkc, collisions, goals, T, opts
+        n = vkc.nq
+        self.n = n
+        w = np.full(n, opts.arm_weight)
+        w[:2], w[2] = opts.base_weight, opts.heading_weight
+        if n > 9:
+            w[9:] = opts.object_weight
+        self.step_limit = np.full(n, opts.step_limit_joint)
+        self.step_limit[:2] = opts.step_limit_base
+        if n > 9:
+            self.step_limit[9:] = np.inf
+        # cost = X_full' Q X_full with X_full = [x_0; ...; x_{T-1}] flattened
+        D1 = np.diff(np.eye(T), axis=0)
+        D2 = np.diff(np.eye(T), n=2, axis=0)
+        Q = np.kron(D1.T @ D1, np.diag(w)) + opts.acceleration_weight * np.kron(
+            D2.T @ D2, np.diag(w)
+        )
+        self.Q_ff = Q[n:, n:]
+        self.Q_f0 = Q[n:, :n]
+        self.Q_00 = Q[:n, :n]
+        self.H = 2 * self.Q_ff
+        # interior samples (t, s) of segments near obstacles, as last linearized
+        self._interior: list[tuple[int, float]] = [(t, 0.5) for t in range(T - 1)]
+        self.terms: list[tuple[int, FrameGoal | JointGoal]] = []
+        for term in goals.final:
+            self.terms.append((T - 1, term))
+        for term in goals.pre:
+            self.terms.append((T - 1 - goals.pre_index, term))
+        if goals.closure is not None:
+            for t in range(1, T):
+                self.terms.append((t, goals.closure))
+
+    def cost(self, X: np.ndarray) -> float:
+        x0, rest = X[0], X[1:].ravel()
+        return float(rest @ self.Q_ff @ rest + 2 * x0 @ self.Q_f0.T @ rest + x0 @ self.Q_00 @ x0)
+
+    def cost_gradient(self, X: np.ndarray) -> np.ndarray:
+        return 2 * self.Q_ff @ X[1:].ravel() + 2 * self.Q_f0 @ X[0]
+
+    def interior_samples(
+        self, X: np.ndarray, near: dict[int, dict[int, float]]
+    ) -> list[tuple[int, float]]:
+        """Points inside the segments where conservative advancement cannot prove the
+        segment clear: continuous collision checking by sampling, so that a thin panel cannot
+        slip between two waypoints.
+
+        ``near[t]`` maps the pairs found near waypoint t to their distance. Along a segment
+        a pair's distance changes by at most w . |dx| (its sweep bound); when the ends do not
+        clear the margin by that much, the segment gets samples every ``sweep_step``.
+        """
+        weights = self.collisions.sweep_weights
+        margins = self.collisions.margins
+        out = []
+        far = self.collisions.opts.check_range
+        for t in range(self.T - 1):
+            pairs = set(near.get(t, {})) | set(near.get(t + 1, {}))
+            if not pairs:
+                continue
+            idx = np.fromiter(pairs, int)
+            da = np.array([near.get(t, {}).get(i, margins[i] + far) for i in idx])
+            db = np.array([near.get(t + 1, {}).get(i, margins[i] + far) for i in idx])
+            sweep = weights[idx] @ np.abs(X[t + 1] - X[t])
+            risky = da + db - 2 * margins[idx] <= sweep
+            if not risky.any():
+                continue
+            k = int(
+                np.clip(
+                    np.ceil(sweep[risky].max() / self.opts.sweep_step) - 1,
+                    1,
+                    self.opts.max_interior,
+                )
+            )
+            out += [(t, j / (k + 1)) for j in range(1, k + 1)]
+        return out
+
+    def linearize(self, X: np.ndarray):
+        rows: list[tuple[int, float, DistanceRow]] = []
+        eq_r, eq_J, eq_t = [], [], []
+        by_t: dict[int, list[FrameGoal | JointGoal]] = {}
+        for t, term in self.terms:
+            by_t.setdefault(t, []).append(term)
+        near: dict[int, dict[int, float]] = {}
+        if self.T > 1:
+            near[0] = {r.pair: r.distance for r in self.collisions.rows(X[0])}
+        for t in range(1, self.T):
+            found = self.collisions.rows(X[t])
+            rows.extend((t, 0.0, r) for r in found)
+            near[t] = {r.pair: r.distance for r in found}
+            for term in by_t.get(t, []):
+                r, J = residual_and_jacobian(self.vkc, X[t], term, computed=True)
+                eq_r.append(r)
+                eq_J.append(J)
+                eq_t.append(t)
+        self._interior = self.interior_samples(X, near)
+        for t, w in self._interior:
+            point = (1 - w) * X[t] + w * X[t + 1]
+            rows.extend(
+                (t, w, r) for r in self.collisions.rows(point) if r.distance < r.margin + NEAR_RANGE
+            )
+        return rows, eq_r, eq_J, eq_t
+
+    def correct(self, X: np.ndarray, iterations: int = 2) -> np.ndarray:
+        """Second-order correction: pull each constrained waypoint back onto its equality
+        terms (goal, closure) by Gauss-Newton, so that a long step is judged by where it
+        really leads and not rejected for its linearization error (the Maratos effect)."""
+        X = X.copy()
+        by_t: dict[int, list[FrameGoal | JointGoal]] = {}
+        for t, term in self.terms:
+            by_t.setdefault(t, []).append(term)
+        lo, hi = self.vkc.lower, self.vkc.upper
+        for t, terms in by_t.items():
+            for _ in range(iterations):
+                parts = [
+                    residual_and_jacobian(self.vkc, X[t], term, computed=False) for term in terms
+                ]
+                r = np.concatenate([a for a, _ in parts])
+                if np.abs(r).max() < 1e-7:
+                    break
+                J = np.vstack([b for _, b in parts])
+                step = J.T @ np.linalg.solve(J @ J.T + 1e-9 * np.eye(J.shape[0]), r)
+                X[t] = np.clip(X[t] - step, lo, hi)
+        return X
+
+    def equality_residual(self, X: np.ndarray) -> np.ndarray:
+        out = [residual_and_jacobian(self.vkc, X[t], term)[0] for t, term in self.terms]
+        return np.concatenate(out) if out else np.zeros(0)
+
+    def violation(self, X: np.ndarray) -> float:
+        total = sum(self.collisions.violation(X[t]) for t in range(1, self.T))
+        for t, w in self._interior:
+            total += self.collisions.violation((1 - w) * X[t] + w * X[t + 1])
+        return float(total)
+
+    def step_violation(self, X: np.ndarray) -> float:
+        steps = np.abs(np.diff(X, axis=0)) - self.step_limit
+        return float(np.maximum(steps, 0).sum())
+
+    def merit(self, X: np.ndarray, mu: float) -> tuple[float, float, float]:
+        viol = self.violation(X) + self.step_violation(X)
+        eq = self.equality_residual(X)
+        return (
+            self.cost(X) + mu * (viol + float(np.abs(eq).sum())),
+            viol,
+            float(np.abs(eq).max() if eq.size else 0.0),
+        )
+
+
+def _null_space(eq_r, eq_J, eq_t, T: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """delta = P + B z: the linearized equality terms (goal, closure) hold for every z.
+
+    Per waypoint, P is the least-norm solution of J delta_t = -r and the columns of B span
+    the null space of J (from an SVD), so the QP carries no equality rows and only the
+    free directions of each waypoint (4 of the 10 of a door-holding waypoint).
+    """
+    stacked: dict[int, tuple[list[np.ndarray], list[np.ndarray]]] = {}
+    for r, J, t in zip(eq_r, eq_J, eq_t, strict=True):
+        rs, Js = stacked.setdefault(t, ([], []))
+        rs.append(r)
+        Js.append(J)
+    P = np.zeros((T - 1) * n)
+    blocks = []
+    for t in range(1, T):
+        if t not in stacked:
+            blocks.append(np.eye(n))
+            continue
+        r = np.concatenate(stacked[t][0])
+        J = np.vstack(stacked[t][1])
+        U, S, Vt = np.linalg.svd(J, full_matrices=True)
+        k = int((1e-9 * max(S[0], 1e-12) < S).sum())
+        P[(t - 1) * n : t * n] = -Vt[:k].T @ ((U[:, :k].T @ r) / S[:k])
+        blocks.append(Vt[k:].T)
+    B = np.zeros(((T - 1) * n, sum(b.shape[1] for b in blocks)))
+    col = 0
+    for t, b in enumerate(blocks):
+        B[t * n : (t + 1) * n, col : col + b.shape[1]] = b
+        col += b.shape[1]
+    return P, B
+
+
+def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple[QpProblem, dict]:
+    """The convex sub-problem in reduced coordinates: delta = P + B z, and slacks.
+
+    A distance row that holds now (d >= margin) is a hard row: delta = 0 satisfies it. Only
+    rows violated now get a slack (l1 penalty mu), and rows that a step inside the trust
+    region cannot reach are left out; this keeps the QP small and well conditioned.
+    """
+    rows, eq_r, eq_J, eq_t = lin
+    n, T = p.n, p.T
+    N = (T - 1) * n
+    P, B = _null_space(eq_r, eq_J, eq_t, T, n)
+    Z = B.shape[1]
+    reach = min(trust, p.opts.row_range)
+    keep = [
+        (t, w, r)
+        for t, w, r in rows
+        if r.distance - r.margin < reach * max(np.abs(r.gradient).sum(), 1e-9)
+    ]
+    violated = sorted(
+        (r.distance - r.margin, i) for i, (_, _, r) in enumerate(keep) if r.distance < r.margin
+    )
+    if len(violated) > MAX_SLACKS:
+        # the worst violations get slacks now; the rest wait for the next iteration (they
+        # are left out, not made hard, which could make the QP infeasible)
+        dropped = {i for _, i in violated[MAX_SLACKS:]}
+        keep = [row for i, row in enumerate(keep) if i not in dropped]
+    steps = np.diff(X, axis=0)
+    near = np.argwhere(np.abs(steps) > 0.6 * p.step_limit)
+    flat = X[1:].ravel()
+    # robot joints stay a hair inside their limits, so that the timed spline through the
+    # waypoints does too (a door may reach its stops: closing it means reaching one)
+    inset = np.zeros(n)
+    inset[:9] = LIMIT_MARGIN
+    lower = np.tile(p.vkc.lower + inset, T - 1) - flat - P
+    upper = np.tile(p.vkc.upper - inset, T - 1) - flat - P
+    bounded = np.flatnonzero((lower > -2 * trust) | (upper < 2 * trust))
+    # rows of the full space: distance rows, step rows, joint limits near their bound
+    n_rows = len(keep) + len(near) + len(bounded)
+    G = np.zeros((n_rows, N))
+    lo = np.zeros(n_rows)
+    hi = np.full(n_rows, 1e20)
+    for i, (t, w, row) in enumerate(keep):
+        if t >= 1:  # x_0 is fixed: it has no columns
+            G[i, (t - 1) * n : t * n] = (1 - w) * row.gradient
+        if w > 0:
+            G[i, t * n : (t + 1) * n] = w * row.gradient
+        lo[i] = row.margin - row.distance
+    for j, (t, d) in enumerate(near):
+        # |step| <= limit as one row on the side the step leans to
+        i = len(keep) + j
+        sign = 1.0 if steps[t, d] > 0 else -1.0
+        G[i, t * n + d] = -sign
+        if t > 0:
+            G[i, (t - 1) * n + d] = sign
+        lo[i] = -p.step_limit[d] + sign * steps[t, d]
+    for j, c in enumerate(bounded):
+        i = len(keep) + len(near) + j
+        G[i, c] = 1.0
+        lo[i], hi[i] = lower[c] + P[c], upper[c] + P[c]
+    lo -= G @ P
+    hi = np.where(hi < 1e19, hi - G @ P, hi)
+    slack_of = [i for i, (_, _, r) in enumerate(keep) if r.distance < r.margin]
+    slack_of += [
+        len(keep) + j for j, (t, d) in enumerate(near) if abs(steps[t, d]) > p.step_limit[d]
+    ]
+    m = len(slack_of)
+    nz = Z + m
+    H = np.zeros((nz, nz))
+    # a small proximal term keeps the QP strictly convex (the door's q_O costs nothing) and
+    # the solver's iterations few
+    H[:Z, :Z] = B.T @ p.H @ B + p.opts.proximal_weight * np.eye(Z)
+    H[Z:, Z:] = p.opts.slack_regularization * np.eye(m)
+    g = np.concatenate([B.T @ (p.H @ P + p.cost_gradient(X)), np.full(m, mu)])
+    C = np.zeros((n_rows, nz))
+    C[:, :Z] = G @ B
+    for j, i in enumerate(slack_of):
+        C[i, Z + j] = 1.0
+    lb = np.concatenate([np.full(Z, -trust), np.zeros(m)])
+    ub = np.concatenate([np.full(Z, trust), np.full(m, 1e20)])
+    qp = QpProblem(H, g, np.zeros((0, nz)), np.zeros(0), C, lo, hi, lb, ub)
+    return qp, {"m": m, "N": N, "P": P, "B": B, "rows": len(keep)}
+
+
+def _model_merit(p: _Problem, X: np.ndarray, lin, delta: np.ndarray, mu: float) -> float:
+    rows, eq_r, eq_J, eq_t = lin
+    n = p.n
+    Xn = X.copy()
+    Xn[1:] += delta.reshape(p.T - 1, n)
+    viol = 0.0
+    full = np.concatenate([np.zeros(n), delta])
+    for t, w, row in rows:
+        step = (
+            (1 - w) * full[t * n : (t + 1) * n] + w * full[(t + 1) * n : (t + 2) * n]
+            if w
+            else full[t * n : (t + 1) * n]
+        )
+        viol += max(0.0, row.margin - row.distance - row.gradient @ step)
+    eq = 0.0
+    for r, J, t in zip(eq_r, eq_J, eq_t, strict=True):
+        eq += float(np.abs(r + J @ delta[(t - 1) * n : t * n]).sum())
+    return p.cost(Xn) + mu * (viol + p.step_violation(Xn) + eq)
+
+
+def optimize(
+    vkc: Vkc,
+    collisions: CollisionModel,
+    goals: GoalSet,
+    seed: np.ndarray,
+    options: ScoOptions | None = None,
+    deadline: float | None = None,
+) -> ScoResult:
+    """Optimize the trajectory ``seed`` (T x nq; row 0 is the fixed start)."""
+    opts = options or ScoOptions()
+    solver = make_solver(opts.solver)
+    p = _Problem(vkc, collisions, goals, seed.shape[0], opts)
+    X = seed.copy()
+    mu, trust = opts.mu_init, opts.trust_init
+    merit, viol, eq = p.merit(X, mu)
+    result = ScoResult(X, False, "iteration limit", 0, 0, merit, viol, eq)
+    qp_time = lin_time = 0.0
+    while True:
+        for _ in range(opts.max_iterations):
+            if deadline is not None and time.monotonic() > deadline:
+                result.status = "timed out"
+                break
+            result.iterations += 1
+            t0 = time.perf_counter()
+            lin = p.linearize(X)
+            lin_time += time.perf_counter() - t0
+            improved = False
+            while trust >= opts.trust_min:
+                qp, info = _build_qp(p, X, lin, mu, trust)
+                t0 = time.perf_counter()
+                warm = None  # each QP lives in its own reduced coordinates
+                sol = solver.solve(qp, warm)
+                qp_time += time.perf_counter() - t0
+                result.qp_solves += 1
+                if not sol.ok:
+                    trust *= 0.5
+                    continue
+                delta = info["P"] + info["B"] @ sol.z[: info["B"].shape[1]]
+                predicted = merit - _model_merit(p, X, lin, delta, mu)
+                Xn = X.copy()
+                Xn[1:] += delta.reshape(p.T - 1, p.n)
+                Xn = p.correct(Xn)
+                new_merit, new_viol, new_eq = p.merit(Xn, mu)
+                actual = merit - new_merit
+                if predicted <= 1e-12:
+                    trust = opts.trust_min / 2  # the model sees no progress: converged
+                    break
+                if actual / predicted > opts.improve_ratio:
+                    X, merit, viol, eq = Xn, new_merit, new_viol, new_eq
+                    trust = min(trust * 1.5, opts.trust_max)
+                    improved = True
+                    result.history.append(merit)
+                    if actual < opts.relative_tolerance * abs(merit):
+                        trust = opts.trust_min / 2  # small gain: converged at this mu
+                    break
+                trust *= 0.4
+            if not improved or trust < opts.trust_min:
+                break
+        satisfied = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
+        if satisfied or mu >= opts.mu_max or result.status == "timed out":
+            break
+        mu *= opts.mu_factor
+        trust = max(trust, opts.trust_init / 2)
+        merit, viol, eq = p.merit(X, mu)
+    result.X, result.merit, result.violation, result.equality_residual = X, merit, viol, eq
+    result.success = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
+    if result.success:
+        result.status = "converged"
+    elif result.status != "timed out":
+        result.status = f"constraints unmet (collision {viol:.4f} m, goal {eq:.2e})"
+    result.qp_time, result.linearize_time = qp_time, lin_time
+    return result

@@ -1,0 +1,191 @@
+"""Initial trajectories for the optimizer: IK of the goal, then interpolation (Sec. II-B).
+
+The goal configuration comes from IK from several seeds (base placed to face the target,
+elbow-up arm postures); each candidate is checked for clearance, and the first clear one
+wins. The path to it follows the grid base path, interpolating the arm; the last segment runs
+from the pre-goal to the goal, and the first one (when the gripper starts at something) backs
+away from it.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from services.core.ik import IkOptions, solve_ik
+from services.motion_planner.collisions import CollisionModel
+from services.motion_planner.goals import FrameGoal
+from services.motion_planner.vkc import Vkc
+
+__all__ = ["ARM_SEEDS", "GoalConfig", "base_placements", "find_goal", "interpolate"]
+
+# Elbow-up postures that reach forward (rad); the IK starts from these.
+ARM_SEEDS = (
+    np.array([0.0, -1.26, 2.34, -1.09, 1.17, -1.57]),
+    np.array([0.0, -1.26, 2.34, -2.6, -1.17, 1.57]),
+    np.array([0.0, -1.6, 2.0, -2.0, -1.57, 0.0]),
+    np.array([0.0, -0.9, 1.9, -1.0, 1.57, 0.0]),
+)
+ARM_MOUNT_X = 0.25  # m, the arm's base ahead of the base centre
+IK_OPTIONS = IkOptions(
+    max_iterations=150, damping=1e-4, position_tolerance=2e-4, rotation_tolerance=2e-3
+)
+
+
+@dataclass
+class GoalConfig:
+    x_goal: np.ndarray
+    x_pre: np.ndarray
+    clearance: float
+    label: str
+
+
+def _mask(goal: FrameGoal) -> np.ndarray:
+    if goal.orientation == "full":
+        return np.ones(6, bool)
+    if goal.orientation == "upright":
+        return np.array([1, 1, 1, 1, 1, 0], bool)
+    return np.array([1, 1, 1, 0, 0, 0], bool)
+
+
+def base_placements(
+    target: pin.SE3,
+    approach: np.ndarray,
+    x_start: np.ndarray,
+    collisions: CollisionModel,
+    rng: np.random.Generator,
+    samples: int = 120,
+    keep: int = 12,
+    reach: tuple[float, float] = (0.45, 0.85),
+    cone: float = 1.2,
+) -> list[np.ndarray]:
+    """Base poses [x, y, theta] from which the arm can reach ``target``, best first.
+
+    Samples the arm base in an annulus around the target, within ``cone`` rad of the
+    direction the approach comes from, heading at the target; keeps those whose base spheres
+    clear the scene, and ranks them by how far the base must travel and turn to get there.
+    """
+    a = np.asarray(approach[:2], float)
+    a = a / np.linalg.norm(a) if np.linalg.norm(a) > 1e-6 else np.array([1.0, 0.0])
+    back = np.arctan2(-a[1], -a[0])
+    p = target.translation[:2]
+    out = []
+    x = x_start.copy()
+    x[3:9] = ARM_SEEDS[0]
+    for _ in range(samples):
+        angle = back + rng.uniform(-cone, cone)
+        radius = rng.uniform(*reach)
+        arm_base = p + radius * np.array([np.cos(angle), np.sin(angle)])
+        heading = float(np.arctan2(p[1] - arm_base[1], p[0] - arm_base[0]))
+        heading += rng.uniform(-0.35, 0.35)
+        center = arm_base - ARM_MOUNT_X * np.array([np.cos(heading), np.sin(heading)])
+        x[:3] = [center[0], center[1], heading]
+        if collisions.base_clearance(x) < 0.0:
+            continue
+        travel = float(np.linalg.norm(center - x_start[:2]))
+        turn = abs(_nearest_angle(heading, x_start[2]) - x_start[2])
+        out.append((travel + 0.3 * turn + 0.5 * abs(angle - back), x[:3].copy()))
+    out.sort(key=lambda item: item[0])
+    return [b for _, b in out[:keep]]
+
+
+def _nearest_angle(theta: float, reference: float) -> float:
+    return reference + (theta - reference + np.pi) % (2 * np.pi) - np.pi
+
+
+def find_goal(
+    vkc: Vkc,
+    final: FrameGoal,
+    pre: FrameGoal | None,
+    x_start: np.ndarray,
+    collisions: CollisionModel,
+    bases: list[np.ndarray],
+    fixed: dict[int, float] | None = None,
+    max_tries: int = 48,
+    min_clearance: float = -0.05,
+) -> GoalConfig | None:
+    """IK of ``final`` (and ``pre`` from it, base fixed) from the candidate bases."""
+    fixed = fixed or {}
+    active_all = np.ones(vkc.nq, bool)
+    for i in fixed:
+        active_all[i] = False
+    active_arm = active_all.copy()
+    active_arm[:3] = False
+    best: GoalConfig | None = None
+    tries = 0
+    # the arm alone from each base placement first: the whole body would drift the base
+    # towards the target, into the furniture the target stands in
+    seeds = [
+        (b, arm, active)
+        for active in (active_arm, active_all)
+        for b in bases
+        for arm in ARM_SEEDS[:2]
+    ]
+    for base, arm, active in seeds:
+        if tries >= max_tries:
+            break
+        tries += 1
+        q0 = x_start.copy()
+        q0[:3] = base
+        q0[2] = _nearest_angle(base[2], x_start[2])
+        q0[3:9] = arm
+        for i, v in fixed.items():
+            q0[i] = v
+        res = solve_ik(
+            vkc.model, vkc.data, final.frame, final.target, q0, IK_OPTIONS, active, _mask(final)
+        )
+        if not res.success:
+            continue
+        x_goal = res.q
+        x_pre = x_goal
+        if pre is not None:
+            pre_res = solve_ik(
+                vkc.model,
+                vkc.data,
+                pre.frame,
+                pre.target,
+                x_goal,
+                IK_OPTIONS,
+                active_arm,
+                _mask(pre),
+            )
+            if not pre_res.success:
+                continue
+            x_pre = pre_res.q
+        clearance, label = min(collisions.clearance(x_goal), collisions.clearance(x_pre))
+        candidate = GoalConfig(x_goal, x_pre, clearance, label)
+        if clearance >= 0:
+            return candidate
+        if best is None or clearance > best.clearance:
+            best = candidate
+    if best is not None and best.clearance >= min_clearance:
+        return best
+    return None
+
+
+def interpolate(
+    keys: list[np.ndarray],
+    counts: list[int],
+    base_path: list[np.ndarray] | None = None,
+    base_segment: int = -1,
+) -> np.ndarray:
+    """Waypoints through ``keys``; segment ``base_segment`` follows ``base_path`` (xy)."""
+    rows = [keys[0]]
+    for k, (a, b) in enumerate(itertools.pairwise(keys)):
+        n = counts[k]
+        if k == (base_segment % len(counts)) and base_path is not None and len(base_path) > 2:
+            pts = np.array(base_path)
+            seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+            s = np.concatenate([[0], np.cumsum(seg)]) / max(seg.sum(), 1e-9)
+            for t in np.linspace(0, 1, n + 1)[1:]:
+                x = a + t * (b - a)
+                x[0] = np.interp(t, s, pts[:, 0])
+                x[1] = np.interp(t, s, pts[:, 1])
+                rows.append(x)
+        else:
+            for t in np.linspace(0, 1, n + 1)[1:]:
+                rows.append(a + t * (b - a))
+    return np.array(rows)

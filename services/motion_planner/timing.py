@@ -1,0 +1,109 @@
+"""Time parameterization with toppra (time-optimal under velocity and acceleration limits).
+
+Velocity limits per coordinate: the base's Table I linear speed applies in the base frame;
+a world-frame box of v/sqrt(2) per axis keeps both base-frame components within v at any
+heading. Heading and arm joints: Table I's 0.5 rad/s.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+import toppra as ta
+import toppra.algorithm as algo
+import toppra.constraint as constraint
+
+__all__ = ["TimedPath", "TimingLimits", "time_parameterize"]
+
+ta.setup_logging("WARNING")
+
+
+@dataclass(frozen=True)
+class TimingLimits:
+    base_speed: float = 0.8  # m/s in the base frame (0.8 pick, 0.5 place)
+    angular: float = 0.5  # rad/s, heading and arm joints
+    object_speed: float = 0.5  # rad/s, the articulated joint
+    base_acceleration: float = 0.5  # m/s^2
+    angular_acceleration: float = 0.8  # rad/s^2
+    safety: float = 0.97  # fraction of each limit used
+
+    def velocity(self, n: int) -> np.ndarray:
+        v = np.full(n, self.angular)
+        v[:2] = self.base_speed / np.sqrt(2)
+        v[9:] = self.object_speed
+        return v * self.safety
+
+    def acceleration(self, n: int) -> np.ndarray:
+        a = np.full(n, self.angular_acceleration)
+        a[:2] = self.base_acceleration / np.sqrt(2)
+        return a * self.safety
+
+
+@dataclass
+class TimedPath:
+    times: np.ndarray
+    positions: np.ndarray
+    velocities: np.ndarray
+    accelerations: np.ndarray
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1])
+
+
+def _path_parameter(X: np.ndarray) -> np.ndarray:
+    steps = np.linalg.norm(np.diff(X, axis=0), axis=1)
+    steps = np.maximum(steps, 1e-6)
+    s = np.concatenate([[0.0], np.cumsum(steps)])
+    return s / s[-1]
+
+
+def _resample(X: np.ndarray, step: float) -> np.ndarray:
+    """The polyline through ``X`` sampled every ``step`` (max-norm, m or rad).
+
+    A cubic spline through the sparse waypoints would swing wide of them where the path
+    turns (at a pre-grasp, say); through dense samples of the polyline it stays within a few
+    millimetres of the segments the optimizer checked.
+    """
+    rows = [X[0]]
+    for a, b in itertools.pairwise(X):
+        n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        rows.extend(a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:])
+    return np.array(rows)
+
+
+def time_parameterize(
+    X: np.ndarray,
+    limits: TimingLimits,
+    dt: float = 0.05,
+    resample: float = 0.03,
+    bounds: tuple[np.ndarray, np.ndarray] | None = None,
+) -> TimedPath:
+    """Sample the time-optimal trajectory through the waypoints ``X`` every ``dt`` s."""
+    n = X.shape[1]
+    X = _resample(X, resample)
+    path = ta.SplineInterpolator(_path_parameter(X), X, bc_type="clamped")
+    vlim = limits.velocity(n)
+    alim = limits.acceleration(n)
+    cons = [
+        constraint.JointVelocityConstraint(np.column_stack([-vlim, vlim])),
+        constraint.JointAccelerationConstraint(np.column_stack([-alim, alim])),
+    ]
+    grid = np.linspace(0, 1, int(np.clip(2 * X.shape[0], 100, 400)))
+    instance = algo.TOPPRA(cons, path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
+    traj = instance.compute_trajectory(0.0, 0.0)
+    if traj is None:
+        raise RuntimeError("toppra found no feasible parameterization")
+    duration = float(traj.duration)
+    times = np.arange(0.0, duration, dt)
+    times = np.append(times, duration) if duration - times[-1] > 1e-6 else times
+    pos = np.asarray(traj(times))
+    vel = np.asarray(traj(times, 1))
+    acc = np.asarray(traj(times, 2))
+    if bounds is not None:  # the spline may overshoot a waypoint at a limit by a hair
+        pos = np.clip(pos, bounds[0], bounds[1])
+    pos[0], pos[-1] = X[0], X[-1]
+    vel[0] = vel[-1] = 0.0
+    return TimedPath(times, pos, vel, acc)

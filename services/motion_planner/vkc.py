@@ -1,0 +1,215 @@
+"""Virtual Kinematic Chain construction (Sec. II-B; Jiao et al., IROS 2021).
+
+One serial pinocchio model: virtual planar base (x, y, theta) -> UR5e -> end effector ->
+virtual attachment (a fixed transform from the TCP to the object's attachable link) -> the
+object's kinematics. A rigid object adds a fixed body. An articulated object's chain is
+inverted so the whole stays serial: handle -> door -> hinge (the inverted joint, value q_O)
+-> the object's root body, which the closure keeps at its world pose.
+State: x = [q_B (3), q_M (6), q_O (0 or 1)].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+from services.core.robot_model import RobotModel
+from services.core.scene import SceneObject
+from services.sim.attachments import hinge_axis
+
+__all__ = ["Vkc", "VkcKind", "build_vkc"]
+
+WRIST_JOINT = "wrist_3_joint"
+
+
+class VkcKind(StrEnum):
+    robot = "robot"  # pick: the robot alone, reaching for the attachable link
+    rigid = "rigid"  # place of a rigid object: the object rides on the attachment
+    articulated = "articulated"  # place of an articulated object: its chain, inverted
+
+
+@dataclass
+class Vkc:
+    """The chain, its collision geometry, and the frames the planner's terms use."""
+
+    kind: VkcKind
+    model: pin.Model
+    geom: pin.GeometryModel
+    tcp_frame: int
+    object_name: str | None = None
+    object_frame: int | None = None  # rigid: the object; articulated: the object's root body
+    handle_frame: int | None = None
+    closure_target: pin.SE3 | None = None  # articulated: the root body's world pose
+    object_joint: str | None = None
+    robot_geoms: list[int] = field(default_factory=list)
+    object_geoms: dict[int, str] = field(default_factory=dict)  # geom id -> object link
+    base_sphere_geoms: list[int] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.data = self.model.createData()
+        self.geom_data = pin.GeometryData(self.geom)
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq
+
+    @property
+    def lower(self) -> np.ndarray:
+        return self.model.lowerPositionLimit
+
+    @property
+    def upper(self) -> np.ndarray:
+        return self.model.upperPositionLimit
+
+    def frame_pose(self, x: np.ndarray, frame: int) -> pin.SE3:
+        pin.framesForwardKinematics(self.model, self.data, x)
+        return self.data.oMf[frame].copy()
+
+    def link_name(self, geom_id: int) -> str:
+        obj = self.geom.geometryObjects[geom_id]
+        return self.model.frames[obj.parentFrame].name
+
+
+def _robot_part(robot: RobotModel) -> tuple[pin.Model, pin.GeometryModel, list[int]]:
+    """The robot's model with its base spheres added as collision geometry."""
+    model = robot.model.copy()
+    geom = robot.geom.copy()
+    spheres = []
+    for k, sphere in enumerate(robot.spheres):
+        if sphere.link != "base_link":
+            continue
+        frame = model.frames[sphere.frame_id]
+        placement = frame.placement * pin.SE3(np.eye(3), np.array(sphere.center))
+        obj = pin.GeometryObject(
+            f"base_sphere_{k}",
+            frame.parentJoint,
+            sphere.frame_id,
+            placement,
+            coal.Sphere(sphere.radius),
+        )
+        spheres.append(geom.addGeometryObject(obj))
+    return model, geom, spheres
+
+
+def _add_body_frame(model: pin.Model, name: str, joint: int, placement: pin.SE3) -> int:
+    return model.addFrame(pin.Frame(name, joint, 0, placement, pin.FrameType.OP_FRAME))
+
+
+def _add_object_geometry(
+    vkc_geom: pin.GeometryModel,
+    obj: SceneObject,
+    links: dict[str, tuple[int, int, pin.SE3]],
+    out: dict[int, str],
+) -> None:
+    """Copy the object's geometry of ``links`` (name -> joint, frame, link placement)."""
+    for g in obj.geom.geometryObjects:
+        link = obj.model.frames[g.parentFrame].name
+        if link not in links:
+            continue
+        joint, frame, link_placement = links[link]
+        placement = link_placement * obj.model.frames[g.parentFrame].placement.inverse()
+        placement = placement * g.placement
+        gid = vkc_geom.addGeometryObject(
+            pin.GeometryObject(f"{obj.name}/{g.name}", joint, frame, placement, g.geometry)
+        )
+        out[gid] = link
+
+
+def build_vkc(
+    robot: RobotModel,
+    obj: SceneObject | None = None,
+    grasp: pin.SE3 | None = None,
+    object_pose: pin.SE3 | None = None,
+) -> Vkc:
+    """The VKC for an action.
+
+    - no object: the robot alone (pick);
+    - a rigid ``obj`` with ``grasp`` = the object's pose in the TCP frame (place);
+    - an articulated ``obj`` with ``grasp`` = the handle's pose in the TCP frame and
+      ``object_pose`` = its root's world pose (place: open or close).
+    """
+    model, geom, spheres = _robot_part(robot)
+    robot_geoms = list(range(len(geom.geometryObjects)))
+    tcp = model.getFrameId("gripper_tcp")
+    if obj is None:
+        return Vkc(
+            VkcKind.robot, model, geom, tcp, robot_geoms=robot_geoms, base_sphere_geoms=spheres
+        )
+    assert grasp is not None
+    wrist = model.getJointId(WRIST_JOINT)
+    tcp_in_wrist = model.frames[tcp].placement
+    object_geoms: dict[int, str] = {}
+    if obj.articulated is None:
+        placement = tcp_in_wrist * grasp
+        frame = _add_body_frame(model, f"{obj.name}/{obj.name}", wrist, placement)
+        _add_object_geometry(geom, obj, {obj.name: (wrist, frame, placement)}, object_geoms)
+        return Vkc(
+            VkcKind.rigid,
+            model,
+            geom,
+            tcp,
+            obj.name,
+            frame,
+            robot_geoms=robot_geoms,
+            object_geoms=object_geoms,
+            base_sphere_geoms=spheres,
+        )
+
+    spec = obj.articulated
+    omodel = obj.model
+    hinge = omodel.getJointId(spec.joint)
+    if omodel.parents[hinge] != 0:
+        raise ValueError(f"{obj.name}: the door joint must hang from the root")
+    handle_f = omodel.getFrameId(spec.handle)
+    if omodel.frames[handle_f].parentJoint != hinge:
+        raise ValueError(f"{obj.name}: the handle must be rigid on the door")
+    door_link = next(
+        f.name
+        for f in omodel.frames
+        if f.parentJoint == hinge and f.type == pin.FrameType.BODY and f.placement.isIdentity()
+    )
+    root_link = omodel.frames[1].name
+    # handle and door ride on the wrist, behind the virtual attachment
+    handle_in_wrist = tcp_in_wrist * grasp
+    handle_in_door = omodel.frames[handle_f].placement  # in the hinge joint's frame
+    door_in_wrist = handle_in_wrist * handle_in_door.inverse()
+    handle_frame = _add_body_frame(model, f"{obj.name}/{spec.handle}", wrist, handle_in_wrist)
+    door_frame = _add_body_frame(model, f"{obj.name}/{door_link}", wrist, door_in_wrist)
+    # the inverted hinge: same axis, opposite sense, so its value is the door's q_O
+    axis = hinge_axis(obj, spec.joint)
+    inverted = model.addJoint(
+        wrist, pin.JointModelRevoluteUnaligned(-axis), door_in_wrist, f"{obj.name}/{spec.joint}"
+    )
+    lo, hi = obj.joint_limits(spec.joint)
+    model.lowerPositionLimit[-1], model.upperPositionLimit[-1] = lo, hi
+    model.velocityLimit[-1] = omodel.velocityLimit[omodel.joints[hinge].idx_v]
+    model.appendBodyToJoint(inverted, pin.Inertia.Zero(), pin.SE3.Identity())
+    root_in_joint = omodel.jointPlacements[hinge].inverse()
+    root_frame = _add_body_frame(model, f"{obj.name}/{root_link}", inverted, root_in_joint)
+    _add_object_geometry(
+        geom,
+        obj,
+        {
+            spec.handle: (wrist, handle_frame, handle_in_wrist),
+            door_link: (wrist, door_frame, door_in_wrist),
+        },
+        object_geoms,
+    )
+    return Vkc(
+        VkcKind.articulated,
+        model,
+        geom,
+        tcp,
+        obj.name,
+        root_frame,
+        handle_frame,
+        closure_target=object_pose.copy() if object_pose is not None else obj.pose.copy(),
+        object_joint=spec.joint,
+        robot_geoms=robot_geoms,
+        object_geoms=object_geoms,
+        base_sphere_geoms=spheres,
+    )

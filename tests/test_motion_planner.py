@@ -1,0 +1,191 @@
+"""The VKC motion planner on the household's standard actions, checked independently:
+densely along the timed path with coal, at the goal, against the limits, on the door's arc."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from schemas import GroundTruth
+from services.core.collision import pair_distance
+from services.core.robot_model import load_robot
+from services.core.scene import load_scene
+from services.core.se3 import pose_to_se3
+from services.motion_planner.grasps import handle_grasps, side_grasps
+from services.motion_planner.planner import MotionPlanner, PlanFailure
+from services.motion_planner.scenarios import ACTIONS, make_case
+
+GRIPPER = {"gripper_link", "finger_left", "finger_right", "wrist_3_link"}
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("household")
+
+
+@pytest.fixture(scope="module")
+def planner(scene):
+    return MotionPlanner(scene)
+
+
+def _poses(world: GroundTruth):
+    return (
+        {o.name: pose_to_se3(o.pose.position, o.pose.orientation) for o in world.objects},
+        {o.name: dict(o.joints) for o in world.objects},
+    )
+
+
+def _dense(positions: np.ndarray, step: float = 0.01) -> list[np.ndarray]:
+    out = [positions[0]]
+    for a, b in zip(positions[:-1], positions[1:], strict=True):
+        n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        out += [a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:]]
+    return out
+
+
+def _min_distance_along(case, traj, scene) -> tuple[float, str]:
+    """Link geometry (and the carried can) against the scene, every 1 cm / 0.01 rad."""
+    robot = load_robot()
+    poses, joints = _poses(case.world)
+    x0 = np.concatenate([case.world.robot.base, case.world.robot.arm])
+    name = case.object
+    obj = scene.object(name)
+    carried = None
+    if case.action == "place" and obj.movable is not None:
+        grasp = robot.tcp_pose(x0).actInv(poses[name])
+        carried = (obj.shapes(pin.SE3.Identity(), {})[0].shape, grasp)
+    door = obj.articulated.joint if (case.action == "place" and obj.articulated) else None
+    worst, where = np.inf, ""
+    static = scene.static_shapes()
+    for x in _dense(np.asarray(traj.positions)):
+        q = x[:9]
+        if door is not None:
+            joints[name][door] = x[9]
+        shapes = list(static)
+        for other, o in scene.objects.items():
+            if carried is not None and other == name:
+                continue
+            shapes += o.shapes(poses[other], joints[other])
+        gdata = robot.update_geometry(q)
+        bodies = [
+            (robot.model.frames[g.parentFrame].name, g.geometry, gdata.oMg[i])
+            for i, g in enumerate(robot.geom.geometryObjects)
+        ]
+        if carried is not None:
+            bodies.append(("carried", carried[0], robot.tcp_pose(q) * carried[1]))
+        for label, geometry, placement in bodies:
+            for s in shapes:
+                if s.owner == name and (label in GRIPPER or label == "carried"):
+                    continue  # the gripper holds or takes the object; the can leaves its shelf
+                d = pair_distance(geometry, placement, s.shape, s.placement).distance
+                if d < worst:
+                    worst, where = d, f"{label}|{s.owner}/{s.link}"
+    return worst, where
+
+
+@pytest.mark.parametrize("action", ACTIONS)
+@pytest.mark.parametrize("seed", [0, 1])
+def test_plan_is_collision_free_reaches_its_goal_and_keeps_the_limits(scene, planner, action, seed):
+    case = make_case(scene, action, seed)
+    out = planner.plan(case.action, case.object, case.target, case.world)
+    traj = out.trajectory
+    X = np.asarray(traj.positions)
+    V = np.asarray(traj.velocities)
+    # densely collision-free (coal on every link, not only at the waypoints)
+    worst, where = _min_distance_along(case, traj, scene)
+    assert worst > -1e-3, f"{where} penetrates by {-worst:.4f} m"
+    # limits: base speed in the base frame, angular speeds, joint ranges
+    limit = 0.8 if case.action == "pick" else 0.5
+    c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
+    vb = np.stack([c * V[:, 0] + s * V[:, 1], -s * V[:, 0] + c * V[:, 1]], axis=1)
+    assert np.abs(vb).max() <= limit * 1.01
+    assert np.abs(V[:, 2:9]).max() <= 0.5 * 1.01
+    robot = load_robot()
+    assert np.all(X[:, :9] >= robot.lower - 1e-9) and np.all(X[:, :9] <= robot.upper + 1e-9)
+    assert np.allclose(X[0, :9], np.concatenate([case.world.robot.base, case.world.robot.arm]))
+    # the goal, within 1 cm and 1 degree
+    poses, joints = _poses(case.world)
+    obj = scene.object(case.object)
+    tcp = robot.tcp_pose(X[-1, :9])
+    if case.action == "pick":
+        if obj.articulated is not None:
+            link, grasps = (
+                obj.link_pose("handle", poses[case.object], joints[case.object]),
+                handle_grasps(),
+            )
+        else:
+            link, grasps = poses[case.object], side_grasps()
+        errors = [
+            (
+                np.linalg.norm(tcp.translation - (link * g).translation),
+                np.linalg.norm(pin.log3((link * g).rotation.T @ tcp.rotation)),
+            )
+            for g in grasps
+        ]
+        position, angle = min(errors, key=lambda e: e[0] + e[1])
+        assert position < 0.01 and angle < np.radians(1)
+    elif obj.articulated is not None:
+        target = obj.articulated.open if case.target == "open" else obj.articulated.closed
+        assert abs(X[-1, 9] - target) < np.radians(1)
+    else:
+        x0 = np.concatenate([case.world.robot.base, case.world.robot.arm])
+        grasp = robot.tcp_pose(x0).actInv(poses[case.object])
+        placed = tcp * grasp
+        table = scene.object(case.target)
+        local = poses[case.target].actInv(placed.translation)
+        assert np.all(local[:2] > table.support.min) and np.all(local[:2] < table.support.max)
+        assert abs(local[2] - (table.support.height + obj.movable.half_height)) < 0.02
+        assert np.degrees(np.arccos(np.clip(placed.rotation[2, 2], -1, 1))) < 1.0
+
+
+@pytest.mark.parametrize("action", ["open-door", "close-door"])
+def test_handle_stays_on_the_doors_arc(scene, planner, action):
+    case = make_case(scene, action, 3)
+    out = planner.plan(case.action, case.object, case.target, case.world)
+    robot = load_robot()
+    cabinet = scene.object("cabinet")
+    poses, _ = _poses(case.world)
+    x0 = np.concatenate([case.world.robot.base, case.world.robot.arm])
+    handle0 = cabinet.link_pose(
+        "handle", poses["cabinet"], {"door_joint": case.world.objects[0].joints["door_joint"]}
+    )
+    grasp = robot.tcp_pose(x0).actInv(handle0)
+    X = np.asarray(out.trajectory.positions)
+    assert abs(X[-1, 9] - X[0, 9]) > 1.4, "the door must swing through its range"
+    worst = 0.0
+    for x in X:
+        held = (robot.tcp_pose(x[:9]) * grasp).translation
+        on_arc = cabinet.link_pose("handle", poses["cabinet"], {"door_joint": x[9]}).translation
+        worst = max(worst, float(np.linalg.norm(held - on_arc)))
+    assert worst < 0.005, f"the gripper leaves the door's arc by {worst:.4f} m"
+
+
+def test_unknown_object_is_a_typed_error(scene, planner):
+    case = make_case(scene, "pick-handle", 0)
+    with pytest.raises(PlanFailure) as err:
+        planner.plan("pick", "teapot", None, case.world)
+    assert err.value.kind == "unknown_object" and "teapot" in err.value.reason
+
+
+def test_place_without_holding_is_an_invalid_request(scene, planner):
+    case = make_case(scene, "pick-handle", 0)
+    with pytest.raises(PlanFailure) as err:
+        planner.plan("place", "tea_can", "tea_table", case.world)
+    assert err.value.kind == "invalid_request" and "holds nothing" in err.value.reason
+
+
+def test_can_inside_the_closed_cabinet_is_infeasible(scene, planner):
+    case = make_case(scene, "pick-handle", 2)  # the door is closed, the can inside
+    with pytest.raises(PlanFailure) as err:
+        planner.plan("pick", "tea_can", None, case.world)
+    assert err.value.kind == "infeasible"
+
+
+def test_planning_budget_is_honoured(scene, planner):
+    import time
+
+    case = make_case(scene, "pick-handle", 0)
+    with pytest.raises(PlanFailure) as err:
+        planner.plan("pick", "cabinet", None, case.world, deadline=time.monotonic() - 1)
+    assert err.value.kind == "timed_out"

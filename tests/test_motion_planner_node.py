@@ -1,0 +1,55 @@
+"""The motion planner as a process: plans over the bus, typed errors, never blocks."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from schemas import MotionPlanReply, MotionPlanRequest
+from services.core.scene import load_scene
+from services.motion_planner.scenarios import make_case
+from tests.conftest import wait_for
+
+
+@pytest.mark.service
+def test_plans_over_the_bus_and_a_long_plan_does_not_block_others(router, client, spawn):
+    spawn("services.motion_planner", "--scene", "household")
+    wait_for(lambda: client.alive("smmp/health/motion_planner"), 60, "the motion planner")
+    case = make_case(load_scene("household"), "open-door", 0)
+    replies: dict[str, tuple[float, MotionPlanReply]] = {}
+
+    def ask(request: MotionPlanRequest) -> None:
+        reply = client.query("smmp/robot/motion_planner/plan", request, MotionPlanReply, timeout=60)
+        replies[request.request_id] = (time.monotonic(), reply)
+
+    long = threading.Thread(
+        target=ask,
+        args=(
+            MotionPlanRequest(
+                request_id="door", action="place", object="cabinet", target="open", world=case.world
+            ),
+        ),
+    )
+    long.start()
+    time.sleep(0.05)
+    ask(MotionPlanRequest(request_id="teapot", action="pick", object="teapot", world=case.world))
+    long.join()
+    t_door, door = replies["door"]
+    t_teapot, teapot = replies["teapot"]
+    assert door.ok and door.trajectory.articulated and len(door.trajectory.times) > 10
+    assert not teapot.ok and teapot.error.kind == "unknown_object"
+    assert "teapot" in teapot.error.reason
+    assert t_teapot < t_door, "the quick refusal must not wait for the long plan"
+
+    free = make_case(load_scene("household"), "pick-handle", 0)
+    late = client.query(
+        "smmp/robot/motion_planner/plan",
+        MotionPlanRequest(
+            request_id="t", action="pick", object="cabinet", world=free.world, timeout=0.001
+        ),
+        MotionPlanReply,
+        timeout=30,
+    )
+    assert not late.ok and late.error.kind == "timed_out"

@@ -1,0 +1,91 @@
+"""VKC construction: the inverted articulated chain and the rigid attachment."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from services.core.robot_model import load_robot
+from services.core.scene import load_scene
+from services.motion_planner.grasps import handle_grasps, side_grasps
+from services.motion_planner.vkc import VkcKind, build_vkc
+
+
+@pytest.fixture(scope="module")
+def models():
+    return load_robot(), load_scene("household")
+
+
+@pytest.mark.parametrize("scene_name,obj_name", [("household", "cabinet"), ("closet", "closet")])
+def test_inverted_chain_gives_the_original_models_poses(scene_name, obj_name):
+    robot, scene = load_robot(), load_scene(scene_name)
+    obj = scene.object(obj_name)
+    grasp = handle_grasps()[0].inverse()  # the handle in the TCP frame
+    vkc = build_vkc(robot, obj, grasp, obj.pose)
+    assert vkc.kind is VkcKind.articulated and vkc.nq == 10
+    rng = np.random.default_rng(11)
+    lo, hi = obj.joint_limits(obj.articulated.joint)
+    for _ in range(50):
+        x = np.concatenate(
+            [rng.uniform(-3, 3, 2), rng.uniform(-np.pi, np.pi, 7), rng.uniform(lo, hi, 1)]
+        )
+        root = vkc.frame_pose(x, vkc.object_frame)
+        handle = vkc.frame_pose(x, vkc.handle_frame)
+        # the original model, placed where the chain puts its root, at the same q_O
+        original = obj.link_pose(obj.articulated.handle, root, {obj.articulated.joint: x[9]})
+        np.testing.assert_allclose(original.homogeneous, handle.homogeneous, atol=1e-12)
+        # and the handle is where the virtual attachment says: at the grasp from the TCP
+        tcp = vkc.frame_pose(x, vkc.tcp_frame)
+        np.testing.assert_allclose((tcp * grasp).homogeneous, handle.homogeneous, atol=1e-12)
+
+
+def test_closed_chain_puts_the_cabinet_at_its_world_pose(models):
+    """Where the closure holds, the inverted chain's root is the cabinet's world pose."""
+    robot, scene = models
+    cabinet = scene.object("cabinet")
+    grasp = handle_grasps()[0].inverse()
+    vkc = build_vkc(robot, cabinet, grasp, cabinet.pose)
+    from services.core.ik import IkOptions, solve_ik
+
+    rng = np.random.default_rng(5)
+    for q_door in rng.uniform(0.0, 1.5, 5):
+        x0 = np.concatenate([[3.2, 0.3, 0.0], [0.0, -1.26, 2.34, -1.09, 1.17, -1.57], [q_door]])
+        active = np.ones(10, bool)
+        active[9] = False
+        res = solve_ik(
+            vkc.model,
+            vkc.data,
+            vkc.object_frame,
+            cabinet.pose,
+            x0,
+            IkOptions(max_iterations=300),
+            active,
+        )
+        assert res.success
+        handle = vkc.frame_pose(res.q, vkc.handle_frame)
+        truth = cabinet.link_pose("handle", cabinet.pose, {"door_joint": q_door})
+        np.testing.assert_allclose(handle.homogeneous, truth.homogeneous, atol=1e-3)
+
+
+def test_rigid_vkc_carries_the_object_on_the_attachment(models):
+    robot, scene = models
+    can = scene.object("tea_can")
+    grasp = side_grasps()[3].inverse()
+    vkc = build_vkc(robot, can, grasp)
+    assert vkc.kind is VkcKind.rigid and vkc.nq == 9
+    assert vkc.object_geoms, "the carried object's geometry rides on the chain"
+    x = robot.q_of([1.0, 0.5, 0.3], [0.1, -1.2, 1.8, -1.0, 1.2, 0.3])
+    np.testing.assert_allclose(
+        vkc.frame_pose(x, vkc.object_frame).homogeneous,
+        (vkc.frame_pose(x, vkc.tcp_frame) * grasp).homogeneous,
+        atol=1e-12,
+    )
+
+
+def test_grasp_frames_are_rotations():
+    for g in handle_grasps() + side_grasps():
+        assert np.allclose(g.rotation.T @ g.rotation, np.eye(3))
+        assert np.isclose(np.linalg.det(g.rotation), 1.0)
+        assert abs(g.rotation[2, 2]) < 1e-12, "approaches are horizontal"
+    _ = pin
