@@ -3,6 +3,8 @@ densely along the timed path with coal, at the goal, against the limits, on the 
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -38,7 +40,7 @@ def _poses(world: GroundTruth):
 
 def _dense(positions: np.ndarray, step: float = 0.01) -> list[np.ndarray]:
     out = [positions[0]]
-    for a, b in zip(positions[:-1], positions[1:], strict=True):
+    for a, b in itertools.pairwise(positions):
         n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
         out += [a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:]]
     return out
