@@ -13,7 +13,10 @@ from schemas.base import Message
 __all__ = [
     "Action",
     "FactSet",
+    "FactsQuery",
     "GoalAccepted",
+    "GoalList",
+    "GoalQuery",
     "GoalRequest",
     "GoalState",
     "GoalStatus",
@@ -39,6 +42,9 @@ class FactSet(Message):
     stamp: float = Field(description="simulation time of the tracked state used (s)")
     version: int = Field(ge=0, description="increments each time the set changes")
     facts: list[str]
+    stale_objects: list[str] = Field(
+        default_factory=list, description="objects whose tracks are stale: facts uncertain"
+    )
 
     @field_validator("facts")
     @classmethod
@@ -46,6 +52,13 @@ class FactSet(Message):
         for fact in facts:
             parse_fact(fact)
         return facts
+
+
+class FactsQuery(Message):
+    """Ask the state validator for its facts, computed from a state at or after ``min_stamp``."""
+
+    schema_name = "smmp.task.FactsQuery"
+    min_stamp: float = Field(default=0.0, ge=0, description="simulation time (s)")
 
 
 class Action(Message):
@@ -103,6 +116,13 @@ class GoalAccepted(Message):
     reason: str | None = None
 
 
+class GoalQuery(Message):
+    """Ask the task planner about one goal (``id``) or all of them (no id)."""
+
+    schema_name = "smmp.task.GoalQuery"
+    id: str | None = None
+
+
 class GoalStatus(Message):
     """Everything known about one goal; kept on disk by the task planner."""
 
@@ -117,3 +137,8 @@ class GoalStatus(Message):
     progress: float = Field(default=0.0, ge=0.0, le=1.0)
     created: float = Field(description="wall time (s since epoch)")
     updated: float
+
+
+class GoalList(Message):
+    schema_name = "smmp.task.GoalList"
+    goals: list[GoalStatus]

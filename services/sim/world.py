@@ -135,6 +135,13 @@ class World:
             )
         return report
 
+    def set_configuration(self, base: np.ndarray, arm: np.ndarray) -> list[str]:
+        """Put the robot at a configuration (a teleport, for replays and scenario set-up);
+        what the gripper holds follows it."""
+        self.base = np.asarray(base, dtype=float).copy()
+        self.arm = np.asarray(arm, dtype=float).copy()
+        return self._follow() if self.attachment is not None else []
+
     def _follow(self) -> list[str]:
         att = self.attachment
         assert att is not None

@@ -1,9 +1,84 @@
-"""The state_validator node (not yet built: it only announces its health)."""
+"""The state validator node: tracked poses in, PDDL facts out (on change), and a snapshot
+queryable that answers the facts of a state at or after the time the caller names."""
 
 from __future__ import annotations
 
+import threading
+import time
+
+from schemas import FactSet, FactsQuery, TrackedState
+from services import topics
+from services.bus import Responder
+from services.core.scene import load_scene
 from services.node import Node
+from services.state_validator.rules import FactRules
+
+__all__ = ["StateValidatorNode"]
+
+SNAPSHOT_TIMEOUT = 5.0  # wall s a snapshot request may wait for a recent enough state
 
 
 class StateValidatorNode(Node):
     name = "state_validator"
+    description = "Geometric rules from tracked poses to PDDL facts."
+
+    def setup(self) -> None:
+        self.rules = FactRules(load_scene(self.settings.scene))
+        self.pub = self.publisher(topics.FACTS, FactSet)
+        self.stamp = 0.0
+        self.lock = threading.Lock()
+        self.pending: list[tuple[float, float, Responder]] = []
+        self.subscribe_now(topics.TRACKED, TrackedState, self.on_tracked)
+        self.queryable(topics.FACTS_SNAPSHOT, FactsQuery, self.on_snapshot, on_loop=False)
+        self.every(1.0, self.republish)
+        self.every(0.1, self.expire)
+        self.detail.update(version=0)
+
+    def current(self) -> FactSet:
+        return FactSet(
+            stamp=self.stamp,
+            version=self.rules.version,
+            facts=sorted(self.rules.facts),
+            stale_objects=self.rules.stale,
+        )
+
+    def on_tracked(self, state: TrackedState) -> None:
+        # runs on the bus thread: 200 Hz of frames must not queue behind anything
+        with self.lock:
+            self.stamp = self.sim_time = state.stamp
+            changed = self.rules.update(state)
+            snapshot = self.current()
+            ready = [r for (t, _, r) in self.pending if snapshot.stamp >= t and self.rules.settled]
+            self.pending = [p for p in self.pending if p[2] not in ready]
+        if changed:
+            self.detail["version"] = snapshot.version
+            self.pub.put(snapshot)
+            self.log.info("facts v%d: %s", snapshot.version, " ".join(snapshot.facts))
+        for responder in ready:
+            responder.reply(snapshot)
+
+    def on_snapshot(self, query: FactsQuery, responder: Responder) -> None:
+        with self.lock:
+            if self.rules.version > 0 and self.stamp >= query.min_stamp and self.rules.settled:
+                snapshot = self.current()
+            else:
+                self.pending.append(
+                    (query.min_stamp, time.monotonic() + SNAPSHOT_TIMEOUT, responder)
+                )
+                return
+        responder.reply(snapshot)
+
+    def expire(self) -> None:
+        now = time.monotonic()
+        with self.lock:
+            late = [p for p in self.pending if p[1] < now]
+            self.pending = [p for p in self.pending if p[1] >= now]
+        for min_stamp, _, responder in late:
+            responder.error(
+                f"no settled tracked state at or after t = {min_stamp:.3f} s "
+                f"(latest {self.stamp:.3f} s)"
+            )
+
+    def republish(self) -> None:
+        if self.rules.version > 0:
+            self.pub.put(self.current())

@@ -1,0 +1,152 @@
+"""A motion-capture-like tracker over the simulator's ground truth.
+
+Every rigid body the room's cameras see (objects, the robot's base, pedestrians) comes out as
+a tracked pose with measurement noise; a marker can be occluded for a frame (dropout), in
+which case the track keeps its last value and ages; a track older than ``stale_after`` is
+marked stale. Pedestrian velocities are estimated by an alpha-beta filter, as a tracker
+downstream of a motion-capture system would. Arm joints and the gripper come from the robot
+itself (encoders), without noise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from schemas import GroundTruth, Pose, RobotState, TrackedObject, TrackedPedestrian, TrackedState
+from services.core.se3 import pose_to_se3, quat_xyzw
+
+__all__ = ["Tracker", "TrackerOptions"]
+
+
+@dataclass(frozen=True)
+class TrackerOptions:
+    position_noise: float = 0.0005  # m, standard deviation
+    yaw_noise: float = 0.001  # rad
+    joint_noise: float = 0.0005  # rad, articulated joints seen by the cameras
+    dropout: float = 0.0  # probability that a body is not seen in a frame
+    stale_after: float = 0.2  # s without a measurement
+    rate: float = 200.0  # Hz
+    alpha: float = 0.3  # alpha-beta filter gains for pedestrians
+    beta: float = 0.03
+    seed: int = 0
+
+
+@dataclass
+class _Track:
+    pose: Pose
+    joints: dict[str, float]
+    last_seen: float
+
+
+@dataclass
+class _PedTrack:
+    position: np.ndarray
+    velocity: np.ndarray
+    last_seen: float
+    radius: float
+    height: float
+
+
+@dataclass
+class Tracker:
+    options: TrackerOptions = field(default_factory=TrackerOptions)
+
+    def __post_init__(self) -> None:
+        self.rng = np.random.default_rng(self.options.seed)
+        self.objects: dict[str, _Track] = {}
+        self.base: tuple[np.ndarray, float] | None = None
+        self.peds: dict[str, _PedTrack] = {}
+        self.last_published = -np.inf
+        self.last_truth_stamp = -np.inf
+
+    def _seen(self) -> bool:
+        return self.options.dropout <= 0 or self.rng.random() >= self.options.dropout
+
+    def _noisy_pose(self, pose: Pose) -> Pose:
+        o = self.options
+        p = np.asarray(pose.position) + self.rng.normal(0, o.position_noise, 3)
+        rotation = pose_to_se3(pose.position, pose.orientation).rotation
+        yaw_error = pin.rpy.rpyToMatrix(0.0, 0.0, self.rng.normal(0, o.yaw_noise))
+        return Pose(position=p.tolist(), orientation=quat_xyzw(yaw_error @ rotation))
+
+    def update(self, truth: GroundTruth) -> TrackedState | None:
+        """Take a ground-truth frame; return a tracked state when one is due (rate Hz)."""
+        o = self.options
+        t = truth.stamp
+        self.last_truth_stamp = t
+        for obj in truth.objects:
+            if self._seen() or obj.name not in self.objects:
+                joints = {k: v + self.rng.normal(0, o.joint_noise) for k, v in obj.joints.items()}
+                self.objects[obj.name] = _Track(self._noisy_pose(obj.pose), joints, t)
+        if self._seen() or self.base is None:
+            base = np.asarray(truth.robot.base, float)
+            base = base + np.array(
+                [*self.rng.normal(0, o.position_noise, 2), self.rng.normal(0, o.yaw_noise)]
+            )
+            self.base = (base, t)
+        present = set()
+        for ped in truth.pedestrians:
+            present.add(ped.id)
+            z = np.asarray(ped.position, float) + self.rng.normal(0, o.position_noise, 2)
+            track = self.peds.get(ped.id)
+            if track is None:
+                self.peds[ped.id] = _PedTrack(z, np.zeros(2), t, ped.radius, ped.height)
+                continue
+            if not self._seen():
+                continue
+            dt = max(t - track.last_seen, 1e-6)
+            predicted = track.position + track.velocity * dt
+            residual = z - predicted
+            track.position = predicted + o.alpha * residual
+            track.velocity = track.velocity + (o.beta / dt) * residual
+            track.last_seen = t
+        for gone in set(self.peds) - present:
+            del self.peds[gone]  # people who left the room (removed) are no longer tracked
+        if t - self.last_published < 1.0 / o.rate - 1e-9:
+            return None
+        self.last_published = t
+        return self.state(t, truth.step, truth.robot)
+
+    def state(self, now: float, step: int, robot: RobotState) -> TrackedState:
+        o = self.options
+        base, base_seen = self.base if self.base is not None else (np.zeros(3), -np.inf)
+        tracked_robot = RobotState(
+            base=base.tolist(),
+            arm=list(robot.arm),
+            base_velocity=list(robot.base_velocity),
+            arm_velocity=list(robot.arm_velocity),
+            holding=robot.holding,
+        )
+        objects = [
+            TrackedObject(
+                name=n,
+                pose=tr.pose,
+                joints=tr.joints,
+                last_seen=tr.last_seen,
+                stale=now - tr.last_seen > o.stale_after,
+            )
+            for n, tr in self.objects.items()
+        ]
+        peds = [
+            TrackedPedestrian(
+                id=i,
+                position=tr.position.tolist(),
+                velocity=tr.velocity.tolist(),
+                radius=tr.radius,
+                height=tr.height,
+                last_seen=tr.last_seen,
+                stale=now - tr.last_seen > o.stale_after,
+            )
+            for i, tr in self.peds.items()
+        ]
+        return TrackedState(
+            stamp=now,
+            step=step,
+            robot=tracked_robot,
+            robot_stale=now - base_seen > o.stale_after,
+            objects=objects,
+            pedestrians=peds,
+        )

@@ -1,0 +1,277 @@
+"""The executive (Sec. II-C): plan with Fast Downward, run each action through the motion
+planner and the controller, and after each pick/place pair ask the state validator for the
+facts, replan, and switch to the new sequence when it differs.
+
+A pure core: it talks to the rest of the system through :class:`Ports`, which the node
+implements over the bus and tests implement with doubles.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import uuid
+from dataclasses import dataclass
+from typing import Protocol
+
+from schemas import (
+    Action,
+    ActionResult,
+    AttachReply,
+    AttachRequest,
+    FactSet,
+    GoalState,
+    GoalStatus,
+    GroundTruth,
+    MotionPlanReply,
+    MotionPlanRequest,
+    TaskPlan,
+    Trajectory,
+)
+from services.task_planner.domain import VkcDomain
+from services.task_planner.fast_downward import FastDownward
+
+__all__ = ["Executive", "ExecutiveOptions", "Ports"]
+
+log = logging.getLogger("smmp.task_planner")
+POSE_TARGETS = {"open_pose": "open", "closed_pose": "closed"}
+
+
+class Ports(Protocol):
+    """What the executive needs from the rest of the system."""
+
+    def facts(self, min_stamp: float) -> FactSet: ...
+    def world(self) -> GroundTruth: ...
+    def now(self) -> float: ...
+    def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply: ...
+    def execute(self, action_id: str, trajectory: Trajectory) -> ActionResult: ...
+    def gripper(self, request: AttachRequest) -> AttachReply: ...
+    def publish_status(self, status: GoalStatus) -> None: ...
+    def publish_plan(self, plan: TaskPlan) -> None: ...
+    def emit(self, kind: str, message: str, goal_id: str | None, **data: object) -> None: ...
+
+
+@dataclass(frozen=True)
+class ExecutiveOptions:
+    action_retries: int = 2  # a failed action is retried (re-planned from the new state)
+    motion_timeout: float = 30.0  # s of planning budget per action
+
+
+class ActionFailed(RuntimeError):
+    pass
+
+
+def _diff(before: list[str], after: list[str]) -> str:
+    added = sorted(set(after) - set(before))
+    removed = sorted(set(before) - set(after))
+    parts = [f"+{f}" for f in added] + [f"-{f}" for f in removed]
+    return " ".join(parts) if parts else "no change"
+
+
+class Executive:
+    def __init__(
+        self,
+        domain: VkcDomain,
+        planner: FastDownward,
+        ports: Ports,
+        options: ExecutiveOptions | None = None,
+    ) -> None:
+        self.domain, self.planner, self.ports = domain, planner, ports
+        self.options = options or ExecutiveOptions()
+
+    # --- planning ------------------------------------------------------------------------
+    def make_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> TaskPlan | None:
+        problem = self.domain.problem(facts.facts, status.facts, name=f"goal_{status.id}")
+        t0 = time.perf_counter()
+        result = self.planner.plan(problem)
+        elapsed = time.perf_counter() - t0
+        if not result.solved:
+            self._fail(
+                status, f"no plan reaches the goal from {' '.join(facts.facts)}: {result.reason}"
+            )
+            return None
+        actions = [
+            Action(name="place" if n == "place" else n, args=list(a)) for n, a in result.actions
+        ]
+        version = len(status.plans) + 1
+        return TaskPlan(
+            goal_id=status.id,
+            version=version,
+            actions=actions,
+            reason=reason,
+            facts=facts.facts,
+            planning_time=elapsed,
+            stamp=self.ports.now(),
+        )
+
+    def _adopt(self, status: GoalStatus, plan: TaskPlan, kind: str) -> None:
+        status.plans.append(plan)
+        self.ports.publish_plan(plan)
+        self.ports.emit(
+            kind,
+            f"plan v{plan.version} ({plan.reason}): " + ", ".join(str(a) for a in plan.actions)
+            or "nothing to do",
+            status.id,
+            version=plan.version,
+            actions=[str(a) for a in plan.actions],
+            reason=plan.reason,
+        )
+        self._update(status)
+
+    # --- running a goal ------------------------------------------------------------------
+    def run(self, status: GoalStatus) -> GoalStatus:
+        """Drive one goal to success or failure."""
+        resumed = status.status in (GoalState.planning, GoalState.executing)
+        status.status = GoalState.planning
+        self._update(status)
+        facts = self.ports.facts(0.0)
+        if self._holds(status, facts):
+            return self._succeed(status, facts)
+        reason = "resumed after a restart" if resumed else "initial plan"
+        plan = self.make_plan(status, facts, reason)
+        if plan is None:
+            return status
+        self._adopt(status, plan, "replan" if resumed else "plan")
+        remaining = list(plan.actions)
+        done = 0
+        failures = 0
+        while True:
+            if not remaining:
+                facts = self.ports.facts(self.ports.now())
+                if self._holds(status, facts):
+                    return self._succeed(status, facts)
+                plan = self.make_plan(
+                    status,
+                    facts,
+                    f"the goal does not hold: {_diff(status.plans[-1].facts, facts.facts)}",
+                )
+                if plan is None:
+                    return status
+                self._adopt(status, plan, "replan")
+                remaining = list(plan.actions)
+                continue
+            action = remaining[0]
+            status.status = GoalState.executing
+            status.current_action = str(action)
+            status.action_index = done
+            status.progress = done / (done + len(remaining))
+            self._update(status)
+            try:
+                self.run_action(status, action)
+            except ActionFailed as err:
+                failures += 1
+                self.ports.emit("warning", f"{action} failed: {err}", status.id)
+                if failures > self.options.action_retries:
+                    return self._fail(status, f"{action} failed {failures} times; last: {err}")
+                facts = self.ports.facts(self.ports.now())
+                plan = self.make_plan(
+                    status, facts, f"{action} failed ({err}); replanned from the state it left"
+                )
+                if plan is None:
+                    return status
+                self._adopt(status, plan, "replan")
+                remaining = list(plan.actions)
+                continue
+            failures = 0
+            done += 1
+            remaining.pop(0)
+            if action.name != "place":
+                continue
+            # the end of a pick/place pair: check the world, replan, switch if it differs
+            facts = self.ports.facts(self.ports.now())
+            if self._holds(status, facts):
+                return self._succeed(status, facts)
+            plan = self.make_plan(status, facts, "")
+            if plan is None:
+                return status
+            if [str(a) for a in plan.actions] != [str(a) for a in remaining]:
+                previous = status.plans[-1].facts
+                plan.reason = f"the world changed: {_diff(previous, facts.facts)}"
+                self._adopt(status, plan, "replan")
+                remaining = list(plan.actions)
+            else:
+                self.ports.emit(
+                    "replan",
+                    f"replanned after {action}: the sequence still holds",
+                    status.id,
+                    changed=False,
+                )
+
+    def run_action(self, status: GoalStatus, action: Action) -> None:
+        name = action.args[0]
+        target = action.args[1] if len(action.args) > 1 else None
+        target = POSE_TARGETS.get(target, target) if target else None
+        action_id = f"{status.id}/{len(status.plans)}/{status.action_index}/{uuid.uuid4().hex[:6]}"
+        self.ports.emit(
+            "action_start", f"{action}", status.id, action=str(action), action_id=action_id
+        )
+        request = MotionPlanRequest(
+            request_id=action_id,
+            action=action.name,
+            object=name,
+            target=target,
+            world=self.ports.world(),
+            timeout=self.options.motion_timeout,
+        )
+        reply = self.ports.plan_motion(request)
+        if not reply.ok:
+            assert reply.error is not None
+            self._end(status, action, action_id, False, f"motion planning: {reply.error.reason}")
+            raise ActionFailed(f"motion planning {reply.error.kind}: {reply.error.reason}")
+        assert reply.trajectory is not None
+        result = self.ports.execute(action_id, reply.trajectory)
+        if not result.success:
+            self._end(status, action, action_id, False, result.reason or "")
+            raise ActionFailed(f"execution: {result.reason}")
+        op = "attach" if action.name == "pick" else "detach"
+        grip = self.ports.gripper(
+            AttachRequest(
+                op=op, object=name, link=reply.trajectory.link if op == "attach" else None
+            )
+        )
+        if not grip.ok:
+            self._end(status, action, action_id, False, grip.reason or "")
+            raise ActionFailed(f"gripper {op}: {grip.reason}")
+        self._end(status, action, action_id, True, grip.reason or "")
+
+    # --- bookkeeping ---------------------------------------------------------------------
+    def _end(self, status: GoalStatus, action: Action, action_id: str, ok: bool, why: str):
+        self.ports.emit(
+            "action_end",
+            f"{action}: {'done' if ok else 'failed'} {why}".strip(),
+            status.id,
+            action=str(action),
+            action_id=action_id,
+            success=ok,
+        )
+
+    def _holds(self, status: GoalStatus, facts: FactSet) -> bool:
+        return set(status.facts) <= set(facts.facts)
+
+    def _succeed(self, status: GoalStatus, facts: FactSet) -> GoalStatus:
+        status.status = GoalState.succeeded
+        status.current_action = None
+        status.progress = 1.0
+        status.reason = None
+        self._update(status)
+        self.ports.emit(
+            "goal",
+            f"goal {status.id} reached: {' '.join(status.facts)}",
+            status.id,
+            status="succeeded",
+            facts=facts.facts,
+        )
+        return status
+
+    def _fail(self, status: GoalStatus, reason: str) -> GoalStatus:
+        status.status = GoalState.failed
+        status.reason = reason
+        status.current_action = None
+        self._update(status)
+        self.ports.emit("goal", f"goal {status.id} failed: {reason}", status.id, status="failed")
+        log.warning("goal %s failed: %s", status.id, reason)
+        return status
+
+    def _update(self, status: GoalStatus) -> None:
+        status.updated = time.time()
+        self.ports.publish_status(status)

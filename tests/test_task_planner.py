@@ -1,0 +1,180 @@
+"""Task level: the VKC domain with Fast Downward and unified-planning, goal checking, and the
+executive's replanning on the Fig. 6 story (over an in-process simulated world)."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+from unified_planning.io import PDDLReader
+
+from schemas import GoalState, GoalStatus, MoveObject, SetJoint
+from services.core.scene import load_scene
+from services.task_planner.domain import GoalError, VkcDomain
+from services.task_planner.executive import Executive
+from services.task_planner.fast_downward import FastDownward
+from services.task_planner.store import GoalStore
+from tests.doubles.replay_ports import ReplayPorts
+
+FIG6_GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
+FIG6_START = ["(closed cabinet)", "(handempty)", "(inside tea_can cabinet)"]
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("household")
+
+
+@pytest.fixture(scope="module")
+def domain(scene):
+    return VkcDomain(scene)
+
+
+@pytest.fixture(scope="module")
+def fd(domain):
+    return FastDownward(domain.path)
+
+
+def _plan(fd, domain, facts, goal):
+    result = fd.plan(domain.problem(facts, goal))
+    return [" ".join([n, *a]) for n, a in result.actions] if result.solved else None
+
+
+def test_domain_and_problem_parse_with_unified_planning(tmp_path, domain):
+    problem = tmp_path / "p.pddl"
+    problem.write_text(domain.problem(FIG6_START, FIG6_GOAL))
+    parsed = PDDLReader().parse_problem(str(domain.path), str(problem))
+    assert sorted(a.name for a in parsed.actions) == ["pick", "place"]
+    assert {o.name for o in parsed.all_objects} >= {"tea_can", "tea_table", "desk", "cabinet"}
+
+
+def test_fast_downward_plans_figure_6(fd, domain):
+    assert _plan(fd, domain, FIG6_START, FIG6_GOAL) == [
+        "pick cabinet",
+        "place cabinet open_pose",
+        "pick tea_can",
+        "place tea_can tea_table",
+        "pick cabinet",
+        "place cabinet closed_pose",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("facts", "expected"),
+    [
+        (
+            ["(closed cabinet)", "(handempty)", "(on tea_can desk)"],
+            ["pick tea_can", "place tea_can tea_table"],
+        ),
+        (
+            ["(open cabinet)", "(handempty)", "(on tea_can tea_table)"],
+            ["pick cabinet", "place cabinet closed_pose"],
+        ),
+        (
+            ["(open cabinet)", "(holding tea_can)"],
+            ["place tea_can tea_table", "pick cabinet", "place cabinet closed_pose"],
+        ),
+    ],
+)
+def test_replans_from_changed_states(fd, domain, facts, expected):
+    assert _plan(fd, domain, facts, FIG6_GOAL) == expected
+
+
+def test_a_can_in_a_closed_cabinet_cannot_be_picked_and_one_thing_is_held(fd, domain):
+    plan = _plan(fd, domain, FIG6_START, ["(holding tea_can)"])
+    assert plan[:2] == ["pick cabinet", "place cabinet open_pose"] and plan[-1] == "pick tea_can"
+    assert _plan(fd, domain, FIG6_START, ["(holding tea_can)", "(holding cabinet)"]) is None
+
+
+def test_unreachable_goal_is_unsolvable(fd, domain):
+    result = fd.plan(domain.problem(FIG6_START, ["(on tea_can tea_can)"]))
+    assert not result.solved and "reaches" in result.reason
+
+
+@pytest.mark.parametrize(
+    ("fact", "named"),
+    [
+        ("(on teapot desk)", "unknown object 'teapot'"),
+        ("(levitating tea_can)", "unknown predicate 'levitating'"),
+        ("(on tea_can)", "on takes 2 argument(s), not 1"),
+        ("on tea_can desk", "not a ground PDDL fact"),
+    ],
+)
+def test_goal_naming_unknown_things_is_refused_by_name(domain, fact, named):
+    with pytest.raises(GoalError) as err:
+        domain.check_goal([fact])
+    assert named in str(err.value)
+
+
+def _goal(goal_id: str, facts: list[str]) -> GoalStatus:
+    now = time.time()
+    return GoalStatus(id=goal_id, facts=facts, status=GoalState.queued, created=now, updated=now)
+
+
+def test_figure_6_story_with_two_interventions(scene, domain, fd):
+    ports = ReplayPorts(scene)
+    # while the robot closes the cabinet, the human moves the can to the desk
+    ports.during(
+        "place cabinet closed_pose",
+        1,
+        MoveObject(kind="move_object", object="tea_can", position=[1.8, 2.2, 0.8]),
+    )
+    # while the robot places the can (again), the human opens the cabinet
+    ports.during(
+        "place tea_can tea_table", 2, SetJoint(kind="set_joint", object="cabinet", value=1.57)
+    )
+    status = Executive(domain, fd, ports).run(_goal("fig6", FIG6_GOAL))
+    assert status.status is GoalState.succeeded, status.reason
+    assert len(ports.applied) == 2
+    plans = [[str(a) for a in p.actions] for p in status.plans]
+    assert plans[0] == [
+        "pick cabinet",
+        "place cabinet open_pose",
+        "pick tea_can",
+        "place tea_can tea_table",
+        "pick cabinet",
+        "place cabinet closed_pose",
+    ]
+    assert plans[1] == ["pick tea_can", "place tea_can tea_table"]
+    assert plans[2] == ["pick cabinet", "place cabinet closed_pose"]
+    assert "+(on tea_can desk)" in status.plans[1].reason
+    assert "+(open cabinet)" in status.plans[2].reason
+    final = set(ports.facts(0).facts)
+    assert set(FIG6_GOAL) <= final
+    kinds = [k for k, _, _ in ports.events]
+    assert kinds.count("action_end") == 10
+
+
+def test_a_goal_no_plan_reaches_fails_with_the_reason(scene, domain, fd):
+    ports = ReplayPorts(scene)
+    status = Executive(domain, fd, ports).run(_goal("g", ["(inside tea_table cabinet)"]))
+    assert status.status is GoalState.failed
+    assert "no plan reaches the goal" in status.reason
+
+
+def test_an_action_that_keeps_failing_fails_the_goal(scene, domain, fd):
+    ports = ReplayPorts(scene)
+    ports.fail_motion.add("pick cabinet")
+    status = Executive(domain, fd, ports).run(_goal("g", FIG6_GOAL))
+    assert status.status is GoalState.failed
+    assert "pick cabinet failed 3 times" in status.reason
+
+
+def test_goals_survive_on_disk(tmp_path):
+    store = GoalStore(tmp_path)
+    goal = _goal("g1", FIG6_GOAL)
+    goal.status = GoalState.executing
+    store.save(goal)
+    (tmp_path / "broken.json").write_text("{not json")
+    loaded = GoalStore(tmp_path).load_all()
+    assert [g.id for g in loaded] == ["g1"] and loaded[0].status is GoalState.executing
+    assert (tmp_path / "broken.corrupt").exists()
+
+
+def test_a_resumed_goal_replans_from_the_current_state(scene, domain, fd):
+    ports = ReplayPorts(scene)
+    goal = _goal("resumed", ["(open cabinet)"])
+    goal.status = GoalState.executing  # as it was on disk when the planner died
+    status = Executive(domain, fd, ports).run(goal)
+    assert status.status is GoalState.succeeded
+    assert status.plans[0].reason == "resumed after a restart"
