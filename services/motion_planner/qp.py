@@ -97,11 +97,12 @@ class ProxsuiteDense:
 class Osqp:
     name = "osqp"
 
-    def __init__(self, eps: float = 1e-6, max_iter: int = 10000, time_limit: float = 0.1) -> None:
+    def __init__(self, eps: float = 1e-6, max_iter: int = 4000) -> None:
+        # an iteration cap, not a time limit: the answer must not depend on the machine's load
         import osqp
 
         self._osqp = osqp
-        self.eps, self.max_iter, self.time_limit = eps, max_iter, time_limit
+        self.eps, self.max_iter = eps, max_iter
 
     def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
         n = p.n
@@ -120,13 +121,12 @@ class Osqp:
             eps_abs=self.eps,
             eps_rel=self.eps,
             max_iter=self.max_iter,
-            time_limit=self.time_limit,
             polishing=False,
             verbose=False,
         )
         if z0 is not None:
             solver.warm_start(x=z0)
-        res = solver.solve()
+        res = solver.solve(raise_error=False)
         status = str(res.info.status)
         ok = res.info.status_val in (1, 2)  # solved, solved inaccurate
         z = np.array(res.x) if res.x is not None else np.zeros(n)
