@@ -1,10 +1,11 @@
 """Fast Downward, run for real: the translator in this process, the search as the planner's
 own binary (both from the PyPI packages fast-downward.translate and up-fast-downward).
 
-Calling the translator in-process saves the Python driver's start-up on every replan; the
-search runs ``astar(hmax())``, an admissible heuristic that supports the domain's conditional
-effects (LM-cut does not), so plans are shortest. A search that finds nothing proves the goal
-unreachable from the state.
+Calling the translator in-process saves the Python driver's start-up on every replan. The
+search is a portfolio: ``astar(hmax())`` first, an admissible heuristic that supports the
+domain's conditional effects (LM-cut does not), so plans are shortest; if it has not finished
+within ``optimal_budget`` (large rearrangements), greedy best-first search with the FF
+heuristic, which scales. An exhausted search proves the goal unreachable from the state.
 """
 
 from __future__ import annotations
@@ -39,11 +40,21 @@ class SearchResult:
     reason: str = ""
 
 
+OPTIMAL = "astar(hmax())"
+SATISFICING = "lazy_greedy([ff()], preferred=[ff()])"
+
+
 class FastDownward:
-    def __init__(self, domain: Path, search: str = "astar(hmax())", timeout: float = 20.0):
+    def __init__(
+        self,
+        domain: Path,
+        timeout: float = 20.0,
+        optimal_budget: float = 0.5,
+        searches: list[tuple[str, float]] | None = None,
+    ):
         self.domain = Path(domain)
-        self.search = search
         self.timeout = timeout
+        self.searches = searches or [(OPTIMAL, optimal_budget), (SATISFICING, timeout)]
         if not BINARY.exists():
             raise PlannerError(f"no Fast Downward search binary at {BINARY}")
 
@@ -81,28 +92,39 @@ class FastDownward:
                 return SearchResult(False, [], time.perf_counter() - t0, 0.0, reason)
             t1 = time.perf_counter()
             plan_file = work / "plan"
-            try:
-                run = subprocess.run(
-                    [str(BINARY), "--search", self.search, "--internal-plan-file", str(plan_file)],
-                    input=sas,
-                    text=True,
-                    capture_output=True,
-                    timeout=self.timeout,
-                    cwd=work,
-                )
-            except subprocess.TimeoutExpired:
+            for search, budget in self.searches:
+                try:
+                    run = subprocess.run(
+                        [str(BINARY), "--search", search, "--internal-plan-file", str(plan_file)],
+                        input=sas,
+                        text=True,
+                        capture_output=True,
+                        timeout=budget,
+                        cwd=work,
+                    )
+                except subprocess.TimeoutExpired:
+                    continue  # on to the next, faster search
+                if run.returncode in (11, 12):  # search unsolvable / unsolved incomplete
+                    return SearchResult(
+                        False,
+                        [],
+                        t1 - t0,
+                        time.perf_counter() - t1,
+                        "no sequence of pick and place reaches the goal",
+                    )
+                if run.returncode != 0 or not plan_file.exists():
+                    raise PlannerError(
+                        f"Fast Downward exited with {run.returncode}: "
+                        f"{run.stdout[-400:]}{run.stderr[-400:]}"
+                    )
+                break
+            else:
                 return SearchResult(
-                    False, [], t1 - t0, self.timeout, f"no plan found within {self.timeout:.0f} s"
-                )
-            t2 = time.perf_counter()
-            if run.returncode in (11, 12):  # search unsolvable / unsolved incomplete
-                return SearchResult(
-                    False, [], t1 - t0, t2 - t1, "no sequence of pick and place reaches the goal"
-                )
-            if run.returncode != 0 or not plan_file.exists():
-                raise PlannerError(
-                    f"Fast Downward exited with {run.returncode}: "
-                    f"{run.stdout[-400:]}{run.stderr[-400:]}"
+                    False,
+                    [],
+                    t1 - t0,
+                    time.perf_counter() - t1,
+                    f"no plan found within {self.timeout:.0f} s",
                 )
             actions = []
             for line in plan_file.read_text().splitlines():
@@ -110,4 +132,4 @@ class FastDownward:
                 if line.startswith("(") and line.endswith(")"):
                     name, *args = line[1:-1].split()
                     actions.append((name, tuple(args)))
-            return SearchResult(True, actions, t1 - t0, t2 - t1)
+            return SearchResult(True, actions, t1 - t0, time.perf_counter() - t1)

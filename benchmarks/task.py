@@ -1,0 +1,174 @@
+"""Task planning: replanning latency on the household domain (a fact change published ->
+a new plan published, over the bus), and Fast Downward's planning time for rearranging
+2, 4, 8 and 16 objects."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+
+from benchmarks.common import Result, percentiles
+from schemas import (
+    FactSet,
+    FactsQuery,
+    GoalAccepted,
+    GoalRequest,
+    GoalStatus,
+    MotionPlanError,
+    MotionPlanReply,
+    MotionPlanRequest,
+    TaskPlan,
+    TrackedState,
+)
+from services.bus import Bus, Router
+from services.core.scene import load_scene
+from services.launcher import free_endpoint
+from services.perception.tracker import Tracker
+from services.settings import REPO_ROOT, BusSettings
+from services.sim.world import World
+from services.task_planner.domain import DOMAIN_PATH
+from services.task_planner.fast_downward import FastDownward
+
+
+def _rearrangement(n: int, seed: int) -> str:
+    """n cans on n + 2 tables and in a closed cabinet; each must go to another table."""
+    rng = np.random.default_rng(seed)
+    cans = [f"can{i}" for i in range(n)]
+    tables = [f"table{i}" for i in range(n + 2)]
+    init = ["(handempty)", "(articulated cabinet)", "(container cabinet)", "(closed cabinet)"]
+    init += [f"(movable {c})" for c in cans] + [f"(support {t})" for t in tables]
+    goal = []
+    for c in cans:
+        if rng.random() < 0.25:
+            init.append(f"(inside {c} cabinet)")
+        else:
+            init.append(f"(on {c} {tables[int(rng.integers(len(tables)))]})")
+        goal.append(f"(on {c} {tables[int(rng.integers(len(tables)))]})")
+    goal.append("(closed cabinet)")
+    objects = " ".join(["cabinet", *cans, *tables])
+    return (
+        f"(define (problem rearrange{n}) (:domain vkc) (:objects {objects} - entity)"
+        f" (:init {' '.join(init)}) (:goal (and {' '.join(goal)})))"
+    )
+
+
+def _scaling() -> list[Result]:
+    fd = FastDownward(DOMAIN_PATH, timeout=120)
+    out = []
+    for n in (2, 4, 8, 16):
+        times = []
+        for seed in range(5):
+            t0 = time.perf_counter()
+            result = fd.plan(_rearrangement(n, seed))
+            times.append(time.perf_counter() - t0)
+            assert result.solved, result.reason
+        p50, p95 = percentiles(times, 50, 95)
+        out += [
+            Result(f"task_planner.rearrange_{n}", "planning_time_p50", p50, "s"),
+            Result(f"task_planner.rearrange_{n}", "planning_time_p95", p95, "s"),
+        ]
+        print(f"    rearrange {n}: p50 {p50 * 1e3:.1f} ms", flush=True)
+    return out
+
+
+def _replan_latency(samples: int = 40) -> list[Result]:
+    """Facts published by a fake validator; the real task planner process replans."""
+    endpoint = free_endpoint()
+    router = Router([endpoint])
+    data = REPO_ROOT / ".bench" / "task_planner_data"
+    env = {**os.environ, "SMMP_ZENOH_MODE": "client", "SMMP_DATA_DIR": str(data)}
+    subprocess.run(["rm", "-rf", str(data)], check=False)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "services.task_planner", "--connect", endpoint],
+        cwd=REPO_ROOT,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    bus = Bus(BusSettings(connect=[endpoint]), "bench")
+    latencies: list[float] = []
+    try:
+        # the bench answers the validator's snapshot query with changing facts
+        states = [
+            ["(closed cabinet)", "(handempty)", "(inside tea_can cabinet)"],
+            ["(closed cabinet)", "(handempty)", "(on tea_can desk)"],
+            ["(open cabinet)", "(handempty)", "(on tea_can desk)"],
+        ]
+        last_sent = {"t": 0.0, "i": 0}
+        first_plan: dict[str, float] = {}
+        done = threading.Event()
+
+        def snapshot(_q, responder) -> None:
+            i = last_sent["i"]
+            last_sent["i"] += 1
+            last_sent["t"] = time.perf_counter()
+            responder.reply(FactSet(stamp=0.0, version=i + 1, facts=states[i % len(states)]))
+
+        def refuse(request, responder) -> None:  # a motion planner that refuses at once
+            responder.reply(
+                MotionPlanReply(
+                    request_id=request.request_id,
+                    ok=False,
+                    error=MotionPlanError(kind="infeasible", reason="bench"),
+                )
+            )
+
+        bus.queryable("smmp/world/state_validator/snapshot", FactsQuery, snapshot)
+        bus.queryable("smmp/robot/motion_planner/plan", MotionPlanRequest, refuse)
+
+        def on_plan(plan: TaskPlan) -> None:
+            if plan.goal_id not in first_plan:
+                # the facts answered just before are what this plan was made from
+                first_plan[plan.goal_id] = time.perf_counter() - last_sent["t"]
+
+        def on_status(status: GoalStatus) -> None:
+            if status.status.value in ("succeeded", "failed"):
+                done.set()
+
+        bus.subscribe("smmp/robot/task_planner/plan", TaskPlan, on_plan)
+        bus.subscribe("smmp/robot/task_planner/goal_status", GoalStatus, on_status)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not bus.alive("smmp/health/task_planner"):
+            time.sleep(0.1)
+        # what perception would say: the robot and the objects where the scene puts them
+        world = World(load_scene("household"), check_contacts=False)
+        tracked = Tracker().update(world.ground_truth())
+        bus.publisher("smmp/world/perception/tracked", TrackedState).put(tracked)
+        time.sleep(0.5)
+        for k in range(samples):
+            done.clear()
+            reply = bus.query(
+                "smmp/robot/task_planner/goals/submit",
+                GoalRequest(facts=["(holding tea_can)"], id=f"b{k}"),
+                GoalAccepted,
+                timeout=10,
+            )
+            assert reply.accepted
+            done.wait(30)
+            if f"b{k}" in first_plan:
+                latencies.append(first_plan[f"b{k}"])
+    finally:
+        proc.terminate()
+        proc.wait(10)
+        bus.close()
+        router.close()
+    p50, p95 = percentiles(latencies, 50, 95)
+    print(
+        f"    replan latency: p50 {p50 * 1e3:.1f} ms p95 {p95 * 1e3:.1f} ms "
+        f"({len(latencies)} samples)",
+        flush=True,
+    )
+    return [
+        Result("task_planner.replan_latency.household", "p50", p50, "s"),
+        Result("task_planner.replan_latency.household", "p95", p95, "s"),
+        Result("task_planner.replan_latency.household", "samples", len(latencies), "1"),
+    ]
+
+
+def run() -> list[Result]:
+    return _replan_latency() + _scaling()

@@ -1,0 +1,116 @@
+"""Perception (tracking, noise, dropouts, staleness, velocity estimates) and the state
+validator's geometric rules."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from schemas import AddPedestrian, MoveObject, SetJoint
+from services.core.scene import load_scene
+from services.perception.tracker import Tracker, TrackerOptions
+from services.sim.interventions import apply_intervention
+from services.sim.world import World
+from services.state_validator.rules import FactRules, facts_of
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("household")
+
+
+def _run(world: World, tracker: Tracker, steps: int):
+    state = None
+    for _ in range(steps):
+        world.step(0.005)
+        state = tracker.update(world.ground_truth()) or state
+    return state
+
+
+def test_tracks_at_200_hz_with_bounded_noise(scene):
+    world = World(scene, check_contacts=False)
+    tracker = Tracker(TrackerOptions(position_noise=0.001, rate=200.0))
+    published, errors = 0, []
+    for _ in range(400):
+        world.step(0.005)
+        state = tracker.update(world.ground_truth())
+        if state is not None:
+            published += 1
+            can = next(o for o in state.objects if o.name == "tea_can")
+            errors.append(np.asarray(can.pose.position) - world.poses["tea_can"].translation)
+    assert published == 400  # 2 s at 200 Hz
+    errors = np.array(errors)
+    assert 0.0005 < errors.std() < 0.002 and np.abs(errors.mean()) < 0.0005
+
+
+def test_decimates_faster_ground_truth_to_its_rate(scene):
+    world = World(scene, check_contacts=False)
+    tracker = Tracker(TrackerOptions(rate=100.0))
+    count = sum(
+        tracker.update((world.step(0.005), world.ground_truth())[1]) is not None for _ in range(200)
+    )
+    assert count == 100
+
+
+def test_pedestrian_velocity_estimate_converges(scene):
+    world = World(scene, check_contacts=False)
+    apply_intervention(
+        world,
+        AddPedestrian(kind="add_pedestrian", id="p", position=[-1.0, 2.0], velocity=[0.3, -0.2]),
+    )
+    state = _run(world, Tracker(TrackerOptions(position_noise=0.0005)), 600)
+    ped = state.pedestrians[0]
+    np.testing.assert_allclose(ped.velocity, [0.3, -0.2], atol=0.03)
+    np.testing.assert_allclose(ped.position, world.pedestrians["p"].position, atol=0.01)
+
+
+def test_dropouts_age_tracks_until_they_are_stale(scene):
+    world = World(scene, check_contacts=False)
+    tracker = Tracker(TrackerOptions(dropout=1.0, stale_after=0.2))
+    state = _run(world, tracker, 10)
+    assert not state.objects[0].stale  # seen once at the start
+    state = _run(world, tracker, 60)  # 0.3 s unseen
+    assert all(o.stale for o in state.objects) and state.robot_stale
+    assert state.objects[0].last_seen == pytest.approx(0.005)
+
+
+def test_rules_on_the_initial_household(scene):
+    world = World(scene, check_contacts=False)
+    state = Tracker().update(world.ground_truth())
+    assert facts_of(scene, state) == {"(closed cabinet)", "(handempty)", "(inside tea_can cabinet)"}
+
+
+def test_rules_follow_the_world(scene):
+    world = World(scene, check_contacts=False)
+    tracker = Tracker()
+    apply_intervention(
+        world, MoveObject(kind="move_object", object="tea_can", position=[1.8, 2.2, 0.8])
+    )
+    apply_intervention(world, SetJoint(kind="set_joint", object="cabinet", value=1.5))
+    facts = facts_of(scene, _run(world, tracker, 2))
+    assert facts == {"(open cabinet)", "(handempty)", "(on tea_can desk)"}
+    apply_intervention(world, SetJoint(kind="set_joint", object="cabinet", value=0.6))
+    facts = facts_of(scene, _run(world, tracker, 2))
+    assert "(open cabinet)" not in facts and "(closed cabinet)" not in facts  # ajar
+    # a can floating well above the table is on nothing
+    world.poses["tea_can"] = pin.SE3(np.eye(3), np.array([2.2, -1.9, 0.7]))
+    assert not any(f.startswith("(on") for f in facts_of(scene, _run(world, tracker, 2)))
+
+
+def test_a_held_object_is_only_held(scene):
+    world = World(scene, check_contacts=False)
+    state = Tracker().update(world.ground_truth())
+    state.robot.holding = "tea_can/tea_can"
+    assert facts_of(scene, state) == {"(closed cabinet)", "(holding tea_can)"}
+
+
+def test_facts_are_debounced(scene):
+    world = World(scene, check_contacts=False)
+    tracker = Tracker()
+    rules = FactRules(scene)
+    assert rules.update(_run(world, tracker, 1))  # the first frame sets the facts
+    apply_intervention(world, SetJoint(kind="set_joint", object="cabinet", value=1.5))
+    changes = [rules.update(_run(world, tracker, 1)) for _ in range(5)]
+    assert changes == [False, False, True, False, False]
+    assert "(open cabinet)" in rules.facts and rules.version == 2
