@@ -43,7 +43,7 @@
 
   <!-- DH base frame of the UR5e; yaw pi so that the zero posture reaches forward -->
   <link name="ur_base_link">
-    <inertial><mass value="4"/><inertia ixx="0.0044" ixy="0" ixz="0" iyy="0.0044" iyz="0" izz="0.0072"/></inertial>
+    <inertial><origin xyz="0 0 0"/><mass value="4"/><inertia ixx="0.0044" ixy="0" ixz="0" iyy="0.0044" iyz="0" izz="0.0072"/></inertial>
     <visual><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.075" length="0.1"/></geometry>
       <material name="blue"/></visual>
   </link>
@@ -52,7 +52,7 @@
   </joint>
 
   <link name="shoulder_link">
-    <inertial><mass value="3.761"/><inertia ixx="0.0103" ixy="0" ixz="0" iyy="0.0103" iyz="0" izz="0.0067"/></inertial>
+    <inertial><origin xyz="0 0 0"/><mass value="3.761"/><inertia ixx="0.0103" ixy="0" ixz="0" iyy="0.0103" iyz="0" izz="0.0067"/></inertial>
     <visual><geometry><cylinder radius="0.06" length="0.15"/></geometry><material name="blue"/></visual>
     <collision><geometry><cylinder radius="0.06" length="0.15"/></geometry></collision>
   </link>
@@ -91,7 +91,7 @@
   </joint>
 
   <link name="wrist_1_link">
-    <inertial><mass value="1.37"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0021"/></inertial>
+    <inertial><origin xyz="0 0 0"/><mass value="1.37"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0021"/></inertial>
     <visual><geometry><cylinder radius="0.045" length="0.12"/></geometry><material name="blue"/></visual>
     <collision><geometry><cylinder radius="0.045" length="0.12"/></geometry></collision>
   </link>
@@ -102,7 +102,7 @@
   </joint>
 
   <link name="wrist_2_link">
-    <inertial><mass value="1.3"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0021"/></inertial>
+    <inertial><origin xyz="0 0 0"/><mass value="1.3"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0021"/></inertial>
     <visual><geometry><cylinder radius="0.045" length="0.12"/></geometry><material name="blue"/></visual>
     <collision><geometry><cylinder radius="0.045" length="0.12"/></geometry></collision>
   </link>

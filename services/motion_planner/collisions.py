@@ -50,6 +50,7 @@ class CollisionOptions:
     gripper_margin: float = 0.01
     self_margin: float = 0.01
     object_margin: float = 0.01
+    held_margin: float = 0.04  # what the chain carries (a can, a door) against the arm
     check_range: float = 0.10
 
 
@@ -122,7 +123,7 @@ class CollisionModel:
             # against the robot's own links (the base box, not its conservative spheres)
             for b in vkc.robot_geoms:
                 if link(b) not in GRIPPER_LINKS:
-                    pairs.append(_Pair(a, b, o.object_margin, f"{link(a)}|{link(b)}"))
+                    pairs.append(_Pair(a, b, o.held_margin, f"{link(a)}|{link(b)}"))
         self.pairs = pairs
         self._radius_chain = np.array(
             [bounding_radius(g.geometry) for g in vkc.geom.geometryObjects]

@@ -515,13 +515,18 @@ class MotionPlanner:
                 raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
             if not result.success:
                 raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
-            timed = time_parameterize(
-                result.X,
-                TimingLimits(base_speed=speed),
-                self.options.dt,
-                bounds=(vkc.lower, vkc.upper),
-            )
-            bad = self._dense_check(collisions, timed.positions)
+            bad = "not checked"
+            for resample in (None, 0.03):  # the spline through the waypoints, then tighter
+                timed = time_parameterize(
+                    result.X,
+                    TimingLimits(base_speed=speed),
+                    self.options.dt,
+                    resample=resample,
+                    bounds=(vkc.lower, vkc.upper),
+                )
+                bad = self._dense_check(collisions, timed.positions)
+                if bad is None:
+                    break
             if bad is None:
                 traj = self._trajectory(vkc, timed, action, name, link, target, speed)
                 return PlanOutcome(traj, timed, result.X, vkc, collisions, result, attempts, 0.0)

@@ -24,7 +24,7 @@ ta.setup_logging("WARNING")
 class TimingLimits:
     base_speed: float = 0.8  # m/s in the base frame (0.8 pick, 0.5 place)
     angular: float = 0.5  # rad/s, heading and arm joints
-    object_speed: float = 0.5  # rad/s, the articulated joint
+    object_speed: float = 0.3  # rad/s, the articulated joint: leaves the arm headroom to correct
     base_acceleration: float = 0.5  # m/s^2
     angular_acceleration: float = 0.8  # rad/s^2
     safety: float = 0.97  # fraction of each limit used
@@ -53,9 +53,20 @@ class TimedPath:
         return float(self.times[-1])
 
 
+def _distinct(X: np.ndarray, tol: float = 1e-5) -> np.ndarray:
+    """Drop waypoints that repeat their predecessor: a stretch of path that does not move
+    would still take a share of the path parameter, and toppra crawls along it."""
+    keep = [0]
+    for i in range(1, len(X)):
+        if np.abs(X[i] - X[keep[-1]]).max() > tol:
+            keep.append(i)
+    if keep[-1] != len(X) - 1:
+        keep[-1] = len(X) - 1
+    return X[keep]
+
+
 def _path_parameter(X: np.ndarray) -> np.ndarray:
-    steps = np.linalg.norm(np.diff(X, axis=0), axis=1)
-    steps = np.maximum(steps, 1e-6)
+    steps = np.abs(np.diff(X, axis=0)).max(axis=1)
     s = np.concatenate([[0.0], np.cumsum(steps)])
     return s / s[-1]
 
@@ -63,9 +74,11 @@ def _path_parameter(X: np.ndarray) -> np.ndarray:
 def _resample(X: np.ndarray, step: float) -> np.ndarray:
     """The polyline through ``X`` sampled every ``step`` (max-norm, m or rad).
 
-    A cubic spline through the sparse waypoints would swing wide of them where the path
-    turns (at a pre-grasp, say); through dense samples of the polyline it stays within a few
-    millimetres of the segments the optimizer checked.
+    A cubic spline through the sparse waypoints may swing wide of them where the path turns
+    (at a pre-grasp, say); through dense samples of the polyline it stays within a few
+    millimetres of the segments the optimizer checked, at the price of a slower timing (the
+    spline bends sharply at every waypoint). The planner uses it only when the plain spline
+    fails its dense collision check.
     """
     rows = [X[0]]
     for a, b in itertools.pairwise(X):
@@ -78,12 +91,14 @@ def time_parameterize(
     X: np.ndarray,
     limits: TimingLimits,
     dt: float = 0.05,
-    resample: float = 0.03,
+    resample: float | None = None,
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> TimedPath:
     """Sample the time-optimal trajectory through the waypoints ``X`` every ``dt`` s."""
     n = X.shape[1]
-    X = _resample(X, resample)
+    X = _distinct(X)
+    if resample is not None:
+        X = _resample(X, resample)
     path = ta.SplineInterpolator(_path_parameter(X), X, bc_type="clamped")
     vlim = limits.velocity(n)
     alim = limits.acceleration(n)

@@ -1,9 +1,229 @@
-"""The mpc node (not yet built: it only announces its health)."""
+"""The MPC node: velocity commands at 20 Hz, with predictions, progress, results and solve
+statistics.
+
+Lockstep: each control tick of the sim is answered once the tracked state of that tick has
+arrived (the solve may take what it takes: simulated time waits). Realtime: a 20 Hz timer;
+the solve runs on a worker and the tick waits at most ``deadline`` for it; a late solve
+gets the previous plan's next input (or braking) and is dropped.
+"""
 
 from __future__ import annotations
 
+import argparse
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
+
+import numpy as np
+
+from schemas import (
+    ActionProgress,
+    ActionResult,
+    ClockTick,
+    ExecuteAction,
+    MpcPrediction,
+    SolveStats,
+    TrackedState,
+    VelocityCommand,
+)
+from services import topics
+from services.core.robot_model import load_robot
+from services.core.scene import load_scene
+from services.mpc.controller import Controller, TickOutput
 from services.node import Node
+
+__all__ = ["MpcNode"]
 
 
 class MpcNode(Node):
     name = "mpc"
+    description = "Reactive NMPC (Sec. III): tracking, pedestrian and wall barriers, 20 Hz."
+
+    @classmethod
+    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        parser.add_argument(
+            "--method",
+            choices=["rti", "ipopt"],
+            default="rti",
+            help="real-time iteration with HPIPM, or Ipopt (the reference)",
+        )
+        parser.add_argument(
+            "--deadline",
+            type=float,
+            default=0.045,
+            help="realtime: wall s a tick waits for its solve",
+        )
+
+    def setup(self) -> None:
+        scene = load_scene(self.settings.scene)
+        self.controller = Controller(
+            load_robot(scene.robot.urdf, scene.robot.spheres),
+            scene,
+            method=getattr(self.options, "method", "rti"),
+        )
+        self.deadline = getattr(self.options, "deadline", 0.045)
+        self.lock = threading.Lock()
+        self.tracked: TrackedState | None = None
+        self.pending_tick: ClockTick | None = None
+        self.action_id: str | None = None
+        self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="solve")
+        self.running = None
+        self.cmd_pub = self.publisher(topics.MPC_COMMAND, VelocityCommand, express=True)
+        self.pred_pub = self.publisher(topics.MPC_PREDICTION, MpcPrediction)
+        self.stats_pub = self.publisher(topics.MPC_STATS, SolveStats)
+        self.progress_pub = self.publisher(topics.MPC_PROGRESS, ActionProgress)
+        self.result_pub = self.publisher(topics.MPC_RESULT, ActionResult)
+        self.subscribe(topics.EXECUTE, ExecuteAction, self.on_execute)
+        self.subscribe_now(topics.TRACKED, TrackedState, self.on_tracked)
+        self.detail.update(ticks=0, missed_deadlines=0, fallbacks=0, safe_stops=0)
+        self.ticks = 0
+        if self.settings.clock == "lockstep":
+            self.subscribe(topics.CLOCK, ClockTick, self.on_clock)
+        else:
+            self.every(self.controller.opts.dt, self.on_timer)
+
+    # --- inputs --------------------------------------------------------------------------
+    def on_execute(self, msg: ExecuteAction) -> None:
+        if msg.cancel:
+            if self.action_id == msg.action_id:
+                self.controller.cancel()
+                self.action_id = None
+            return
+        self.controller.start(msg.action_id, msg.trajectory)
+        self.action_id = msg.action_id
+        self.log.info(
+            "tracking %s (%s %s, %.1f s)",
+            msg.action_id,
+            msg.trajectory.action,
+            msg.trajectory.object,
+            msg.trajectory.times[-1],
+        )
+
+    def on_tracked(self, state: TrackedState) -> None:
+        with self.lock:
+            self.tracked = state
+            tick = self.pending_tick
+            ready = tick is not None and state.step >= tick.step
+            if ready:
+                self.pending_tick = None
+        if ready:
+            self.call_soon(self._answer, tick)
+
+    def on_clock(self, tick: ClockTick) -> None:
+        if not tick.control:
+            return
+        with self.lock:
+            ready = self.tracked is not None and self.tracked.step >= tick.step
+            if not ready:
+                self.pending_tick = tick
+        if ready:
+            self._answer(tick)
+
+    # --- ticks ---------------------------------------------------------------------------
+    def _answer(self, tick: ClockTick) -> None:
+        """Lockstep: solve synchronously (simulated time waits) and answer the tick."""
+        self.sim_time = tick.stamp
+        start = time.perf_counter()
+        out = self.controller.tick(self.tracked, tick.stamp)
+        elapsed = time.perf_counter() - start
+        if elapsed > self.controller.opts.dt:
+            self.detail["missed_deadlines"] += 1
+        self._publish(tick.step, tick.stamp, out, elapsed)
+
+    def on_timer(self) -> None:
+        """Realtime: never wait for a slow solve."""
+        state = self.tracked
+        now = state.stamp + 0.0 if state is not None else 0.0
+        if (
+            state is not None
+            and time.monotonic() - self._wall_of(state) > self.controller.opts.stale_after
+        ):
+            now = float("inf")  # no fresh tracked state: the controller stops safely
+        if self.running is not None and not self.running.done():
+            self.detail["missed_deadlines"] += 1
+            self._publish(self.ticks, now, self.controller.late(), None)
+            return
+        start = time.perf_counter()
+        self.running = self.pool.submit(self.controller.tick, state, now)
+        try:
+            out = self.running.result(timeout=self.deadline)
+        except FutureTimeout:
+            self.detail["missed_deadlines"] += 1
+            out = self.controller.late()
+        self._publish(self.ticks, now, out, time.perf_counter() - start)
+
+    def _wall_of(self, state: TrackedState) -> float:
+        # the wall time a tracked state arrived; tracked at 200 Hz, so "now" is close enough
+        if getattr(self, "_last_stamp", None) != state.stamp:
+            self._last_stamp, self._last_wall = state.stamp, time.monotonic()
+        return self._last_wall
+
+    def _publish(self, step: int, stamp: float, out: TickOutput, elapsed: float | None) -> None:
+        self.ticks += 1
+        self.detail["ticks"] = self.ticks
+        if out.fallback:
+            self.detail["fallbacks"] += 1
+        if out.mode == "safe_stop":
+            self.detail["safe_stops"] += 1
+        stamp = stamp if np.isfinite(stamp) else (self.tracked.stamp if self.tracked else 0.0)
+        action_id = self.action_id
+        self.cmd_pub.put(
+            VelocityCommand(
+                tick=step,
+                stamp=stamp,
+                base=out.base.tolist(),
+                arm=out.arm.tolist(),
+                mode=out.mode,
+                action_id=action_id,
+            )
+        )
+        if out.solve is not None:
+            self.stats_pub.put(
+                SolveStats(
+                    stamp=stamp,
+                    action_id=action_id,
+                    solve_time_ms=(elapsed or out.solve.solve_time) * 1e3,
+                    iterations=out.solve.iterations,
+                    status=out.solve.status,
+                    cost=out.solve.cost if np.isfinite(out.solve.cost) else None,
+                    min_distance=out.min_distance,
+                    fallback=out.fallback,
+                )
+            )
+        if action_id is None:
+            return
+        if out.prediction is not None and self.ticks % 4 == 0:
+            self.pred_pub.put(
+                MpcPrediction(
+                    stamp=stamp,
+                    action_id=action_id,
+                    dt=self.controller.opts.dt,
+                    states=out.prediction[:, :9].tolist(),
+                )
+            )
+        if out.progress is not None and self.ticks % 4 == 0:
+            self.progress_pub.put(
+                ActionProgress(
+                    action_id=action_id,
+                    stamp=stamp,
+                    progress=out.progress,
+                    tracking_error=out.tracking_error,
+                )
+            )
+        if out.done:
+            self.result_pub.put(
+                ActionResult(
+                    action_id=action_id,
+                    stamp=stamp,
+                    success=out.success,
+                    reason=out.reason,
+                    position_error=out.position_error,
+                    orientation_error=out.orientation_error,
+                )
+            )
+            self.log.info("%s: %s", action_id, out.reason)
+            self.action_id = None
+
+    def teardown(self) -> None:
+        self.pool.shutdown(wait=False, cancel_futures=True)

@@ -1,0 +1,47 @@
+"""The non-piecewise barrier of Eq. 5, with the sign the paper needs.
+
+As printed, f_d(x) = 1 / (alpha_1 + exp(-alpha_2 (x - alpha_3))) grows with the distance x
+for alpha_2 > 0, which would reward closeness. The barrier must fall as the distance grows: a
+sigmoid that is about 1/alpha_1 inside the margin alpha_3 and about 0 beyond it. So here
+f_d(x) = 1 / (alpha_1 + exp(+alpha_2 (x - alpha_3))), alpha_2 > 0. The same sign serves the
+attachment term of Eq. 9, whose arguments are the margins to the distance bounds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Barrier", "barrier_value"]
+
+
+@dataclass(frozen=True)
+class Barrier:
+    alpha1: float = 0.1  # 1/alpha1 is the cost inside the margin
+    alpha2: float = 30.0  # 1/m, steepness
+    alpha3: float = 0.15  # m, safety margin
+
+    def __call__(self, x):  # works on floats, numpy arrays and casadi expressions
+        import casadi as ca
+
+        if isinstance(x, ca.SX | ca.MX | ca.DM):
+            return 1.0 / (self.alpha1 + ca.exp(self.alpha2 * (x - self.alpha3)))
+        a = np.clip(self.alpha2 * (np.asarray(x, dtype=float) - self.alpha3), -700, 700)
+        return 1.0 / (self.alpha1 + np.exp(a))
+
+    def sqrt_of(self, x):
+        """sqrt(f_d(x)) for casadi, as exp(-logsumexp(a, log alpha1) / 2) with
+        a = alpha2 (x - alpha3): finite with finite derivatives however far x is (the naive
+        sqrt(1 / (alpha1 + exp(a))) overflows to 0 and its derivative to NaN)."""
+        import casadi as ca
+
+        a = self.alpha2 * (x - self.alpha3)
+        la = float(np.log(self.alpha1))
+        m = ca.fmax(a, la)
+        log_sum = m + ca.log(ca.exp(a - m) + ca.exp(la - m))
+        return ca.exp(-0.5 * log_sum)
+
+
+def barrier_value(barrier: Barrier, x: float) -> float:
+    return float(barrier(x))

@@ -1,0 +1,374 @@
+"""The MPC's tick: track the reference at 20 Hz, avoid pedestrians and walls, stay safe.
+
+- ``pick`` and the place of a rigid object: the whole-body OCP (base and arm jointly);
+- the place of an articulated object (Alg. 1): the base OCP leads (with the attachment term
+  of Eq. 9), and the arm follows by IK of the planned TCP along the object's trajectory at
+  the predicted base pose, warm-started from the current arm, differenced into velocities.
+
+A failed solve falls back to the shifted previous plan while that plan stays clear of the
+pedestrians; otherwise, and whenever the tracked state is older than ``stale_after``, the
+robot brakes to zero within its acceleration limit. Every command is clipped to the limits.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from schemas import TrackedState, Trajectory
+from services.core.ik import IkOptions, solve_ik
+from services.core.robot_model import RobotModel
+from services.core.scene import Scene
+from services.core.se3 import pose_to_se3
+from services.mpc.kinematics import sphere_function
+from services.mpc.ocp import Ocp
+from services.mpc.options import MpcOptions
+from services.mpc.references import (
+    Reference,
+    furniture_boxes,
+    furniture_weights,
+    pedestrian_params,
+    wall_planes,
+)
+from services.mpc.solver import HorizonSolver, SolveResult
+
+__all__ = ["Controller", "TickOutput"]
+
+SETTLE_TIME = 15.0  # s after the reference ends to reach the goal before giving up
+GOAL_POSITION = 0.008  # m of TCP error at which an action is done
+GOAL_ANGLE = np.radians(1.5)
+LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the reference down
+ATTACH_BAND = 0.05  # m: Eq. 9 keeps the base within this of its planned distance to the handle
+
+
+@dataclass
+class TickOutput:
+    base: np.ndarray
+    arm: np.ndarray
+    mode: str  # track, hold, brake, safe_stop
+    solve: SolveResult | None = None
+    fallback: bool = False
+    min_distance: float | None = None
+    progress: float | None = None
+    tracking_error: float = 0.0
+    done: bool = False
+    success: bool = False
+    reason: str | None = None
+    position_error: float | None = None
+    orientation_error: float | None = None
+    prediction: np.ndarray | None = None
+
+
+@dataclass
+class _Action:
+    action_id: str
+    reference: Reference
+    articulated: bool
+    linear: float
+    t_ref: float = 0.0
+    final_tcp: pin.SE3 | None = None
+    ended: float | None = None
+    extra: dict = field(default_factory=dict)
+
+
+class Controller:
+    def __init__(
+        self,
+        robot: RobotModel,
+        scene: Scene,
+        options: MpcOptions | None = None,
+        method: str = "rti",
+    ) -> None:
+        self.robot, self.scene = robot, scene
+        self.opts = options or MpcOptions()
+        self.whole = HorizonSolver(Ocp(robot, self.opts), method)
+        self.base = HorizonSolver(Ocp(robot, self.opts, base_only=True), method)
+        self.action: _Action | None = None
+        self.last_command = np.zeros(9)
+        self.last_plan: SolveResult | None = None
+        self.last_plan_solver: HorizonSolver | None = None
+        self._spheres = sphere_function(robot).map(self.opts.steps + 1)
+
+    # --- actions -------------------------------------------------------------------------
+    def start(self, action_id: str, trajectory: Trajectory) -> None:
+        ref = Reference(trajectory)
+        linear = min(
+            trajectory.base_speed_limit,
+            self.opts.linear_pick if trajectory.action == "pick" else self.opts.linear_place,
+        )
+        act = _Action(action_id, ref, trajectory.articulated, linear)
+        act.final_tcp = self.robot.tcp_pose(ref.positions[-1, :9])
+        self.action = act
+        solver = self.base if act.articulated else self.whole
+        solver.reset()  # a new reference: the first solve iterates to convergence
+        if act.articulated:
+            solver.set_limits(
+                self.opts.limits(linear)[:3], self.robot.lower[:3], self.robot.upper[:3]
+            )
+        else:
+            solver.set_limits(self.opts.limits(linear), self.robot.lower, self.robot.upper)
+
+    def cancel(self) -> None:
+        self.action = None
+
+    # --- the tick ------------------------------------------------------------------------
+    def _brake(self, mode: str) -> TickOutput:
+        step = self.opts.acceleration * self.opts.dt
+        v = np.sign(self.last_command) * np.maximum(np.abs(self.last_command) - step, 0.0)
+        self.last_command = v
+        return TickOutput(v[:3].copy(), v[3:].copy(), mode)
+
+    def tick(self, state: TrackedState | None, now: float) -> TickOutput:
+        o = self.opts
+        if state is None or now - state.stamp > o.stale_after or state.robot_stale:
+            return self._brake("safe_stop")
+        if self.action is None:
+            self.last_command = np.zeros(9)
+            return TickOutput(np.zeros(3), np.zeros(6), "hold")
+        act = self.action
+        z = np.concatenate([state.robot.base, state.robot.arm])
+        times = act.t_ref + o.dt * np.arange(o.steps + 1)
+        z_ref = act.reference.at(times)
+        lag = float(np.linalg.norm(z[:2] - z_ref[0, :2]))
+        out = (
+            self._solve_articulated(state, z, z_ref, times)
+            if act.articulated
+            else self._solve_whole(state, z, z_ref, times)
+        )
+        # the reference advances with time: more slowly while the robot is far behind it,
+        # or while the arm cannot keep up with it (a lagging grip would slip off a handle)
+        rate = 0.3 if lag > LAG_DISTANCE else 1.0
+        act.t_ref += o.dt * min(rate, act.extra.pop("arm_headroom", 1.0))
+        out.tracking_error = float(np.linalg.norm(z - z_ref[0, :9]))
+        out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
+        self._check_end(out, z, now)
+        self.last_command = np.concatenate([out.base, out.arm])
+        return out
+
+    def _parameters(
+        self,
+        state: TrackedState,
+        z: np.ndarray,
+        z_ref: np.ndarray,
+        times: np.ndarray,
+        nz: int,
+        attachment: np.ndarray | None,
+        moving_box: np.ndarray | None = None,
+    ) -> np.ndarray:
+        o = self.opts
+        peds = pedestrian_params(state.pedestrians, z, times - times[0], o.max_pedestrians)
+        walls = wall_planes(self.scene, z, o.max_walls)
+        poses = {t.name: pose_to_se3(t.pose.position, t.pose.orientation) for t in state.objects}
+        joints = {t.name: t.joints for t in state.objects}
+        held = state.robot.holding.split("/", 1)[0] if state.robot.holding else None
+        furniture = furniture_boxes(
+            self.scene, z, poses, joints, {held} if held else set(), o.max_furniture
+        )
+        base_spheres = [sp for sp in self.robot.spheres if sp.link == "base_link"]
+        weights = furniture_weights(furniture, z_ref[:, :3], base_spheres)
+        if moving_box is not None:  # the last slot follows the held door, stage by stage
+            door_w = np.array(
+                [
+                    furniture_weights(moving_box[k : k + 1], z_ref[k : k + 1, :3], base_spheres)[
+                        0, 0
+                    ]
+                    for k in range(len(times))
+                ]
+            )
+        rows = []
+        for k in range(len(times)):
+            ref = z_ref[k, :nz].copy()
+            boxes = np.column_stack([furniture, np.sqrt(weights[k])])
+            if moving_box is not None:
+                boxes[-1] = [*moving_box[k], np.sqrt(door_w[k])]
+            row = [ref, peds[k].ravel(), walls.ravel(), boxes.ravel()]
+            if attachment is not None:
+                row.append(attachment[k])
+            rows.append(np.concatenate(row))
+        return np.concatenate(rows)
+
+    def _min_distance(
+        self, states: np.ndarray, state: TrackedState, times: np.ndarray, base_only: bool
+    ) -> float | None:
+        if not state.pedestrians:
+            return None
+        peds = pedestrian_params(
+            state.pedestrians, states[0], times - times[0], self.opts.max_pedestrians
+        )
+        if base_only:
+            centres = []
+            for s in self.robot.spheres:
+                if s.link != "base_link":
+                    continue
+                c, sn = np.cos(states[:, 2]), np.sin(states[:, 2])
+                centres.append(
+                    np.stack(
+                        [
+                            states[:, 0] + c * s.center[0] - sn * s.center[1],
+                            states[:, 1] + sn * s.center[0] + c * s.center[1],
+                        ],
+                        axis=1,
+                    )
+                )
+            xy = np.stack(centres, axis=2)  # (T, 2, n)
+            radii = np.array([s.radius for s in self.robot.spheres if s.link == "base_link"])
+        else:
+            pts = np.array(self._spheres(states[:, :9].T))  # (3, T*n)
+            n = len(self.robot.spheres)
+            xy = pts[:2].reshape(2, len(times), n).transpose(1, 0, 2)
+            radii = self.robot.sphere_radii
+        best = np.inf
+        for j in range(peds.shape[1]):
+            if peds[0, j, 0] >= 1e2:
+                continue
+            d = np.linalg.norm(xy - peds[:, j, :2, None], axis=1) - radii - peds[:, j, 2:3]
+            best = min(best, float(d.min()))
+        return None if not np.isfinite(best) else best
+
+    def late(self) -> TickOutput:
+        """The command when this tick's solve is late: the previous plan's next input while
+        the plan was clear, else braking. Every command stays within the limits."""
+        prev = self.last_plan
+        if self.action is not None and prev is not None and prev.ok and len(prev.inputs) > 1:
+            prev.inputs = prev.inputs[1:]
+            u = np.zeros(9)
+            u[: prev.inputs.shape[1]] = prev.inputs[0]
+            if prev.inputs.shape[1] == 3:  # lead-follower: the arm holds still
+                u[3:] = 0.0
+            lim = self.opts.limits(self.action.linear)
+            u = np.clip(u, -lim, lim)
+            self.last_command = u
+            return TickOutput(u[:3], u[3:], "track", fallback=True)
+        return self._brake("brake")
+
+    def _fallback(self, solver: HorizonSolver, out: TickOutput) -> np.ndarray | None:
+        """The next input of the previous plan, shifted, while that plan is clear."""
+        prev = self.last_plan if self.last_plan_solver is solver else None
+        if (
+            prev is not None
+            and prev.ok
+            and len(prev.inputs) > 1
+            and (out.min_distance is None or out.min_distance > 0.0)
+        ):
+            u = prev.inputs[1]
+            prev.inputs = prev.inputs[1:]
+            out.fallback = True
+            return u
+        return None
+
+    def _solve_whole(self, state, z, z_ref, times) -> TickOutput:
+        xi0 = np.concatenate([z, self.last_command])
+        P = self._parameters(state, z, z_ref, times, 9, None)
+        res = self.whole.solve(xi0, P)
+        out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
+        out.min_distance = self._min_distance(res.states, state, times, base_only=False)
+        if not res.ok:
+            u = self._fallback(self.whole, out)
+            if u is None:
+                return self._brake("brake")
+        else:
+            u = res.u0
+            self.last_plan, self.last_plan_solver = res, self.whole
+        u = np.clip(u, -self.opts.limits(self.action.linear), self.opts.limits(self.action.linear))
+        out.base, out.arm = u[:3], u[3:]
+        out.prediction = res.states
+        return out
+
+    def _door_boxes(self, state: TrackedState, z_ref: np.ndarray) -> np.ndarray | None:
+        """Per stage, the held door's footprint at its planned angle: it sweeps towards the
+        robot, and a base that leaves its plan must not walk into it."""
+        act = self.action
+        assert act is not None
+        name = act.reference.trajectory.object
+        obj = self.scene.objects.get(name)
+        track = next((t for t in state.objects if t.name == name), None)
+        if obj is None or obj.articulated is None or track is None:
+            return None
+        pose = pose_to_se3(track.pose.position, track.pose.orientation)
+        hinge = obj.model.getJointId(obj.articulated.joint)
+        door = next(
+            f.name
+            for f in obj.model.frames
+            if f.parentJoint == hinge and f.type == pin.FrameType.BODY
+        )
+        shape = next(
+            g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
+        )
+        half = np.array(shape.geometry.halfSide)
+        in_link = obj.model.frames[shape.parentFrame].placement.inverse() * shape.placement
+        rows = []
+        for q in z_ref[:, 9]:
+            box = obj.link_pose(door, pose, {obj.articulated.joint: float(q)}) * in_link
+            yaw = np.arctan2(box.rotation[1, 0], box.rotation[0, 0])
+            rows.append([box.translation[0], box.translation[1], yaw, half[0], half[1]])
+        return np.array(rows)
+
+    def _solve_articulated(self, state, z, z_ref, times) -> TickOutput:
+        o = self.opts
+        tcp_xy = np.array([self.robot.tcp_pose(x).translation[:2] for x in z_ref[:, :9]])
+        d_ref = np.linalg.norm(z_ref[:, :2] - tcp_xy, axis=1)
+        attachment = np.column_stack([tcp_xy, d_ref - ATTACH_BAND, d_ref + ATTACH_BAND])
+        xi0 = np.concatenate([z[:3], self.last_command[:3]])
+        P = self._parameters(
+            state, z, z_ref, times, 3, attachment, moving_box=self._door_boxes(state, z_ref)
+        )
+        res = self.base.solve(xi0, P)
+        out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
+        out.min_distance = self._min_distance(res.states, state, times, base_only=True)
+        if not res.ok:
+            u = self._fallback(self.base, out)
+            if u is None:
+                return self._brake("brake")
+        else:
+            u = res.u0
+            self.last_plan, self.last_plan_solver = res, self.base
+        lim = o.limits(self.action.linear)
+        u_base = np.clip(u[:3], -lim[:3], lim[:3])
+        # Alg. 1: the arm follows by IK at the predicted base pose, along the planned TCP
+        base_next = res.states[1, :3] if res.ok else z[:3]
+        target = self.robot.tcp_pose(z_ref[1, :9])
+        # seeded at the planned arm posture the IK stays on the plan's branch, however the
+        # base moved (a warm start from the current arm can drift across branches)
+        q0 = np.concatenate([base_next, z_ref[1, 3:9]])
+        active = np.array([0, 0, 0, 1, 1, 1, 1, 1, 1], bool)
+        ik = solve_ik(
+            self.robot.model,
+            self.robot.data,
+            self.robot.tcp_frame,
+            target,
+            q0,
+            IkOptions(max_iterations=30, damping=1e-4),
+            active,
+        )
+        arm_rate = (ik.q[3:] - np.asarray(state.robot.arm)) / o.dt
+        excess = float(np.max(np.abs(arm_rate) / lim[3:]))
+        self.action.extra["arm_headroom"] = 1.0 if excess <= 1.0 else 1.0 / excess
+        out.base, out.arm = u_base, np.clip(arm_rate, -lim[3:], lim[3:])
+        pred = np.tile(np.concatenate([z[:3], state.robot.arm]), (len(res.states), 1))
+        pred[:, :3] = res.states
+        out.prediction = pred
+        return out
+
+    def _check_end(self, out: TickOutput, z: np.ndarray, now: float) -> None:
+        act = self.action
+        assert act is not None and act.final_tcp is not None
+        if act.t_ref < act.reference.duration:
+            return
+        act.ended = act.ended if act.ended is not None else now
+        tcp = self.robot.tcp_pose(z)
+        err = float(np.linalg.norm(tcp.translation - act.final_tcp.translation))
+        ang = float(np.linalg.norm(pin.log3(act.final_tcp.rotation.T @ tcp.rotation)))
+        out.position_error, out.orientation_error = err, ang
+        if err < GOAL_POSITION and ang < GOAL_ANGLE:
+            out.done, out.success = True, True
+            out.reason = f"reached the goal: {err * 1000:.1f} mm, {np.degrees(ang):.2f} deg"
+            self.action = None
+        elif now - act.ended > SETTLE_TIME:
+            out.done, out.success = True, False
+            out.reason = (
+                f"did not reach the goal within {SETTLE_TIME:.0f} s of the reference's "
+                f"end: {err * 1000:.1f} mm, {np.degrees(ang):.2f} deg"
+            )
+            self.action = None

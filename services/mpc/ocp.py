@@ -1,0 +1,273 @@
+"""The OCP of Eq. 3 over the horizon, in Gauss-Newton form, and its two solvers.
+
+State xi = [z, u_prev] (the previous input rides in the state so that the input-smoothness
+cost of Eq. 4 stays stage-wise), input u. Every cost is a squared residual: tracking and
+smoothness (Eq. 4), and the barriers of Eqs. 5-9 as sqrt(Q f_d(d)), so J^T J is a positive
+semidefinite Hessian. Dynamics: Eq. 1-2 (base-frame velocities, midpoint rule for the base).
+
+Solvers: Ipopt on the full NLP (the converged reference), and the real-time iteration: one
+Gauss-Newton SQP step per tick, the QP solved by HPIPM through casadi's ``conic`` with the
+OCP structure given. The linearization (residuals, Jacobians, J^T J, dynamics) is one casadi
+function over the horizon, the stage mapped, generated as C and compiled once with gcc; the
+shared object is cached between runs.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import shutil
+import subprocess
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from services.core.robot_model import RobotModel
+from services.mpc.kinematics import sphere_function
+from services.mpc.options import MpcOptions
+from services.settings import REPO_ROOT
+
+__all__ = ["Ocp", "OcpLayout"]
+
+CACHE = REPO_ROOT / ".cache" / "mpc"
+
+
+@dataclass(frozen=True)
+class OcpLayout:
+    nz: int
+    N: int
+    n_peds: int
+    n_walls: int
+    n_furniture: int
+    attachment: bool
+
+    @property
+    def nx(self) -> int:
+        return 2 * self.nz
+
+    @property
+    def nu(self) -> int:
+        return self.nz
+
+    @property
+    def np(self) -> int:
+        """Stage parameters: z_ref, pedestrians (x, y, r), wall planes (nx, ny, c), furniture
+        footprints (cx, cy, yaw, half x, half y, weight), attachment (hx, hy, d_low, d_up)."""
+        return (
+            self.nz
+            + 3 * self.n_peds
+            + 3 * self.n_walls
+            + 6 * self.n_furniture
+            + (4 if self.attachment else 0)
+        )
+
+    @property
+    def nw(self) -> int:
+        return (self.N + 1) * self.nx + self.N * self.nu
+
+    def x_index(self, k: int) -> int:
+        return k * (self.nx + self.nu)
+
+    def u_index(self, k: int) -> int:
+        return k * (self.nx + self.nu) + self.nx
+
+
+class Ocp:
+    """The symbolic problem, its compiled linearization and its solvers."""
+
+    def __init__(self, robot: RobotModel, options: MpcOptions, base_only: bool = False) -> None:
+        self.robot, self.opts, self.base_only = robot, options, base_only
+        nz = 3 if base_only else 9
+        self.layout = OcpLayout(
+            nz,
+            options.steps,
+            options.max_pedestrians,
+            options.max_walls,
+            options.max_furniture,
+            attachment=base_only,
+        )
+        base_idx = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
+        self.base_spheres = base_idx
+        self.all_spheres = base_idx if base_only else list(range(len(robot.spheres)))
+        self.radii = np.array([robot.spheres[i].radius for i in self.all_spheres])
+        self._build()
+
+    # --- symbolic pieces -----------------------------------------------------------------
+    def _centres(self, z: ca.SX) -> ca.SX:
+        """(3 x n) sphere centres at z."""
+        if not self.base_only:
+            return sphere_function(self.robot, self.all_spheres)(z)
+        c, s = ca.cos(z[2]), ca.sin(z[2])
+        cols = []
+        for i in self.all_spheres:
+            lx, ly, lz = self.robot.spheres[i].center
+            cols.append(ca.vertcat(z[0] + c * lx - s * ly, z[1] + s * lx + c * ly, lz))
+        return ca.horzcat(*cols)
+
+    def _weights(self) -> tuple[np.ndarray, np.ndarray]:
+        o, nz = self.opts, self.layout.nz
+        qz = np.array([o.q_position, o.q_position, o.q_heading] + [o.q_arm] * (nz - 3))
+        qdu = np.array([o.q_du_linear, o.q_du_linear] + [o.q_du_angular] * (nz - 2))
+        return qz, qdu
+
+    def _barriers(self, z: ca.SX, p: ca.SX) -> list[ca.SX]:
+        o, L = self.opts, self.layout
+        centres = self._centres(z)
+        out = []
+        off = L.nz
+        for j in range(L.n_peds):
+            px, py, pr = p[off + 3 * j], p[off + 3 * j + 1], p[off + 3 * j + 2]
+            for k, r in enumerate(self.radii):
+                d = ca.sqrt((centres[0, k] - px) ** 2 + (centres[1, k] - py) ** 2 + 1e-9)
+                out.append(np.sqrt(o.q_pedestrian) * o.pedestrian_barrier.sqrt_of(d - r - pr))
+        off += 3 * L.n_peds
+        for j in range(L.n_walls):  # Eq. 8: walls as planes, for every sphere
+            nx_, ny_, c0 = p[off + 3 * j], p[off + 3 * j + 1], p[off + 3 * j + 2]
+            for k in range(len(self.radii)):
+                d = nx_ * centres[0, k] + ny_ * centres[1, k] - c0 - self.radii[k]
+                out.append(np.sqrt(o.q_planar) * o.wall_barrier.sqrt_of(d))
+        off += 3 * L.n_walls
+        # furniture: the base spheres against each footprint rectangle. A single separating
+        # plane (Eq. 8 taken literally) would forbid the whole half-plane beside a cabinet,
+        # where the planner may well have put the base; the rectangle forbids only itself.
+        # Its weight (a parameter) fades where the reference itself runs close to the piece:
+        # there the plan's own clearance governs, and a barrier would only hold the robot
+        # off its goal.
+        base_cols = [self.all_spheres.index(i) for i in self.base_spheres]
+        for j in range(L.n_furniture):
+            # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
+            cx, cy, yaw, hx, hy, root_weight = (p[off + 6 * j + i] for i in range(6))
+            c, s = ca.cos(yaw), ca.sin(yaw)
+            for k in base_cols:
+                dx, dy = centres[0, k] - cx, centres[1, k] - cy
+                lx, ly = c * dx + s * dy, -s * dx + c * dy
+                ox = ca.fmax(ca.fabs(lx) - hx, 0)
+                oy = ca.fmax(ca.fabs(ly) - hy, 0)
+                d = ca.sqrt(ox**2 + oy**2 + 1e-6) - self.radii[k]
+                out.append(np.sqrt(o.q_planar) * root_weight * o.furniture_barrier.sqrt_of(d))
+        off += 6 * L.n_furniture
+        if L.attachment:  # Eq. 9: keep the handle within the arm's reach
+            hx, hy, d_low, d_up = p[off], p[off + 1], p[off + 2], p[off + 3]
+            da = ca.sqrt((z[0] - hx) ** 2 + (z[1] - hy) ** 2 + 1e-9)
+            out.append(np.sqrt(o.q_attachment) * o.attachment_barrier.sqrt_of(d_up - da))
+            out.append(np.sqrt(o.q_attachment) * o.attachment_barrier.sqrt_of(da - d_low))
+        return out
+
+    def _build(self) -> None:
+        L, o = self.layout, self.opts
+        qz, qdu = self._weights()
+        xi = ca.SX.sym("xi", L.nx)
+        u = ca.SX.sym("u", L.nu)
+        p = ca.SX.sym("p", L.np)
+        z, u_prev = xi[: L.nz], xi[L.nz :]
+        z_ref = p[: L.nz]
+        stage_r = ca.vertcat(
+            np.sqrt(qz) * (z - z_ref), np.sqrt(qdu) * (u - u_prev), *self._barriers(z, p)
+        )
+        term_r = ca.vertcat(np.sqrt(o.q_terminal) * (z - z_ref), *self._barriers(z, p))
+        theta_mid = z[2] + 0.5 * o.dt * u[2]
+        c, s = ca.cos(theta_mid), ca.sin(theta_mid)
+        zdot = ca.vertcat(c * u[0] - s * u[1], s * u[0] + c * u[1], u[2:])
+        xi_next = ca.vertcat(z + o.dt * zdot, u)
+        self.stage = ca.Function("stage", [xi, u, p], [stage_r])
+        self.term = ca.Function("term", [xi, p], [term_r])
+        self.dyn = ca.Function("dyn", [xi, u], [xi_next])
+        self.nr = stage_r.numel()
+        # the whole horizon, in MX, with the stage mapped
+        W = ca.MX.sym("W", L.nw)
+        P = ca.MX.sym("P", L.np * (L.N + 1))
+        stride = L.nx + L.nu
+        body = ca.reshape(W[: L.N * stride], stride, L.N)
+        Xi, U = body[: L.nx, :], body[L.nx :, :]
+        xi_N = W[L.N * stride :]
+        Pm = ca.reshape(P, L.np, L.N + 1)
+        R = ca.vertcat(
+            ca.vec(self.stage.map(L.N, "serial")(Xi, U, Pm[:, : L.N])), self.term(xi_N, Pm[:, L.N])
+        )
+        Xi_next = ca.horzcat(Xi[:, 1:], xi_N)
+        gaps = ca.vec(self.dyn.map(L.N, "serial")(Xi, U) - Xi_next)
+        J = ca.jacobian(R, W)
+        A = ca.jacobian(gaps, W)
+        H = ca.mtimes(J.T, J)
+        g = ca.mtimes(J.T, R)
+        self.qp_data = ca.Function(
+            "qp_data",
+            [W, P],
+            [H, g, A, gaps, 0.5 * ca.sumsqr(R)],
+            ["W", "P"],
+            ["H", "g", "A", "gaps", "cost"],
+        )
+        self.W_sym, self.P_sym, self.R_sym, self.gaps_sym = W, P, R, gaps
+
+    # --- compiled linearization, QP solver, NLP solver ------------------------------------
+    def _hash(self) -> str:
+        h = hashlib.sha256()
+        h.update(self.opts.key().encode())
+        h.update(str(self.base_only).encode())
+        h.update(self.robot.urdf.read_bytes())
+        h.update(repr(self.robot.spheres).encode())
+        h.update(ca.__version__.encode())
+        # the function itself: a change to the formulation must not load a stale build
+        h.update(self.qp_data.serialize().encode())
+        return h.hexdigest()[:16]
+
+    def compiled(self) -> ca.Function:
+        """The linearization as compiled C (gcc -O2), built once and cached on disk."""
+        name = f"mpc_{'base' if self.base_only else 'whole'}_{self._hash()}"
+        so = CACHE / f"{name}.so"
+        if not so.exists() and shutil.which("gcc"):
+            CACHE.mkdir(parents=True, exist_ok=True)
+            c_file = CACHE / f"{name}.c"
+            gen = ca.CodeGenerator(c_file.name, {"with_header": False})
+            gen.add(self.qp_data)
+            gen.generate(str(CACHE) + "/")
+            tmp = so.with_suffix(".so.tmp")
+            subprocess.run(
+                ["gcc", "-O2", "-fPIC", "-shared", str(c_file), "-o", str(tmp)],
+                check=True,
+                capture_output=True,
+            )
+            tmp.replace(so)  # atomic: two processes compiling at once both end well
+        if so.exists():
+            return ca.external("qp_data", str(so))
+        return self.qp_data  # no compiler: the same function, interpreted
+
+    def qp_solver(self, data: ca.Function) -> ca.Function:
+        L = self.layout
+        H = data.sparsity_out(0)
+        A = data.sparsity_out(2)
+        opts = {
+            "N": L.N,
+            "nx": [L.nx] * (L.N + 1),
+            "nu": [L.nu] * L.N + [0],
+            "ng": [0] * (L.N + 1),
+            "hpipm": {
+                "mode": "speed_abs",
+                "iter_max": 50,
+                "res_g_max": 1e-6,
+                "res_b_max": 1e-8,
+                "res_d_max": 1e-8,
+                "res_m_max": 1e-8,
+            },
+            "error_on_fail": False,
+        }
+        return ca.conic("rti_qp", "hpipm", {"h": H, "a": A}, opts)
+
+    def nlp_solver(self) -> ca.Function:
+        nlp = {
+            "x": self.W_sym,
+            "p": self.P_sym,
+            "f": 0.5 * ca.sumsqr(self.R_sym),
+            "g": self.gaps_sym,
+        }
+        opts = {
+            "ipopt.max_iter": self.opts.max_iterations,
+            "ipopt.print_level": 0,
+            "print_time": False,
+            "ipopt.tol": 1e-8,
+            "ipopt.warm_start_init_point": "yes",
+            "ipopt.mu_init": 1e-4,
+            "ipopt.hessian_approximation": "exact",
+            "error_on_fail": False,
+        }
+        return ca.nlpsol("reference", "ipopt", nlp, opts)

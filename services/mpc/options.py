@@ -1,0 +1,50 @@
+"""The MPC's parameters: Table I of the paper, and the few the paper leaves open."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from services.mpc.barrier import Barrier
+
+__all__ = ["MpcOptions"]
+
+
+@dataclass(frozen=True)
+class MpcOptions:
+    horizon: float = 5.0  # s (Table I)
+    dt: float = 0.05  # s (Table I); also the control period, 20 Hz
+    max_iterations: int = 30  # Ipopt's limit (Table I); the RTI does one step per tick
+    linear_pick: float = 0.8  # m/s (Table I)
+    linear_place: float = 0.5  # m/s (Table I)
+    angular: float = 0.5  # rad/s (Table I), heading and arm joints
+    q_position: float = 10.0  # Q_z(1,2)
+    q_heading: float = 15.0  # Q_z(3)
+    q_arm: float = 20.0  # Q_z(4:9)
+    q_du_linear: float = 2.0  # Q_du(1,2)
+    q_du_angular: float = 5.0  # Q_du(3:9)
+    q_terminal: float = 1e5  # Q_N
+    q_pedestrian: float = 15.0  # Q_p
+    q_planar: float = 9.0  # Q_pi
+    q_attachment: float = 7.5  # Q_a
+    pedestrian_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 30.0, 0.15))
+    wall_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 40.0, 0.05))
+    # furniture faces guard only against deviations: the planner keeps its own clearance
+    furniture_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 50.0, 0.0))
+    attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
+    max_pedestrians: int = 2
+    max_walls: int = 4
+    max_furniture: int = 3
+    acceleration: float = 1.0  # m/s^2 and rad/s^2, for braking
+    stale_after: float = 0.2  # s without a fresh tracked state: safe stop
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.horizon / self.dt))
+
+    def limits(self, linear: float) -> np.ndarray:
+        return np.array([linear, linear] + [self.angular] * 7)
+
+    def key(self) -> str:
+        return repr(self)

@@ -1,0 +1,142 @@
+"""Solving the horizon each tick: the real-time iteration (HPIPM) or Ipopt (the reference).
+
+Both keep the previous solution and shift it one stage to warm-start the next tick. The RTI's
+first solve iterates to convergence, since a single Gauss-Newton step from a cold start is
+not a plan.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from services.mpc.ocp import Ocp
+
+__all__ = ["HorizonSolver", "SolveResult"]
+
+
+@dataclass
+class SolveResult:
+    u0: np.ndarray
+    ok: bool
+    status: str
+    iterations: int
+    cost: float
+    solve_time: float  # s
+    states: np.ndarray  # (N+1, nz) predicted
+    inputs: np.ndarray  # (N, nu)
+
+
+class HorizonSolver:
+    def __init__(
+        self, ocp: Ocp, method: str = "rti", converge_tol: float = 1e-6, first_iterations: int = 30
+    ) -> None:
+        self.ocp, self.method = ocp, method
+        L = ocp.layout
+        self.L = L
+        self.data = ocp.compiled()
+        self.qp = ocp.qp_solver(self.data) if method == "rti" else None
+        self.nlp = ocp.nlp_solver() if method == "ipopt" else None
+        self.converge_tol, self.first_iterations = converge_tol, first_iterations
+        stride = L.nx + L.nu
+        self.x_idx = np.array([k * stride + i for k in range(L.N + 1) for i in range(L.nx)])
+        self.u_idx = np.array([k * stride + L.nx + i for k in range(L.N) for i in range(L.nu)])
+        self.z_idx = np.array([k * stride + i for k in range(L.N + 1) for i in range(L.nz)])
+        self.W: np.ndarray | None = None
+        self.lam_x = self.lam_g = None
+        self.u_lo = -np.ones(L.nu)
+        self.u_hi = np.ones(L.nu)
+        self.z_lo = np.full(L.nz, -np.inf)
+        self.z_hi = np.full(L.nz, np.inf)
+
+    def reset(self) -> None:
+        self.W = None
+        self.lam_x = self.lam_g = None
+
+    def set_limits(self, u_limit: np.ndarray, z_lower: np.ndarray, z_upper: np.ndarray) -> None:
+        self.u_lo, self.u_hi = -np.asarray(u_limit), np.asarray(u_limit)
+        self.z_lo, self.z_hi = np.asarray(z_lower), np.asarray(z_upper)
+
+    def _shift(self, W: np.ndarray) -> np.ndarray:
+        L = self.L
+        stride = L.nx + L.nu
+        out = W.copy()
+        # stage k takes stage k+1's values; the last input and the last state stay
+        out[: W.size - stride] = W[stride:]
+        return out
+
+    def _bounds(self, xi0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        L = self.L
+        lo = np.full(L.nw, -np.inf)
+        hi = np.full(L.nw, np.inf)
+        lo[self.u_idx] = np.tile(self.u_lo, L.N)
+        hi[self.u_idx] = np.tile(self.u_hi, L.N)
+        lo[self.z_idx] = np.tile(self.z_lo, L.N + 1)
+        hi[self.z_idx] = np.tile(self.z_hi, L.N + 1)
+        lo[: L.nx] = hi[: L.nx] = xi0
+        return lo, hi
+
+    def _rti_step(
+        self, W: np.ndarray, P: np.ndarray, lo: np.ndarray, hi: np.ndarray
+    ) -> tuple[np.ndarray, bool, str, float]:
+        H, g, A, gaps, cost = self.data(W, P)
+        lbx = np.maximum(lo - W, -1e6)
+        ubx = np.minimum(hi - W, 1e6)
+        sol = self.qp(h=H, g=g, a=A, lba=-gaps, uba=-gaps, lbx=lbx, ubx=ubx)
+        stats = self.qp.stats()
+        ok = bool(stats.get("success", True))
+        step = np.array(sol["x"]).ravel()
+        if not np.all(np.isfinite(step)):
+            return W, False, "non-finite step", float(cost)
+        return W + step, ok, str(stats.get("return_status", "ok")), float(cost)
+
+    def solve(self, xi0: np.ndarray, P: np.ndarray) -> SolveResult:
+        L = self.L
+        t0 = time.perf_counter()
+        cold = self.W is None
+        if cold:
+            W = np.zeros(L.nw)
+            W[self.x_idx] = np.tile(xi0, L.N + 1)
+        else:
+            W = self._shift(self.W)
+        lo, hi = self._bounds(xi0)
+        W = np.clip(W, lo, hi)
+        if self.method == "ipopt":
+            args = {"x0": W, "p": P, "lbx": lo, "ubx": hi, "lbg": 0.0, "ubg": 0.0}
+            if self.lam_x is not None:
+                args.update(lam_x0=self.lam_x, lam_g0=self.lam_g)
+            sol = self.nlp(**args)
+            stats = self.nlp.stats()
+            W = np.array(sol["x"]).ravel()
+            self.lam_x, self.lam_g = sol["lam_x"], sol["lam_g"]
+            ok = bool(stats["success"]) or stats["return_status"] == "Maximum_Iterations_Exceeded"
+            status, iterations, cost = (
+                stats["return_status"],
+                int(stats["iter_count"]),
+                float(sol["f"]),
+            )
+        else:
+            iterations, status, ok, cost = 0, "ok", True, float("nan")
+            for _ in range(self.first_iterations if cold else 1):
+                W_new, ok, status, cost = self._rti_step(W, P, lo, hi)
+                iterations += 1
+                step = np.abs(W_new - W).max()
+                W = W_new
+                if not ok or step < self.converge_tol:
+                    break
+        self.W = W if ok else None
+        states = W[self.z_idx].reshape(L.N + 1, L.nz)
+        inputs = W[self.u_idx].reshape(L.N, L.nu)
+        u0 = np.clip(inputs[0], self.u_lo, self.u_hi)
+        return SolveResult(
+            u0, ok, status, iterations, cost, time.perf_counter() - t0, states, inputs
+        )
+
+    def cost(self, W: np.ndarray, P: np.ndarray) -> float:
+        return float(self.data(W, P)[4])
+
+
+_ = ca

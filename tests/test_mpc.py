@@ -1,0 +1,97 @@
+"""The reactive MPC (Sec. III): the barrier's sign, the symbolic kinematics, the two Fig. 5
+scenarios in closed loop (plain tracking collides, the MPC does not), and safe behaviour."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.core.robot_model import load_robot
+from services.core.scene import load_scene
+from services.mpc.barrier import Barrier
+from services.mpc.controller import Controller
+from services.mpc.kinematics import sphere_function
+from services.mpc.options import MpcOptions
+from services.mpc.scenarios import run_scenario, setup
+from services.perception.tracker import Tracker
+
+
+@pytest.fixture(scope="module")
+def controller():
+    return Controller(load_robot(), load_scene("closet"))
+
+
+def test_barrier_falls_with_distance():
+    b = Barrier(0.1, 30.0, 0.15)
+    d = np.linspace(-0.3, 1.0, 200)
+    f = b(d)
+    assert np.all(np.diff(f) < 0), "the cost must fall as the distance grows"
+    assert f[0] == pytest.approx(1 / 0.1, rel=1e-3) and f[-1] < 1e-9
+    assert b(0.15) == pytest.approx(1 / 1.1)  # at the margin
+
+
+def test_symbolic_sphere_kinematics_match_pinocchio():
+    robot = load_robot()
+    f = sphere_function(robot)
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        z = np.concatenate([rng.uniform(-3, 3, 2), rng.uniform(-np.pi, np.pi, 7)])
+        np.testing.assert_allclose(np.array(f(z)).T, robot.sphere_centers(z), atol=1e-12)
+
+
+def _limits_hold(run, linear):
+    C = np.abs(np.array(run.commands))
+    assert C[:, :2].max() <= linear + 1e-9
+    assert C[:, 2:].max() <= 0.5 + 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("action", ["pick", "place"])
+def test_fig5_plain_tracking_collides_and_the_mpc_avoids(controller, action):
+    plain = run_scenario(action, None, "plain", limit_s=25)
+    assert plain.min_distance < 0, "without the MPC a sphere enters the pedestrian"
+    run = run_scenario(action, controller, "mpc", limit_s=60)
+    assert run.min_distance > 0, f"a sphere came within {run.min_distance:.3f} m"
+    assert not [c for c in run.contacts if "pedestrian" in c]
+    assert run.success, run.reason
+    assert run.position_error < 0.01
+    _limits_hold(run, 0.8 if action == "pick" else 0.5)
+
+
+def test_no_fresh_state_means_a_safe_stop_within_the_limits(controller):
+    world, trajectory = setup("pick")
+    controller.start("a", trajectory)
+    state = Tracker().update(world.ground_truth())
+    out = controller.tick(state, state.stamp)
+    assert out.mode == "track"
+    controller.last_command = np.array([0.5, -0.3, 0.4, 0.3, 0.0, 0.0, 0.0, 0.0, 0.2])
+    commands = []
+    for k in range(30):  # no new tracked state arrives: it grows stale
+        out = controller.tick(state, state.stamp + 0.3 + 0.05 * k)
+        commands.append(np.concatenate([out.base, out.arm]))
+    assert out.mode == "safe_stop" and np.all(commands[-1] == 0)
+    steps = np.abs(np.diff(np.array(commands), axis=0))
+    assert steps.max() <= MpcOptions().acceleration * MpcOptions().dt + 1e-12
+    controller.cancel()
+
+
+def test_a_late_solve_replays_the_previous_plan_then_brakes(controller):
+    world, trajectory = setup("pick")
+    controller.start("b", trajectory)
+    state = Tracker().update(world.ground_truth())
+    controller.tick(state, state.stamp)
+    planned = controller.last_plan.inputs[1].copy()
+    late = controller.late()
+    assert late.fallback and np.allclose(np.concatenate([late.base, late.arm]), planned)
+    controller.last_plan = None
+    braking = controller.late()
+    assert braking.mode == "brake"
+    controller.cancel()
+
+
+def test_idle_controller_holds_still(controller):
+    world, _ = setup("pick")
+    state = Tracker().update(world.ground_truth())
+    controller.cancel()
+    out = controller.tick(state, state.stamp)
+    assert out.mode == "hold" and not np.any(out.base) and not np.any(out.arm)
