@@ -41,7 +41,7 @@ class MpcOptions:
 
     @property
     def steps(self) -> int:
-        return int(round(self.horizon / self.dt))
+        return round(self.horizon / self.dt)
 
     def limits(self, linear: float) -> np.ndarray:
         return np.array([linear, linear] + [self.angular] * 7)

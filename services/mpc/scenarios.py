@@ -97,7 +97,7 @@ def run_scenario(
     if controller is not None:
         controller.start("scenario", trajectory)
     ticks = int(limit_s / opts.dt)
-    per_tick = int(round(opts.dt / SIM_DT))
+    per_tick = round(opts.dt / SIM_DT)
     state = None
     for k in range(ticks):
         t = k * opts.dt

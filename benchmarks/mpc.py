@@ -1,0 +1,91 @@
+"""MPC: solve time (p50, p99, max), iterations and missed 50 ms deadlines over the two Fig. 5
+closed loops at N = 100 (lockstep, in-process), and the RTI's cost gap to converged Ipopt on
+the same problems, sampled along the loop."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from benchmarks.common import Result, percentiles
+from services.core.robot_model import load_robot
+from services.core.scene import load_scene
+from services.mpc.controller import Controller
+from services.mpc.ocp import Ocp
+from services.mpc.scenarios import run_scenario
+from services.mpc.solver import HorizonSolver
+
+GAP_EVERY = 20  # ticks between cost-gap samples
+
+
+def _cost_gaps(controller: Controller, action: str) -> list[float]:
+    """Record (xi0, P) along the RTI loop, then solve each sample with Ipopt to convergence."""
+    samples: list[tuple[HorizonSolver, np.ndarray, np.ndarray, float]] = []
+    for solver in (controller.whole, controller.base):
+        original = solver.solve
+
+        def wrapped(xi0, P, _orig=original, _solver=solver):
+            res = _orig(xi0, P)
+            if res.ok and len(samples) < 1000 and (len(samples) % 1 == 0):
+                samples.append((_solver, xi0.copy(), P.copy(), _solver.cost(_solver.W, P)))
+            return res
+
+        solver.solve = wrapped
+    try:
+        run_scenario(action, controller, "mpc")
+    finally:
+        for solver in (controller.whole, controller.base):
+            del solver.solve
+    gaps = []
+    references = {}
+    for i, (solver, xi0, P, rti_cost) in enumerate(samples):
+        if i % GAP_EVERY:
+            continue
+        key = id(solver)
+        if key not in references:
+            ref = HorizonSolver(
+                Ocp(controller.robot, controller.opts, solver.ocp.base_only), "ipopt"
+            )
+            ref.set_limits(solver.u_hi, solver.z_lo, solver.z_hi)
+            references[key] = ref
+        ref = references[key]
+        ref.reset()
+        best = np.inf
+        for _ in range(3):  # warm-started re-solves until Ipopt settles
+            out = ref.solve(xi0, P)
+            best = min(best, out.cost)
+        gaps.append((rti_cost - best) / max(abs(best), 1e-9))
+    return gaps
+
+
+def run() -> list[Result]:
+    controller = Controller(load_robot(), load_scene("closet"))
+    results = []
+    for action in ("pick", "place"):
+        run_ = run_scenario(action, controller, "mpc")
+        t = np.array(run_.solve_ms[1:])  # the first, converged solve is made before the loop
+        p50, p99 = percentiles(t, 50, 99)
+        name = f"mpc.fig5_{action}.N100"
+        results += [
+            Result(name, "solve_time_p50", p50, "ms"),
+            Result(name, "solve_time_p99", p99, "ms"),
+            Result(name, "solve_time_max", float(t.max()), "ms"),
+            Result(name, "first_solve", run_.solve_ms[0], "ms"),
+            Result(name, "iterations_median", float(np.median(run_.iterations[1:])), "1"),
+            Result(name, "missed_50ms_deadlines", float((t > 50.0).sum()), "1"),
+            Result(name, "ticks", float(len(t)), "1"),
+            Result(name, "min_pedestrian_distance", run_.min_distance, "m"),
+            Result(name, "final_grasp_error", run_.position_error or float("nan"), "m"),
+        ]
+        gaps = _cost_gaps(controller, action)
+        g50, gmax = percentiles(np.abs(gaps), 50, 100)
+        results += [
+            Result(name, "rti_vs_ipopt_cost_gap_median", g50, "ratio"),
+            Result(name, "rti_vs_ipopt_cost_gap_max", gmax, "ratio"),
+            Result(name, "cost_gap_samples", float(len(gaps)), "1"),
+        ]
+        print(
+            f"    {action}: p50 {p50:.1f} ms p99 {p99:.1f} ms max {t.max():.1f} ms, "
+            f"gap median {g50:.2e}",
+            flush=True,
+        )
+    return results
