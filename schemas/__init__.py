@@ -28,6 +28,7 @@ from schemas.interventions import (
     SetJoint,
 )
 from schemas.motion import MotionPlanError, MotionPlanReply, MotionPlanRequest, Trajectory
+from schemas.rest import GoalView, HealthView, PlanView, StateView
 from schemas.task import (
     Action,
     FactSet,
@@ -97,6 +98,10 @@ ALL_MODELS: tuple[type[Message], ...] = (
     InterventionReply,
     Event,
     Health,
+    PlanView,
+    GoalView,
+    StateView,
+    HealthView,
 )
 
 MODELS_BY_ID: dict[str, type[Message]] = {m.schema_id(): m for m in ALL_MODELS}
@@ -122,6 +127,10 @@ __all__ = [
     "GoalQuery",
     "GoalRequest",
     "GoalState",
+    "GoalView",
+    "HealthView",
+    "PlanView",
+    "StateView",
     "GoalStatus",
     "GroundTruth",
     "Health",

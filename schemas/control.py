@@ -98,3 +98,4 @@ class AttachReply(Message):
     ok: bool
     reason: str | None = None
     distance: float | None = Field(default=None, description="gripper-to-link distance (m)")
+    stamp: float | None = Field(default=None, description="simulation time it took effect (s)")

@@ -48,10 +48,18 @@ def main(argv: list[str] | None = None) -> int:
     up.add_argument("--log-dir", type=lambda p: __import__("pathlib").Path(p), default=None)
     up.add_argument("--timeout", type=float, default=60.0, help="s to wait for health")
     up.add_argument("--check", action="store_true", help="exit once all are healthy")
+    from services.demo import add_parser, run_demo
+
+    add_parser(sub)
     args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    logging.basicConfig(
+        level=logging.INFO if args.command == "up" else logging.WARNING,
+        format="%(asctime)s %(name)s %(levelname)s %(message)s",
+    )
     if args.command == "up":
         return _up(args)
+    if args.command == "demo":
+        return run_demo(args.scene, args.clock, args.output, args.timeout)
     return 2
 
 

@@ -199,6 +199,26 @@ class Bus:
         self._entities.append(sub)
         return sub
 
+    def subscribe_raw(
+        self, key_expr: str, callback: Callable[[str, bytes, str | None], None]
+    ) -> zenoh.Subscriber:
+        """Every sample under ``key_expr`` as (key, JSON bytes, schema id or None): for the
+        recorder, which validates against whichever model the encoding names."""
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            self.stats.received += 1
+            try:
+                callback(
+                    str(sample.key_expr), sample.payload.to_bytes(), _schema_of(sample.encoding)
+                )
+            except Exception:
+                self.stats.callback_errors += 1
+                log.exception("raw subscriber on %s failed", sample.key_expr)
+
+        sub = self.session.declare_subscriber(key_expr, on_sample)
+        self._entities.append(sub)
+        return sub
+
     # --- queries -------------------------------------------------------------------------
     def queryable(
         self,

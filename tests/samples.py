@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 from schemas import (
+    GoalView,
+    HealthView,
+    PlanView,
+    StateView,
     Action,
     ActionProgress,
     ActionResult,
@@ -124,4 +128,9 @@ SAMPLES: list[Message] = [
     InterventionReply(accepted=True),
     Event(kind="plan", source="task_planner", message="plan v1", wall_time=1.0),
     Health(service="sim", status="ok", pid=1, uptime=1.0),
+    PlanView(version=1, actions=["pick tea_can"], reason="initial plan", planning_time=0.01),
+    GoalView(id="g1", facts=["(closed cabinet)"], status=GoalState.queued, plans=[],
+             progress=0.0),
+    StateView(facts=["(closed cabinet)"], objects=[], robot=ROBOT, pedestrians=[]),
+    HealthView(ok=True, services={"sim": True}),
 ]

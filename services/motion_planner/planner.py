@@ -516,13 +516,13 @@ class MotionPlanner:
             if not result.success:
                 raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
             bad = "not checked"
-            for resample in (None, 0.03):  # the spline through the waypoints, then tighter
+            for tight in (False, True):  # the spline through the waypoints, then PCHIP
                 timed = time_parameterize(
                     result.X,
                     TimingLimits(base_speed=speed),
                     self.options.dt,
-                    resample=resample,
                     bounds=(vkc.lower, vkc.upper),
+                    shape_preserving=tight,
                 )
                 bad = self._dense_check(collisions, timed.positions)
                 if bad is None:

@@ -7,13 +7,14 @@ heading. Heading and arm joints: Table I's 0.5 rad/s.
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
 import toppra as ta
 import toppra.algorithm as algo
 import toppra.constraint as constraint
+from scipy.interpolate import PchipInterpolator
+from toppra.interpolator import AbstractGeometricPath
 
 __all__ = ["TimedPath", "TimingLimits", "time_parameterize"]
 
@@ -71,35 +72,49 @@ def _path_parameter(X: np.ndarray) -> np.ndarray:
     return s / s[-1]
 
 
-def _resample(X: np.ndarray, step: float) -> np.ndarray:
-    """The polyline through ``X`` sampled every ``step`` (max-norm, m or rad).
+class PchipPath(AbstractGeometricPath):
+    """A shape-preserving cubic (PCHIP) through the waypoints, coordinate by coordinate.
 
-    A cubic spline through the sparse waypoints may swing wide of them where the path turns
-    (at a pre-grasp, say); through dense samples of the polyline it stays within a few
-    millimetres of the segments the optimizer checked, at the price of a slower timing (the
-    spline bends sharply at every waypoint). The planner uses it only when the plain spline
-    fails its dense collision check.
+    A natural cubic spline swings wide of its waypoints where the path turns (at a
+    pre-grasp, say) and may graze what the optimizer kept clear; PCHIP never overshoots a
+    coordinate between two waypoints, so the timed path stays in the box of each segment.
     """
-    rows = [X[0]]
-    for a, b in itertools.pairwise(X):
-        n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
-        rows.extend(a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:])
-    return np.array(rows)
+
+    def __init__(self, ss: np.ndarray, waypoints: np.ndarray) -> None:
+        self._ss = np.asarray(ss, float)
+        self._q = np.asarray(waypoints, float)
+        self._f = PchipInterpolator(self._ss, self._q, axis=0)
+        self._d = (self._f, self._f.derivative(1), self._f.derivative(2))
+
+    def __call__(self, path_positions, order: int = 0):
+        return self._d[order](np.asarray(path_positions, float))
+
+    @property
+    def dof(self) -> int:
+        return self._q.shape[1]
+
+    @property
+    def path_interval(self) -> np.ndarray:
+        return np.array([self._ss[0], self._ss[-1]])
+
+    @property
+    def waypoints(self):
+        return self._ss, self._q
 
 
 def time_parameterize(
     X: np.ndarray,
     limits: TimingLimits,
     dt: float = 0.05,
-    resample: float | None = None,
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
+    shape_preserving: bool = False,
 ) -> TimedPath:
-    """Sample the time-optimal trajectory through the waypoints ``X`` every ``dt`` s."""
+    """Sample the time-optimal trajectory through the waypoints ``X`` every ``dt`` s, along a
+    cubic spline, or a shape-preserving PCHIP where the spline would graze something."""
     n = X.shape[1]
     X = _distinct(X)
-    if resample is not None:
-        X = _resample(X, resample)
-    path = ta.SplineInterpolator(_path_parameter(X), X, bc_type="clamped")
+    ss = _path_parameter(X)
+    path = PchipPath(ss, X) if shape_preserving else ta.SplineInterpolator(ss, X, bc_type="clamped")
     vlim = limits.velocity(n)
     alim = limits.acceleration(n)
     cons = [

@@ -207,10 +207,12 @@ class SimNode(Node):
             if req.op == "attach":
                 distance = self.world.attach(req.object, req.link, req.tolerance)
                 msg = f"grasped {self.world.attachment.label} ({distance:.3f} m)"
-                responder.reply(AttachReply(ok=True, reason=msg, distance=distance))
+                responder.reply(
+                    AttachReply(ok=True, reason=msg, distance=distance, stamp=self.world.time)
+                )
             else:
                 msg = self.world.detach(req.object)
-                responder.reply(AttachReply(ok=True, reason=msg))
+                responder.reply(AttachReply(ok=True, reason=msg, stamp=self.world.time))
             self.emit("service", msg)
         except Refused as err:
             responder.reply(AttachReply(ok=False, reason=err.reason, distance=err.distance))

@@ -35,13 +35,14 @@ __all__ = ["Executive", "ExecutiveOptions", "Ports"]
 
 log = logging.getLogger("smmp.task_planner")
 POSE_TARGETS = {"open_pose": "open", "closed_pose": "closed"}
+SETTLE = 0.05  # s of simulation time for a gripper change to reach the facts (debounced)
 
 
 class Ports(Protocol):
     """What the executive needs from the rest of the system."""
 
     def facts(self, min_stamp: float) -> FactSet: ...
-    def world(self) -> GroundTruth: ...
+    def world(self, min_stamp: float = 0.0) -> GroundTruth: ...
     def now(self) -> float: ...
     def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply: ...
     def execute(self, action_id: str, trajectory: Trajectory) -> ActionResult: ...
@@ -78,6 +79,11 @@ class Executive:
     ) -> None:
         self.domain, self.planner, self.ports = domain, planner, ports
         self.options = options or ExecutiveOptions()
+        self.changed_at = 0.0  # simulation time of the last gripper change we made
+
+    def _settled(self) -> float:
+        """A time after which perception and the validator have seen our last change."""
+        return max(self.ports.now(), self.changed_at + SETTLE)
 
     # --- planning ------------------------------------------------------------------------
     def make_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> TaskPlan | None:
@@ -137,7 +143,7 @@ class Executive:
         failures = 0
         while True:
             if not remaining:
-                facts = self.ports.facts(self.ports.now())
+                facts = self.ports.facts(self._settled())
                 if self._holds(status, facts):
                     return self._succeed(status, facts)
                 plan = self.make_plan(
@@ -163,7 +169,7 @@ class Executive:
                 self.ports.emit("warning", f"{action} failed: {err}", status.id)
                 if failures > self.options.action_retries:
                     return self._fail(status, f"{action} failed {failures} times; last: {err}")
-                facts = self.ports.facts(self.ports.now())
+                facts = self.ports.facts(self._settled())
                 plan = self.make_plan(
                     status, facts, f"{action} failed ({err}); replanned from the state it left"
                 )
@@ -178,7 +184,7 @@ class Executive:
             if action.name != "place":
                 continue
             # the end of a pick/place pair: check the world, replan, switch if it differs
-            facts = self.ports.facts(self.ports.now())
+            facts = self.ports.facts(self._settled())
             if self._holds(status, facts):
                 return self._succeed(status, facts)
             plan = self.make_plan(status, facts, "")
@@ -210,7 +216,7 @@ class Executive:
             action=action.name,
             object=name,
             target=target,
-            world=self.ports.world(),
+            world=self.ports.world(self.changed_at + 0.01),
             timeout=self.options.motion_timeout,
         )
         reply = self.ports.plan_motion(request)
@@ -232,6 +238,8 @@ class Executive:
         if not grip.ok:
             self._end(status, action, action_id, False, grip.reason or "")
             raise ActionFailed(f"gripper {op}: {grip.reason}")
+        if grip.stamp is not None:
+            self.changed_at = grip.stamp
         self._end(status, action, action_id, True, grip.reason or "")
 
     # --- bookkeeping ---------------------------------------------------------------------

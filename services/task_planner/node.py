@@ -41,6 +41,7 @@ class TaskPlannerNode(Node):
         plan_pub = self.publisher(topics.TASK_PLAN, TaskPlan)
         self.ports = BusPorts(self.bus, self.emit, self._remember, status_pub, plan_pub)
         self.ports.on_progress = self._on_progress
+        self.ports.on_clock = lambda stamp: setattr(self, "sim_time", stamp)
         self.executive = Executive(self.domain, self.planner, self.ports)
         self.queryable(topics.GOAL_SUBMIT, GoalRequest, self.on_submit, on_loop=False)
         self.queryable(topics.GOAL_QUERY, GoalQuery, self.on_query, on_loop=False)

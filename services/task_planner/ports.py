@@ -69,17 +69,20 @@ class BusPorts:
         self.progress: dict[str, float] = {}
         self.controller_up = False
         self.controller_restarts = 0
+        self.on_progress: Callable[[str, float], None] | None = None
+        self.on_clock: Callable[[float], None] | None = None
         bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
         bus.subscribe(bus.key(topics.MPC_RESULT), ActionResult, self._on_result)
         bus.subscribe(bus.key(topics.MPC_PROGRESS), ActionProgress, self._on_progress)
         bus.watch_liveliness(bus.key(topics.ALIVE, "mpc"), self._on_controller)
-        self.on_progress: Callable[[str, float], None] | None = None
 
     # --- latches -------------------------------------------------------------------------
     def _on_tracked(self, state: TrackedState) -> None:
         with self.lock:
             self.tracked = state
             self.lock.notify_all()
+        if self.on_clock is not None:
+            self.on_clock(state.stamp)
 
     def _on_result(self, result: ActionResult) -> None:
         with self.lock:
@@ -102,10 +105,12 @@ class BusPorts:
     def now(self) -> float:
         return self.tracked.stamp if self.tracked is not None else 0.0
 
-    def world(self) -> GroundTruth:
+    def world(self, min_stamp: float = 0.0) -> GroundTruth:
+        """The latest tracked world, from a measurement at or after ``min_stamp``."""
         with self.lock:
-            if not self.lock.wait_for(lambda: self.tracked is not None, timeout=30):
-                raise BusError("no tracked state from perception")
+            fresh = lambda: self.tracked is not None and self.tracked.stamp >= min_stamp  # noqa: E731
+            if not self.lock.wait_for(fresh, timeout=30):
+                raise BusError(f"no tracked state from perception at or after {min_stamp:.2f} s")
             return world_from_tracked(self.tracked)
 
     def facts(self, min_stamp: float) -> FactSet:

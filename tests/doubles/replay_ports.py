@@ -63,7 +63,7 @@ class ReplayPorts:
     def now(self) -> float:
         return self.sim.time
 
-    def world(self) -> GroundTruth:
+    def world(self, min_stamp: float = 0.0) -> GroundTruth:
         return world_from_tracked(self._tracked())
 
     def facts(self, min_stamp: float) -> FactSet:
@@ -112,8 +112,9 @@ class ReplayPorts:
         try:
             if request.op == "attach":
                 d = self.sim.attach(request.object, request.link, request.tolerance)
-                return AttachReply(ok=True, distance=d)
-            return AttachReply(ok=True, reason=self.sim.detach(request.object))
+                return AttachReply(ok=True, distance=d, stamp=self.sim.time)
+            return AttachReply(ok=True, reason=self.sim.detach(request.object),
+                               stamp=self.sim.time)
         except Refused as err:
             return AttachReply(ok=False, reason=err.reason, distance=err.distance)
 

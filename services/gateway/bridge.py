@@ -1,0 +1,117 @@
+"""The gateway's view of the bus: queries to the services, the latest facts and tracked
+state, live events for server-sent-event clients, and the services' liveliness."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+from typing import Any
+
+from schemas import (
+    Event,
+    FactSet,
+    GoalAccepted,
+    GoalQuery,
+    GoalRequest,
+    GoalStatus,
+    InterventionCommand,
+    InterventionReply,
+    TrackedState,
+)
+from schemas.interventions import Intervention
+from services import topics
+from services.bus import Bus, BusError, BusTimeout, RemoteError
+from services.core.scene import Scene
+from services.launcher import SERVICES
+from services.task_planner.domain import VkcDomain
+
+__all__ = ["GatewayBridge", "ServiceUnavailable"]
+
+
+class ServiceUnavailable(RuntimeError):
+    """The service that must answer did not (it is down or restarting)."""
+
+
+class GatewayBridge:
+    def __init__(self, bus: Bus, scene: Scene) -> None:
+        self.bus, self.scene = bus, scene
+        self.domain = VkcDomain(scene)
+        self.lock = threading.Lock()
+        self.facts: FactSet | None = None
+        self.tracked: TrackedState | None = None
+        self.listeners: list[tuple[asyncio.AbstractEventLoop, asyncio.Queue]] = []
+        bus.subscribe(bus.key(topics.EVENTS), Event, self._on_event)
+        bus.subscribe(bus.key(topics.FACTS), FactSet, self._on_facts)
+        bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
+        bus.subscribe(bus.key(topics.GOAL_STATUS), GoalStatus, self._on_status)
+
+    # --- latches and fan-out -------------------------------------------------------------
+    def _on_facts(self, facts: FactSet) -> None:
+        self.facts = facts
+
+    def _on_tracked(self, state: TrackedState) -> None:
+        self.tracked = state
+
+    def _broadcast(self, payload: dict[str, Any]) -> None:
+        with self.lock:
+            listeners = list(self.listeners)
+        for loop, queue in listeners:
+            try:
+                loop.call_soon_threadsafe(queue.put_nowait, payload)
+            except RuntimeError:  # the client's loop has gone
+                self.remove_listener(queue)
+
+    def _on_event(self, event: Event) -> None:
+        self._broadcast(event.model_dump(mode="json"))
+
+    def _on_status(self, status: GoalStatus) -> None:
+        self._broadcast(
+            {
+                "kind": "goal_status",
+                "goal_id": status.id,
+                "status": status.status.value,
+                "current_action": status.current_action,
+                "progress": status.progress,
+                "reason": status.reason,
+            }
+        )
+
+    def add_listener(self) -> asyncio.Queue:
+        queue: asyncio.Queue = asyncio.Queue(maxsize=1000)
+        with self.lock:
+            self.listeners.append((asyncio.get_running_loop(), queue))
+        return queue
+
+    def remove_listener(self, queue: asyncio.Queue) -> None:
+        with self.lock:
+            self.listeners = [(lp, q) for lp, q in self.listeners if q is not queue]
+
+    # --- queries -------------------------------------------------------------------------
+    def _query(self, topic: str, request, model, timeout: float = 10.0):
+        try:
+            return self.bus.query(self.bus.key(topic), request, model, timeout=timeout)
+        except BusTimeout as exc:
+            raise ServiceUnavailable(str(exc)) from None
+
+    def submit_goal(self, facts: list[str]) -> GoalAccepted:
+        return self._query(topics.GOAL_SUBMIT, GoalRequest(facts=facts), GoalAccepted)
+
+    def goal(self, goal_id: str) -> GoalStatus | None:
+        try:
+            return self._query(topics.GOAL_QUERY, GoalQuery(id=goal_id), GoalStatus)
+        except RemoteError as exc:
+            if "unknown goal" in exc.message:
+                return None
+            raise
+
+    def intervene(self, intervention: Intervention) -> InterventionReply:
+        cmd = InterventionCommand(intervention=intervention, source="rest")
+        return self._query(topics.INTERVENE, cmd, InterventionReply)
+
+    def health(self) -> dict[str, bool]:
+        try:
+            prefix = self.bus.key(topics.ALIVE) + "/"
+            up = {k[len(prefix) :] for k in self.bus.alive(prefix + "*", timeout=1.0)}
+        except BusError:
+            up = set()
+        return {name: name in up for name in SERVICES}

@@ -1,0 +1,75 @@
+"""``/v1/goals``: submit a goal (PDDL facts) and follow it."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Depends, HTTPException, status
+from pydantic import Field
+
+from schemas import GoalAccepted, GoalView, PlanView, parse_fact
+from schemas.base import Message
+from services.gateway.bridge import GatewayBridge, ServiceUnavailable
+from services.gateway.deps import bridge, require_token
+from services.task_planner.domain import GoalError
+
+router = APIRouter(prefix="/v1/goals", tags=["goals"])
+
+
+class GoalBody(Message):
+    schema_name = "smmp.rest.GoalBody"
+    facts: list[str] = Field(
+        min_length=1, max_length=64, examples=[["(on tea_can tea_table)", "(closed cabinet)"]]
+    )
+
+
+@router.post(
+    "",
+    status_code=status.HTTP_202_ACCEPTED,
+    response_model=GoalAccepted,
+    dependencies=[Depends(require_token)],
+    responses={
+        422: {"description": "a fact names an unknown predicate or object"},
+        503: {"description": "the task planner does not answer"},
+    },
+)
+def submit_goal(body: GoalBody, b: GatewayBridge = Depends(bridge)) -> GoalAccepted:
+    try:
+        for fact in body.facts:
+            parse_fact(fact)
+        facts = b.domain.check_goal(body.facts)
+    except (GoalError, ValueError) as err:
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY, str(err)) from None
+    try:
+        accepted = b.submit_goal(facts)
+    except ServiceUnavailable as err:
+        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    if not accepted.accepted:
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY, accepted.reason)
+    return accepted
+
+
+@router.get("/{goal_id}", response_model=GoalView, responses={404: {"description": "no such goal"}})
+def get_goal(goal_id: str, b: GatewayBridge = Depends(bridge)) -> GoalView:
+    try:
+        goal = b.goal(goal_id)
+    except ServiceUnavailable as err:
+        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    if goal is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"unknown goal {goal_id!r}")
+    plans = [
+        PlanView(
+            version=p.version,
+            actions=[str(a) for a in p.actions],
+            reason=p.reason,
+            planning_time=p.planning_time,
+        )
+        for p in goal.plans
+    ]
+    return GoalView(
+        id=goal.id,
+        facts=goal.facts,
+        status=goal.status,
+        reason=goal.reason,
+        plans=plans,
+        current_action=goal.current_action,
+        progress=goal.progress,
+    )

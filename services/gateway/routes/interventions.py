@@ -1,0 +1,41 @@
+"""``/v1/interventions``: what a person does to the world (Fig. 6)."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Body, Depends, HTTPException, status
+
+from schemas import InterventionReply
+from schemas.interventions import Intervention, RemovePedestrian
+from services.gateway.bridge import GatewayBridge, ServiceUnavailable
+from services.gateway.deps import bridge, require_token
+
+router = APIRouter(prefix="/v1/interventions", tags=["interventions"])
+
+
+@router.post(
+    "",
+    response_model=InterventionReply,
+    dependencies=[Depends(require_token)],
+    responses={
+        404: {"description": "no such object"},
+        409: {"description": "the world refuses it (the reason says why)"},
+        503: {"description": "the simulator does not answer"},
+    },
+)
+def intervene(
+    intervention: Intervention = Body(...), b: GatewayBridge = Depends(bridge)
+) -> InterventionReply:
+    if not isinstance(intervention, RemovePedestrian) and hasattr(intervention, "object"):
+        name = intervention.object
+        if name not in b.scene.objects:
+            raise HTTPException(
+                status.HTTP_404_NOT_FOUND,
+                f"unknown object {name!r}; the scene has {', '.join(sorted(b.scene.objects))}",
+            )
+    try:
+        reply = b.intervene(intervention)
+    except ServiceUnavailable as err:
+        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    if not reply.accepted:
+        raise HTTPException(status.HTTP_409_CONFLICT, reply.reason)
+    return reply
