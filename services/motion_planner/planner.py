@@ -515,18 +515,30 @@ class MotionPlanner:
                 raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
             if not result.success:
                 raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
-            bad = "not checked"
-            for tight in (False, True):  # the spline through the waypoints, then PCHIP
-                timed = time_parameterize(
+            # the spline through the waypoints, and PCHIP: the faster of those that pass the
+            # dense check (toppra can crawl along a spline that bends sharply)
+            limits = TimingLimits(base_speed=speed)
+            steps = np.abs(np.diff(result.X, axis=0)).sum(axis=0)
+            bound = float(np.max(steps / limits.velocity(result.X.shape[1])))
+            bad, timed = "not checked", None
+            for tight in (False, True):
+                candidate = time_parameterize(
                     result.X,
-                    TimingLimits(base_speed=speed),
+                    limits,
                     self.options.dt,
                     bounds=(vkc.lower, vkc.upper),
                     shape_preserving=tight,
                 )
-                bad = self._dense_check(collisions, timed.positions)
-                if bad is None:
+                problem = self._dense_check(collisions, candidate.positions)
+                if problem is not None:
+                    bad = problem
+                    continue
+                if timed is None or candidate.duration < timed.duration:
+                    timed = candidate
+                if timed.duration < 3.0 * bound + 3.0:
                     break
+            if timed is not None:
+                bad = None
             if bad is None:
                 traj = self._trajectory(vkc, timed, action, name, link, target, speed)
                 return PlanOutcome(traj, timed, result.X, vkc, collisions, result, attempts, 0.0)
