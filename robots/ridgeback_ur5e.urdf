@@ -130,7 +130,8 @@
     <parent link="wrist_3_link"/><child link="tool0"/><origin xyz="0 0 0"/>
   </joint>
 
-  <!-- parallel gripper: fingers close along tool y; the TCP is 0.16 m out along tool z -->
+  <!-- parallel gripper, open 0.125 m (a 0.08 m can fits with room): fingers close along tool y;
+       the TCP is 0.16 m out along tool z -->
   <link name="gripper_link">
     <inertial><origin xyz="0 0 0.06"/><mass value="0.9"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
@@ -146,14 +147,14 @@
     <collision><origin xyz="0 0 0"/><geometry><box size="0.02 0.015 0.07"/></geometry></collision>
   </link>
   <joint name="finger_left_joint" type="fixed">
-    <parent link="gripper_link"/><child link="finger_left"/><origin xyz="0 0.055 0.125"/>
+    <parent link="gripper_link"/><child link="finger_left"/><origin xyz="0 0.07 0.125"/>
   </joint>
   <link name="finger_right">
     <visual><origin xyz="0 0 0"/><geometry><box size="0.02 0.015 0.07"/></geometry><material name="dark"/></visual>
     <collision><origin xyz="0 0 0"/><geometry><box size="0.02 0.015 0.07"/></geometry></collision>
   </link>
   <joint name="finger_right_joint" type="fixed">
-    <parent link="gripper_link"/><child link="finger_right"/><origin xyz="0 -0.055 0.125"/>
+    <parent link="gripper_link"/><child link="finger_right"/><origin xyz="0 -0.07 0.125"/>
   </joint>
   <link name="gripper_tcp"/>
   <joint name="gripper_tcp_joint" type="fixed">

@@ -8,7 +8,6 @@ Prints the story, writes an MCAP and plots, and exits 0 only when the final fact
 
 from __future__ import annotations
 
-import argparse
 import os
 import shutil
 import time

@@ -16,12 +16,13 @@ __all__ = ["Story", "Trigger"]
 
 @dataclass
 class Trigger:
-    """Do ``body`` (an intervention) once the ``occurrence``-th run of ``action`` has begun
-    and the robot is moving in it (the goal's progress advanced)."""
+    """Do ``body`` (an intervention) while the ``occurrence``-th run of ``action`` goes on:
+    once the goal's progress shows the robot moving in it, or ``delay`` s after it began."""
 
     action: str
     occurrence: int
     body: dict
+    delay: float = 2.0
     done: bool = False
     armed_at: float | None = None
 
@@ -68,14 +69,19 @@ class Story:
             self.current = event["data"].get("action")
             self.runs[self.current] = self.runs.get(self.current, 0) + 1
             self.printer(f"  [t={event['stamp']:6.1f} s] action  {self.current} ...")
+            for trig in self.triggers:
+                if (
+                    not trig.done
+                    and trig.action == self.current
+                    and self.runs[self.current] == trig.occurrence
+                ):
+                    threading.Timer(trig.delay, self._fire, args=(trig,)).start()
         elif k == "action_end":
             ok = "done" if event["data"].get("success") else "FAILED"
             self.printer(
                 f"  [t={event['stamp']:6.1f} s] action  {event['data'].get('action')} {ok}"
             )
-        elif k in ("plan", "replan"):
-            self.printer(f"  [t={event['stamp']:6.1f} s] {k:7s} {event['message']}")
-        elif k in ("intervention", "collision", "safe_stop", "warning"):
+        elif k in ("plan", "replan") or k in ("intervention", "collision", "safe_stop", "warning"):
             self.printer(f"  [t={event['stamp']:6.1f} s] {k:7s} {event['message']}")
         elif k == "goal_status" and self.current is not None:
             self._maybe_intervene(event)
@@ -92,8 +98,14 @@ class Story:
                 continue
             if status.get("progress", 0.0) <= trig.armed_at:
                 continue
+            self._fire(trig)
+
+    def _fire(self, trig: Trigger) -> None:
+        with self._lock:
+            if trig.done:
+                return
             trig.done = True
-            threading.Thread(target=self._intervene, args=(trig.body,), daemon=True).start()
+        threading.Thread(target=self._intervene, args=(trig.body,), daemon=True).start()
 
     def _intervene(self, body: dict) -> None:
         self.printer(f"  [human]        {body}")

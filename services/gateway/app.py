@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from fastapi import FastAPI, Request
+from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
@@ -35,9 +36,9 @@ def create_app(bridge: GatewayBridge, settings: GatewaySettings) -> FastAPI:
             + ": "
             + "; ".join(e["msg"] for e in exc.errors()[:3])
         )
+        errors = [{k: v for k, v in e.items() if k != "ctx"} for e in exc.errors()]
         return JSONResponse(
-            status_code=422,
-            content={"detail": message, "errors": exc.errors()},
+            status_code=422, content=jsonable_encoder({"detail": message, "errors": errors})
         )
 
     return app

@@ -113,8 +113,7 @@ class ReplayPorts:
             if request.op == "attach":
                 d = self.sim.attach(request.object, request.link, request.tolerance)
                 return AttachReply(ok=True, distance=d, stamp=self.sim.time)
-            return AttachReply(ok=True, reason=self.sim.detach(request.object),
-                               stamp=self.sim.time)
+            return AttachReply(ok=True, reason=self.sim.detach(request.object), stamp=self.sim.time)
         except Refused as err:
             return AttachReply(ok=False, reason=err.reason, distance=err.distance)
 

@@ -37,13 +37,13 @@ def submit_goal(body: GoalBody, b: GatewayBridge = Depends(bridge)) -> GoalAccep
             parse_fact(fact)
         facts = b.domain.check_goal(body.facts)
     except (GoalError, ValueError) as err:
-        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY, str(err)) from None
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(err)) from None
     try:
         accepted = b.submit_goal(facts)
     except ServiceUnavailable as err:
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
     if not accepted.accepted:
-        raise HTTPException(status.HTTP_422_UNPROCESSABLE_ENTITY, accepted.reason)
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, accepted.reason)
     return accepted
 
 

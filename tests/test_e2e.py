@@ -1,0 +1,111 @@
+"""The whole system as processes over loopback Zenoh, driven through the REST API as a user
+would: the Fig. 6 story, a pedestrian mid-action, and services killed mid-action."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+from collections.abc import Iterator
+
+import pytest
+
+from services.demo import GOAL, fig6_triggers
+from services.launcher import SERVICES, Launcher, free_endpoint
+from services.story import Story, Trigger
+
+pytestmark = [pytest.mark.service, pytest.mark.slow]
+
+
+@pytest.fixture
+def stack(tmp_path) -> Iterator[tuple[Launcher, Story]]:
+    port = int(free_endpoint().rsplit(":", 1)[1])
+    launcher = Launcher(
+        services=SERVICES,
+        scene="household",
+        clock="lockstep",
+        endpoint=free_endpoint(),
+        log_dir=tmp_path / "logs",
+        env={"SMMP_DATA_DIR": str(tmp_path / "data"), "SMMP_GATEWAY_PORT": str(port)},
+        extra_args={"recorder": ["--output", str(tmp_path / "run.mcap")]},
+    )
+    launcher.start()
+    stop = threading.Event()
+    supervisor = threading.Thread(target=launcher.supervise, args=(stop,), daemon=True)
+    story = None
+    try:
+        assert launcher.wait_healthy(300) == [], "the stack did not come up"
+        supervisor.start()
+        story = Story(f"http://127.0.0.1:{port}", printer=lambda _s: None)
+        time.sleep(1.0)
+        yield launcher, story
+    finally:
+        stop.set()
+        if story is not None:
+            story.close()
+        launcher.shutdown()
+
+
+def _collisions(story: Story) -> list[dict]:
+    return [e for e in story.events if e.get("kind") == "collision"]
+
+
+def test_figure_6_story_through_the_rest_api(stack):
+    _, story = stack
+    story.triggers = fig6_triggers()
+    goal = story.wait(story.submit(GOAL), timeout=1500)
+    assert goal["status"] == "succeeded", goal.get("reason")
+    assert set(GOAL) <= set(story.state()["facts"])
+    assert [i["status"] for i in story.interventions] == [200, 200]
+    reasons = [p["reason"] for p in goal["plans"]]
+    assert len(goal["plans"]) >= 3
+    assert any("+(on tea_can desk)" in r for r in reasons), reasons
+    assert any("+(open cabinet)" in r for r in reasons), reasons
+    assert not _collisions(story), _collisions(story)
+
+
+def test_a_pedestrian_added_mid_action_is_avoided(stack):
+    _, story = stack
+    story.triggers = [
+        Trigger(
+            "pick cabinet",
+            1,
+            {
+                "kind": "add_pedestrian",
+                "id": "walker",
+                "position": [2.6, 2.2],
+                "velocity": [0.0, -0.45],
+            },
+        )
+    ]
+    goal = story.wait(story.submit(["(open cabinet)"]), timeout=900)
+    assert goal["status"] == "succeeded", goal.get("reason")
+    assert story.interventions and story.interventions[0]["status"] == 200
+    hits = [e for e in _collisions(story) if "pedestrian" in e["message"]]
+    assert not hits, hits
+
+
+def test_killing_the_mpc_and_the_motion_planner_mid_action_is_survived(stack):
+    launcher, story = stack
+    killed: list[str] = []
+
+    def killer() -> None:
+        # the MPC while the robot drives to the handle; the planner as the next plan starts
+        while not story.runs.get("pick cabinet"):
+            time.sleep(0.1)
+        time.sleep(3.0)
+        launcher.kill("mpc", signal.SIGKILL)
+        killed.append("mpc")
+        while not story.runs.get("place cabinet open_pose"):
+            time.sleep(0.05)
+        launcher.kill("motion_planner", signal.SIGKILL)
+        killed.append("motion_planner")
+
+    threading.Thread(target=killer, daemon=True).start()
+    goal = story.wait(story.submit(["(open cabinet)"]), timeout=1200)
+    assert killed == ["mpc", "motion_planner"]
+    assert goal["status"] == "succeeded", goal.get("reason")
+    assert launcher.children["mpc"].restarts >= 1
+    assert launcher.children["motion_planner"].restarts >= 1
+    _ = os

@@ -1,0 +1,214 @@
+"""The REST front door in-process, over a real bus: the task planner and the simulator are
+played by honest doubles at their bus contracts (tests only); validation, errors, auth,
+state, events, health; then schemathesis against /openapi.json with the real services."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+
+import pytest
+from fastapi.testclient import TestClient
+
+from schemas import (
+    Event,
+    FactSet,
+    GoalAccepted,
+    GoalQuery,
+    GoalRequest,
+    GoalState,
+    GoalStatus,
+    InterventionCommand,
+    InterventionReply,
+    MoveObject,
+)
+from services.core.scene import load_scene
+from services.gateway.app import create_app
+from services.gateway.bridge import GatewayBridge
+from services.gateway.settings import GatewaySettings
+from tests.conftest import wait_for
+
+
+@pytest.fixture
+def doubles(client):
+    """A task planner and a simulator that answer like the real ones (tests only)."""
+    goals: dict[str, GoalStatus] = {}
+
+    def submit(req: GoalRequest, responder) -> None:
+        now = time.time()
+        goals["g1"] = GoalStatus(
+            id="g1", facts=req.facts, status=GoalState.queued, created=now, updated=now
+        )
+        responder.reply(GoalAccepted(id="g1", status=GoalState.queued))
+
+    def get(q: GoalQuery, responder) -> None:
+        if q.id in goals:
+            responder.reply(goals[q.id])
+        else:
+            responder.error(f"unknown goal {q.id!r}")
+
+    def intervene(cmd: InterventionCommand, responder) -> None:
+        if isinstance(cmd.intervention, MoveObject) and cmd.intervention.position[2] < 0:
+            responder.reply(
+                InterventionReply(accepted=False, reason="tea_can would be inside the floor")
+            )
+        else:
+            responder.reply(InterventionReply(accepted=True, reason="done"))
+
+    client.queryable("smmp/robot/task_planner/goals/submit", GoalRequest, submit)
+    client.queryable("smmp/robot/task_planner/goals/get", GoalQuery, get)
+    client.queryable("smmp/world/sim/intervene", InterventionCommand, intervene)
+    client.declare_token("smmp/health/task_planner")
+    time.sleep(0.2)
+    return goals
+
+
+@pytest.fixture
+def api(client):
+    bridge = GatewayBridge(client, load_scene("household"))
+    with TestClient(create_app(bridge, GatewaySettings())) as test_client:
+        yield test_client, client
+
+
+def test_goal_is_accepted_and_followed(api, doubles):
+    http, _ = api
+    resp = http.post("/v1/goals", json={"facts": ["(on tea_can tea_table)", "(closed cabinet)"]})
+    assert resp.status_code == 202 and resp.json() == {
+        "id": "g1",
+        "status": "queued",
+        "accepted": True,
+        "reason": None,
+    }
+    goal = http.get("/v1/goals/g1").json()
+    assert goal["status"] == "queued" and goal["plans"] == []
+    assert http.get("/v1/goals/nope").status_code == 404
+
+
+@pytest.mark.parametrize(
+    ("body", "named"),
+    [
+        ({"facts": ["(on teapot desk)"]}, "unknown object 'teapot'"),
+        ({"facts": ["(levitate tea_can)"]}, "unknown predicate 'levitate'"),
+        ({"facts": ["on tea_can desk"]}, "not a ground PDDL fact"),
+        ({"facts": "(on tea_can desk)"}, "facts"),
+        ({"fact": ["(on tea_can desk)"]}, "facts"),
+        ({"facts": []}, "facts"),
+    ],
+)
+def test_bad_goals_get_a_4xx_that_names_the_problem(api, doubles, body, named):
+    http, _ = api
+    resp = http.post("/v1/goals", json=body)
+    assert 400 <= resp.status_code < 500
+    assert named in json.dumps(resp.json())
+
+
+def test_interventions_validate_and_relay(api, doubles):
+    http, _ = api
+    ok = http.post(
+        "/v1/interventions",
+        json={"kind": "move_object", "object": "tea_can", "position": [1.8, 2.2, 0.8]},
+    )
+    assert ok.status_code == 200 and ok.json()["accepted"]
+    assert (
+        http.post(
+            "/v1/interventions", json={"kind": "set_joint", "object": "sofa", "value": 1}
+        ).status_code
+        == 404
+    )
+    refused = http.post(
+        "/v1/interventions",
+        json={"kind": "move_object", "object": "tea_can", "position": [1, 1, -1]},
+    )
+    assert refused.status_code == 409 and "inside" in refused.json()["detail"]
+    bad = http.post("/v1/interventions", json={"kind": "teleport", "object": "tea_can"})
+    assert bad.status_code == 422
+    bad = http.post(
+        "/v1/interventions", json={"kind": "add_pedestrian", "id": "p", "position": [0, "x"]}
+    )
+    assert bad.status_code == 422 and "position" in bad.json()["detail"]
+
+
+def test_mutating_endpoints_need_a_token_off_loopback(client, doubles):
+    bridge = GatewayBridge(client, load_scene("household"))
+    app = create_app(bridge, GatewaySettings(host="0.0.0.0", token="s3cret"))
+    with TestClient(app) as http:
+        body = {"facts": ["(closed cabinet)"]}
+        assert http.post("/v1/goals", json=body).status_code == 401
+        wrong = {"Authorization": "Bearer nope"}
+        assert http.post("/v1/goals", json=body, headers=wrong).status_code == 401
+        right = {"Authorization": "Bearer s3cret"}
+        assert http.post("/v1/goals", json=body, headers=right).status_code == 202
+        assert http.get("/v1/state").status_code == 200  # reading needs no token
+
+
+def test_state_health_and_events(api, doubles):
+    http, bus = api
+    bus.publisher("smmp/world/state_validator/facts", FactSet).put(
+        FactSet(stamp=1.0, version=1, facts=["(closed cabinet)", "(handempty)"])
+    )
+    wait_for(lambda: http.get("/v1/state").json()["facts"], 5, "the facts")
+    assert http.get("/v1/state").json()["facts"] == ["(closed cabinet)", "(handempty)"]
+    health = http.get("/healthz").json()
+    assert health["services"]["task_planner"] is True and health["services"]["mpc"] is False
+    assert health["ok"] is False
+    got: list[str] = []
+
+    def read() -> None:
+        with http.stream("GET", "/v1/events") as resp:
+            for line in resp.iter_lines():
+                if line.startswith("data:"):
+                    got.append(line)
+                    return
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    pub = bus.publisher("smmp/events", Event)
+    wait_for(
+        lambda: (
+            pub.put(Event(kind="plan", source="t", message="plan v1", wall_time=time.time())),
+            got,
+        )[1],
+        10,
+        "an SSE event",
+    )
+    assert json.loads(got[0][5:])["message"] == "plan v1"
+
+
+@pytest.mark.service
+@pytest.mark.slow
+def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
+    import schemathesis
+    from hypothesis import HealthCheck, settings
+
+    for module in ("services.sim", "services.task_planner"):
+        spawn(module, "--clock", "realtime", "--data-dir", str(tmp_path))
+    wait_for(lambda: len(client.alive("smmp/health/*")) == 2, 60, "the sim and the planner")
+    bridge = GatewayBridge(client, load_scene("household"))
+    app = create_app(bridge, GatewaySettings())
+    schema = schemathesis.openapi.from_asgi("/openapi.json", app).exclude(path="/v1/events")
+    from hypothesis import given
+
+    failures: list[tuple] = []
+    calls = {"n": 0}
+    for operation in schema.get_all_operations():
+        strategy = operation.ok().as_strategy()
+
+        @settings(
+            max_examples=25,
+            deadline=None,
+            derandomize=True,
+            suppress_health_check=list(HealthCheck),
+        )
+        @given(strategy)
+        def check(case):
+            response = case.call()
+            calls["n"] += 1
+            if response.status_code >= 500:
+                failures.append(
+                    (case.method, case.formatted_path, response.status_code, response.text[:200])
+                )
+
+        check()
+    assert calls["n"] > 50
+    assert not failures, failures

@@ -1,0 +1,55 @@
+"""The recorder as a process: the bus into an MCAP file, read back with the mcap reader."""
+
+from __future__ import annotations
+
+import json
+import signal
+import time
+
+import pytest
+from mcap.reader import make_reader
+
+from schemas import Event, GroundTruth
+from services.core.scene import load_scene
+from services.sim.world import World
+from tests.conftest import wait_for
+
+
+@pytest.mark.service
+def test_recording_has_every_channel_its_schemas_and_counts(router, client, spawn, tmp_path):
+    out = tmp_path / "run.mcap"
+    proc = spawn("services.recorder", "--output", str(out), "--high-rate", "20")
+    wait_for(lambda: client.alive("smmp/health/recorder"), 60, "the recorder")
+    truth_pub = client.publisher("smmp/world/sim/ground_truth", GroundTruth)
+    event_pub = client.publisher("smmp/events", Event)
+    time.sleep(0.5)
+    world = World(load_scene("household"), check_contacts=False)
+    for _ in range(100):  # 0.5 s at 200 Hz
+        world.step(0.005)
+        truth_pub.put(world.ground_truth())
+        time.sleep(0.002)
+    for k in range(7):
+        event_pub.put(Event(kind="plan", source="test", message=f"plan v{k}", wall_time=0.0))
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=20) == 0
+    counts: dict[str, int] = {}
+    schemas: dict[str, tuple[str, str]] = {}
+    with out.open("rb") as f:
+        reader = make_reader(f)
+        for schema, channel, message in reader.iter_messages():
+            counts[channel.topic] = counts.get(channel.topic, 0) + 1
+            schemas[channel.topic] = (schema.name, schema.encoding)
+            json.loads(message.data)
+    assert counts["smmp/events"] >= 7  # the recorder's own events come on top
+    assert schemas["smmp/events"] == ("smmp.events.Event", "jsonschema")
+    # 0.5 s of 200 Hz ground truth, kept at 20 Hz
+    assert 9 <= counts["smmp/world/sim/ground_truth"] <= 11
+    assert schemas["smmp/world/sim/ground_truth"] == ("smmp.world.GroundTruth", "jsonschema")
+    assert counts["foxglove/tf"] == counts["smmp/world/sim/ground_truth"]
+    assert schemas["foxglove/tf"] == ("foxglove.FrameTransforms", "jsonschema")
+    assert schemas["foxglove/scene"] == ("foxglove.SceneUpdate", "jsonschema")
+    with out.open("rb") as f:
+        _, _, first = next(make_reader(f).iter_messages(topics=["foxglove/scene"]))
+    entities = {e["id"] for e in json.loads(first.data)["entities"]}
+    assert {"cabinet", "tea_can", "robot", "walls"} <= entities
