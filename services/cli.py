@@ -64,7 +64,7 @@ def _intervene(args) -> int:
     elif args.what == "joint":
         body = {"kind": "set_joint", "object": args.object, "value": float(args.values[0])}
     elif args.what == "add-ped":
-        x, y, vx, vy = (float(v) for v in (args.values + ["0", "0"])[:4])
+        x, y, vx, vy = (float(v) for v in ([*args.values, "0", "0"])[:4])
         body = {
             "kind": "add_pedestrian",
             "id": args.object,

@@ -85,7 +85,7 @@ SCENE_UPDATE_SCHEMA = {
 
 def _time(stamp: float) -> dict:
     sec = int(stamp)
-    return {"sec": sec, "nsec": int(round((stamp - sec) * 1e9))}
+    return {"sec": sec, "nsec": round((stamp - sec) * 1e9)}
 
 
 def _pose(placement: pin.SE3) -> dict:
