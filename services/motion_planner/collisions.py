@@ -82,10 +82,8 @@ class CollisionModel:
         self,
         vkc: Vkc,
         scene: list[CollisionShape],
-        touch: frozenset[str] = frozenset(),
         options: CollisionOptions | None = None,
     ) -> None:
-        """``touch``: scene owners (objects) the gripper may touch (the pick target)."""
         self.vkc, self.scene, self.opts = vkc, scene, options or CollisionOptions()
         o = self.opts
         link = vkc.link_name
@@ -102,8 +100,6 @@ class CollisionModel:
                 elif g in vkc.object_geoms:
                     margin = o.object_margin
                 elif name in GRIPPER_LINKS:
-                    if shape.owner in touch:
-                        continue
                     margin = o.gripper_margin
                 else:
                     margin = o.scene_margin

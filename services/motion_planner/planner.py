@@ -171,7 +171,9 @@ class MotionPlanner:
             raise PlanFailure("invalid_request", f"{name} is furniture; it cannot be picked")
         vkc = build_vkc(self.robot)
         shapes = self._shapes(snap, {})
-        collisions = CollisionModel(vkc, shapes, frozenset({name}), self.options.collision)
+        # the gripper keeps its margin from the link it picks too: the grasps leave 2 cm
+        # between the fingers and a can, 5 cm around a handle
+        collisions = CollisionModel(vkc, shapes, self.options.collision)
         arm_base = self._arm_base(snap.x0)
         toward = link_pose.translation[:2] - arm_base[:2]
         toward /= max(np.linalg.norm(toward), 1e-9)
@@ -243,7 +245,7 @@ class MotionPlanner:
         grasp = tcp0.actInv(snap.poses[name])
         vkc = build_vkc(self.robot, obj, grasp)
         shapes = self._shapes(snap, {name: None})
-        collisions = CollisionModel(vkc, shapes, frozenset(), self.options.collision)
+        collisions = CollisionModel(vkc, shapes, self.options.collision)
         arm_base = self._arm_base(snap.x0)
         occupied = [snap.poses[o].translation for o in self.scene.movables if o != name]
         assert obj.movable is not None
@@ -305,7 +307,7 @@ class MotionPlanner:
         vkc = build_vkc(self.robot, obj, grasp, snap.poses[name])
         door_links = {f.name for f in obj.model.frames if f.parentJoint != 0}
         shapes = self._shapes(snap, {name: door_links})
-        collisions = CollisionModel(vkc, shapes, frozenset({name}), self.options.collision)
+        collisions = CollisionModel(vkc, shapes, self.options.collision)
         q0 = snap.joints[name][spec.joint]
         x0 = np.append(snap.x0, q0)
         closure = FrameGoal(vkc.object_frame, vkc.closure_target)
