@@ -9,7 +9,6 @@ passes every step is the plan.
 
 from __future__ import annotations
 
-import itertools
 import logging
 import time
 from dataclasses import dataclass, field, replace
@@ -22,13 +21,14 @@ from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import ARM_JOINTS, BASE_JOINTS, RobotModel, load_robot
 from services.core.scene import CollisionShape, Scene
 from services.core.se3 import pose_to_se3
-from services.motion_planner.base_path import plan_base_path
 from services.motion_planner.collisions import CollisionModel, CollisionOptions
+from services.motion_planner.dense_check import first_contact
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
 from services.motion_planner.grasps import APPROACH_DISTANCE, handle_grasps, side_grasps
+from services.motion_planner.initial_path import SeedOptions, initial_trajectory, seed_violation
 from services.motion_planner.placements import placement_candidates
 from services.motion_planner.sco import ScoOptions, ScoResult, optimize
-from services.motion_planner.seed import ARM_MOUNT_X, base_placements, find_goal, interpolate
+from services.motion_planner.seed import ARM_MOUNT_X
 from services.motion_planner.timing import TimedPath, TimingLimits, time_parameterize
 from services.motion_planner.vkc import Vkc, build_vkc
 
@@ -54,11 +54,12 @@ class PlannerOptions:
     pick_speed: float = 0.8  # m/s, Table I
     place_speed: float = 0.5  # m/s, Table I
     max_candidates: int = 5
-    transit_spacing: float = 0.15  # m of base path per waypoint
-    joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
-    max_transit: int = 26  # waypoints of the transit segment at most
+    seed: SeedOptions = field(default_factory=SeedOptions)
     door_step: float = 0.06  # rad of door per waypoint
     retreat: float = 0.08  # m the gripper backs off before transit
+    # m, summed over the seed's waypoints: seeds deeper in collision than this are tried
+    # last (measured over 200 plans: every seed past 3.9 m failed, costing 2-5 s each)
+    defer_violation: float = 3.5
     dense_step: float = 0.015  # m or rad between densely checked configurations
     dt: float = 0.05  # s between trajectory samples (the MPC's period)
 
@@ -88,17 +89,6 @@ def _snapshot(world: GroundTruth) -> _Snapshot:
     joints = {o.name: dict(o.joints) for o in world.objects}
     x0 = np.concatenate([world.robot.base, world.robot.arm])
     return _Snapshot(x0, poses, joints, world.robot.holding)
-
-
-TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over the base
-
-
-def _seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
-    return float(sum(collisions.violation(x) for x in seed[1:]))
-
-
-class _Hit(Exception):
-    """A dense check met a penetration."""
 
 
 class MotionPlanner:
@@ -396,104 +386,59 @@ class MotionPlanner:
             if back is not None and collisions.clearance(back)[0] > -0.005:
                 keys0.append(back)
                 counts0.append(3)
-        failures = []
+        failures: list[str] = []
+        deferred: list[tuple[float, int, GoalSet, np.ndarray]] = []
+        optimize_args = (deadline, speed, action, name, link, target)
+        bounds = (self.scene.bounds_min, self.scene.bounds_max)
         for attempt, goal in enumerate(goals, start=1):
             if deadline is not None and time.monotonic() > deadline:
                 raise PlanFailure("timed_out", "the planning budget ran out")
-            final, pre = goal.final[0], goal.pre[0]
-            assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
+            final = goal.final[0]
+            assert isinstance(final, FrameGoal)
             approach = (
                 final.target.rotation[:, 2]
                 if action == "pick"
                 else (final.target.translation - self._arm_base(keys0[-1]))
             )
-            bases = base_placements(final.target, approach, keys0[-1], collisions, rng)
-            found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
-            if found is None:
+            seed = initial_trajectory(
+                vkc, collisions, goal, keys0, counts0, approach, bounds, self.options.seed, rng
+            )
+            if seed is None:
                 failures.append(f"candidate {attempt}: no collision-free IK of the goal")
                 continue
-            path = plan_base_path(
-                collisions.scene,
-                (self.scene.bounds_min, self.scene.bounds_max),
-                keys0[-1][:2],
-                found.x_pre[:2],
-            )
-            length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
-            joint_span = float(np.abs(found.x_pre[2:9] - keys0[-1][2:9]).max())
-            n_transit = int(
-                np.clip(
-                    np.ceil(
-                        max(
-                            length / self.options.transit_spacing,
-                            joint_span / self.options.joint_spacing,
-                        )
-                    ),
-                    6,
-                    self.options.max_transit,
-                )
-            )
-            keys = [*keys0, found.x_pre, found.x_goal]
-            counts = [*counts0, n_transit, goal.pre_index]
-            seed = interpolate(keys, counts, path, base_segment=len(counts0))
-            if _seed_violation(collisions, seed) > 0.05:
-                # straight joint-space interpolation folds the arm into the base: carry it
-                # tucked instead (tuck, drive, unfold)
-                tucked = self._tucked_seed(
-                    keys0, counts0, found.x_pre, found.x_goal, path, length, goal.pre_index
-                )
-                if _seed_violation(collisions, tucked) < _seed_violation(collisions, seed):
-                    seed = tucked
-            try:
-                return self._optimize_and_time(
-                    vkc,
-                    collisions,
-                    goal,
-                    seed,
-                    deadline,
-                    speed,
-                    action,
-                    name,
-                    link,
-                    target,
-                    attempt,
-                )
-            except PlanFailure as failure:
-                if failure.kind == "timed_out":
-                    raise
-                failures.append(f"candidate {attempt}: {failure.reason}")
+            violation = seed_violation(collisions, seed)
+            if violation > self.options.defer_violation:
+                deferred.append((violation, attempt, goal, seed))
+                continue
+            outcome = self._try(vkc, collisions, goal, seed, attempt, optimize_args, failures)
+            if outcome is not None:
+                return outcome
+        for _violation, attempt, goal, seed in sorted(deferred, key=lambda d: d[0]):
+            if deadline is not None and time.monotonic() > deadline:
+                raise PlanFailure("timed_out", "the planning budget ran out")
+            outcome = self._try(vkc, collisions, goal, seed, attempt, optimize_args, failures)
+            if outcome is not None:
+                return outcome
         raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
 
-    def _tucked_seed(
+    def _try(
         self,
-        keys0: list[np.ndarray],
-        counts0: list[int],
-        x_pre: np.ndarray,
-        x_goal: np.ndarray,
-        path: list[np.ndarray],
-        length: float,
-        pre_index: int,
-    ) -> np.ndarray:
-        start, end = keys0[-1].copy(), x_pre.copy()
-        tuck_start, tuck_end = start.copy(), end.copy()
-        tuck_start[3:9] = TUCK
-        tuck_end[3:9] = TUCK
-        spacing = self.options.joint_spacing
-
-        def n_arm(a: np.ndarray, b: np.ndarray) -> int:
-            return int(np.clip(np.ceil(np.abs(b[3:9] - a[3:9]).max() / spacing), 2, 8))
-
-        n_transit = int(
-            np.clip(
-                np.ceil(
-                    max(length / self.options.transit_spacing, abs(end[2] - start[2]) / spacing)
-                ),
-                4,
-                self.options.max_transit - 8,
-            )
-        )
-        keys = [*keys0, tuck_start, tuck_end, x_pre, x_goal]
-        counts = [*counts0, n_arm(start, tuck_start), n_transit, n_arm(tuck_end, end), pre_index]
-        return interpolate(keys, counts, path, base_segment=len(counts0) + 1)
+        vkc: Vkc,
+        collisions: CollisionModel,
+        goal: GoalSet,
+        seed: np.ndarray,
+        attempt: int,
+        optimize_args: tuple,
+        failures: list[str],
+    ) -> PlanOutcome | None:
+        """Optimize and time one candidate; its failure is appended to ``failures``."""
+        try:
+            return self._optimize_and_time(vkc, collisions, goal, seed, *optimize_args, attempt)
+        except PlanFailure as failure:
+            if failure.kind == "timed_out":
+                raise
+            failures.append(f"candidate {attempt}: {failure.reason}")
+            return None
 
     def _optimize_and_time(
         self,
@@ -531,7 +476,7 @@ class MotionPlanner:
                     bounds=(vkc.lower, vkc.upper),
                     shape_preserving=tight,
                 )
-                problem = self._dense_check(collisions, candidate.positions)
+                problem = first_contact(collisions, candidate.positions, self.options.dense_step)
                 if problem is not None:
                     bad = problem
                     continue
@@ -550,68 +495,6 @@ class MotionPlanner:
             X = result.X
             sco = replace(sco, sweep_step=sco.sweep_step / 2, max_interior=2 * sco.max_interior)
         raise PlanFailure("infeasible", f"the timed path stays in collision: {bad}")
-
-    def _dense_check(self, collisions: CollisionModel, positions: np.ndarray) -> str | None:
-        """Check the whole timed path, not only its samples, by conservative advancement.
-
-        Between samples i and j a pair's distance changes by at most w . L(i, j), where L is
-        the per-joint path length from i to j and w the pair's sweep weights; the stretch is
-        clear when d(i) + d(j) exceeds that. Stretches not proven clear are split, and a
-        single step is subdivided down to ``dense_step``.
-        """
-        horizon = 0.5
-        weights = collisions.sweep_weights
-        travel = np.vstack(
-            [np.zeros(positions.shape[1]), np.cumsum(np.abs(np.diff(positions, axis=0)), axis=0)]
-        )
-        # a contact the world started in (a released handle between the fingers) may stay,
-        # but not deepen
-        floor = np.minimum(collisions.pair_distances(positions[0], horizon) - 1e-3, 0.0)
-        cache: dict[tuple[int, float], np.ndarray] = {}
-
-        def at(i: int, t: float = 0.0) -> np.ndarray:
-            key = (i, t)
-            if key not in cache:
-                x = (
-                    positions[i]
-                    if t == 0.0
-                    else positions[i] + t * (positions[i + 1] - positions[i])
-                )
-                d = collisions.pair_distances(x, horizon) - floor
-                if d.min() < 0.0:
-                    k = int(np.argmin(d))
-                    raise _Hit(f"{collisions.pairs[k].label} at {d[k] + floor[k]:.3f} m")
-                cache[key] = d
-            return cache[key]
-
-        stack: list[tuple[int, float, int, float]] = []
-        step = 16
-        for i in range(0, len(positions) - 1, step):
-            stack.append((i, 0.0, min(i + step, len(positions) - 1), 0.0))
-        try:
-            while stack:
-                i, ti, j, tj = stack.pop()
-                di, dj = at(i, ti), at(j, tj)
-                xi = positions[i] + ti * (positions[min(i + 1, len(positions) - 1)] - positions[i])
-                xj = positions[j] + tj * (positions[min(j + 1, len(positions) - 1)] - positions[j])
-                if j > i + 1 or (j == i + 1 and ti == 0.0 and tj == 0.0):
-                    sweep = weights @ (travel[j] - travel[i])
-                else:
-                    sweep = weights @ np.abs(xj - xi)
-                if np.all(di + dj > sweep):
-                    continue
-                if j - i >= 2:
-                    m = (i + j) // 2
-                    stack += [(i, ti, m, 0.0), (m, 0.0, j, tj)]
-                elif np.abs(xj - xi).max() >= self.options.dense_step:
-                    # one step: subdivide the chord between the two samples
-                    if j == i + 1 and tj == 0.0:
-                        j, tj = i, 1.0
-                    mid = (ti + tj) / 2
-                    stack += [(i, ti, i, mid), (i, mid, i, tj)]
-        except _Hit as hit:
-            return str(hit)
-        return None
 
     def _trajectory(
         self,

@@ -134,17 +134,24 @@ class Osqp:
 
 
 class WithFallback:
-    """The first solver, and the second where the first does not converge."""
+    """The first solver, and the second where the first does not converge.
 
-    def __init__(self, first: QpSolver, second: QpSolver) -> None:
+    One instance serves one optimization, whose QPs are much alike: after ``give_up`` misses
+    of the first solver, the rest go straight to the second. (A place-can QP of 459 variables
+    that dense proxsuite could not converge cost it about 1 s each time, 40 times over.)
+    """
+
+    def __init__(self, first: QpSolver, second: QpSolver, give_up: int = 2) -> None:
         self.first, self.second = first, second
         self.name = f"{first.name}+{second.name}"
+        self.give_up = give_up
         self.fallbacks = 0
 
     def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
-        result = self.first.solve(problem, z0)
-        if result.ok:
-            return result
+        if self.fallbacks < self.give_up:
+            result = self.first.solve(problem, z0)
+            if result.ok:
+                return result
         self.fallbacks += 1
         return self.second.solve(problem, z0)
 
