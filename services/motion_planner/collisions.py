@@ -172,28 +172,23 @@ class CollisionModel:
         """Signed distance (m) of every pair at ``x``; pairs surely beyond ``horizon`` get it."""
         self._update(x, jacobians=False)
         out = np.full(len(self.pairs), horizon)
-        request = _DISTANCE_ONLY
-        v = self.vkc
         for i in self._candidates(horizon - self._margin.min() if len(self._margin) else 0):
-            pair = self.pairs[i]
-            result = coal.DistanceResult()
-            ga = v.geom.geometryObjects[pair.a].geometry
-            if pair.b < 0:
-                k = -1 - pair.b
-                coal.distance(
-                    ga, self._tf[pair.a], self.scene[k].shape, self._scene_tf[k], request, result
-                )
-            else:
-                coal.distance(
-                    ga,
-                    self._tf[pair.a],
-                    v.geom.geometryObjects[pair.b].geometry,
-                    self._tf[pair.b],
-                    request,
-                    result,
-                )
-            out[i] = min(horizon, result.min_distance)
+            out[i] = min(horizon, self._signed_distance(int(i)))
         return out
+
+    def _signed_distance(self, i: int) -> float:
+        """The distance of pair ``i`` alone (no witness points): the cheaper coal query."""
+        pair = self.pairs[i]
+        result = coal.DistanceResult()
+        v = self.vkc
+        ga = v.geom.geometryObjects[pair.a].geometry
+        if pair.b < 0:
+            k = -1 - pair.b
+            shape_b, tf_b = self.scene[k].shape, self._scene_tf[k]
+        else:
+            shape_b, tf_b = v.geom.geometryObjects[pair.b].geometry, self._tf[pair.b]
+        coal.distance(ga, self._tf[pair.a], shape_b, tf_b, _DISTANCE_ONLY, result)
+        return result.min_distance
 
     def _update(self, x: np.ndarray, jacobians: bool) -> None:
         v = self.vkc
@@ -269,8 +264,12 @@ class CollisionModel:
 
     def violation(self, x: np.ndarray) -> float:
         """Sum over pairs of max(0, margin - distance) (m): the optimizer's penalty term."""
-        d = self.pair_distances(x, horizon=float(self._margin.max()) if len(self._margin) else 0)
-        return float(np.maximum(self._margin - d, 0.0).sum())
+        # only pairs whose broadphase bound is inside their margin can be violated
+        self._update(x, jacobians=False)
+        total = 0.0
+        for i in self._candidates(0.0):
+            total += max(0.0, self._margin[i] - self._signed_distance(int(i)))
+        return total
 
     def min_distance(self, x: np.ndarray, horizon: float = 0.05) -> tuple[float, str]:
         """Smallest signed distance (m) at ``x`` over pairs within ``horizon``, and its pair."""
