@@ -92,6 +92,7 @@ def _replan_latency(samples: int = 40) -> list[Result]:
     )
     bus = Bus(BusSettings(connect=[endpoint]), "bench")
     latencies: list[float] = []
+    stop = threading.Event()
     try:
         # the bench answers the validator's snapshot query with changing facts
         states = [
@@ -138,7 +139,14 @@ def _replan_latency(samples: int = 40) -> list[Result]:
         # what perception would say: the robot and the objects where the scene puts them
         world = World(load_scene("household"), check_contacts=False)
         tracked = Tracker().update(world.ground_truth())
-        bus.publisher("smmp/world/perception/tracked", TrackedState).put(tracked)
+        publisher = bus.publisher("smmp/world/perception/tracked", TrackedState)
+        t0 = time.monotonic()
+
+        def perceive() -> None:  # at 50 Hz, with the clock advancing as perception's would
+            while not stop.wait(0.02):
+                publisher.put(tracked.model_copy(update={"stamp": time.monotonic() - t0}))
+
+        threading.Thread(target=perceive, daemon=True).start()
         time.sleep(0.5)
         for k in range(samples):
             done.clear()
@@ -153,6 +161,7 @@ def _replan_latency(samples: int = 40) -> list[Result]:
             if f"b{k}" in first_plan:
                 latencies.append(first_plan[f"b{k}"])
     finally:
+        stop.set()
         proc.terminate()
         proc.wait(10)
         bus.close()

@@ -15,7 +15,8 @@ from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.core.se3 import pose_to_se3
 from services.motion_planner.grasps import handle_grasps, side_grasps
-from services.motion_planner.planner import MotionPlanner, PlanFailure
+from services.motion_planner.initial_path import seed_violation
+from services.motion_planner.planner import MotionPlanner, PlanFailure, PlannerOptions
 from services.motion_planner.scenarios import ACTIONS, make_case
 
 GRIPPER = {"gripper_link", "finger_left", "finger_right", "wrist_3_link"}
@@ -58,6 +59,7 @@ def _min_distance_along(case, traj, scene) -> tuple[float, str]:
         grasp = robot.tcp_pose(x0).actInv(poses[name])
         carried = (obj.shapes(pin.SE3.Identity(), {})[0].shape, grasp)
     door = obj.articulated.joint if (case.action == "place" and obj.articulated) else None
+    held = door is not None  # on the way to a pick the gripper must clear its target too
     worst, where = np.inf, ""
     static = scene.static_shapes()
     for x in _dense(np.asarray(traj.positions)):
@@ -78,8 +80,8 @@ def _min_distance_along(case, traj, scene) -> tuple[float, str]:
             bodies.append(("carried", carried[0], robot.tcp_pose(q) * carried[1]))
         for label, geometry, placement in bodies:
             for s in shapes:
-                if s.owner == name and (label in GRIPPER or label == "carried"):
-                    continue  # the gripper holds or takes the object; the can leaves its shelf
+                if s.owner == name and (label == "carried" or (label in GRIPPER and held)):
+                    continue  # the gripper holds the handle; the can leaves its shelf
                 d = pair_distance(geometry, placement, s.shape, s.placement).distance
                 if d < worst:
                     worst, where = d, f"{label}|{s.owner}/{s.link}"
@@ -191,3 +193,25 @@ def test_planning_budget_is_honoured(scene, planner):
     with pytest.raises(PlanFailure) as err:
         planner.plan("pick", "cabinet", None, case.world, deadline=time.monotonic() - 1)
     assert err.value.kind == "timed_out"
+
+
+def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene):
+    tried: list[tuple[int, float]] = []  # (candidate, summed seed violation in m)
+
+    class Recording(MotionPlanner):
+        def _try(self, vkc, collisions, goal, seed, attempt, optimize_args, failures):
+            tried.append((attempt, seed_violation(collisions, seed)))
+            failures.append(f"candidate {attempt}: not optimized in this test")
+            return None
+
+    case = make_case(scene, "place-can-on-table", 9)
+    planner = Recording(scene, options=PlannerOptions(defer_violation=0.5))
+    with pytest.raises(PlanFailure):
+        planner.plan(case.action, case.object, case.target, case.world)
+    shallow = [(a, v) for a, v in tried if v <= 0.5]
+    deep = tried[len(shallow) :]
+    assert tried and deep, tried
+    assert all(v <= 0.5 for _, v in tried[: len(shallow)])  # the shallow ones first
+    assert [a for a, _ in shallow] == sorted(a for a, _ in shallow)  # in candidate order
+    assert all(v > 0.5 for _, v in deep)
+    assert [v for _, v in deep] == sorted(v for _, v in deep)  # then by depth

@@ -1,0 +1,71 @@
+"""The QP backends of the trajectory optimizer on small problems with known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.motion_planner.qp import QpProblem, QpResult, WithFallback, make_solver
+
+
+def _problem(seed: int, n: int = 12, m: int = 8) -> QpProblem:
+    rng = np.random.default_rng(seed)
+    M = rng.normal(size=(n, n))
+    C = rng.normal(size=(m, n))
+    return QpProblem(
+        H=M @ M.T + np.eye(n),
+        g=rng.normal(size=n) * 5,
+        A=np.zeros((0, n)),
+        b=np.zeros(0),
+        C=C,
+        l=np.full(m, -1.0),
+        u=np.full(m, 1.0),
+        lb=np.full(n, -0.5),
+        ub=np.full(n, 0.5),
+    )
+
+
+def _row_violation(p: QpProblem, z: np.ndarray) -> float:
+    return float(np.abs(np.clip(p.C @ z, p.l, p.u) - p.C @ z).max())
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_backends_agree_and_respect_the_constraints(seed):
+    p = _problem(seed)
+    answers = {}
+    for name in ("proxsuite-only", "osqp"):
+        result = make_solver(name).solve(p)
+        assert result.ok, (name, result.status)
+        assert _row_violation(p, result.z) < 1e-4
+        assert np.all(result.z >= p.lb - 1e-4) and np.all(result.z <= p.ub + 1e-4)
+        answers[name] = result.z
+    assert np.allclose(answers["proxsuite-only"], answers["osqp"], atol=1e-3)
+    # the answer is a minimizer: no feasible random perturbation lowers the cost
+    z = answers["proxsuite-only"]
+    cost = 0.5 * z @ p.H @ z + p.g @ z
+    rng = np.random.default_rng(seed)
+    for _ in range(200):
+        w = np.clip(z + rng.normal(size=p.n) * 0.01, p.lb, p.ub)
+        if np.all(p.C @ w >= p.l) and np.all(p.C @ w <= p.u):
+            assert 0.5 * w @ p.H @ w + p.g @ w >= cost - 1e-6
+
+
+class _Never:
+    name = "never"
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        self.calls += 1
+        return QpResult(np.zeros(problem.n), False, "MAX_ITER_REACHED", 1000)
+
+
+def test_fallback_stops_asking_a_solver_that_keeps_missing():
+    first = _Never()
+    solver = WithFallback(first, make_solver("osqp"), give_up=2)
+    p = _problem(3)
+    results = [solver.solve(p) for _ in range(5)]
+    assert all(r.ok for r in results)
+    assert first.calls == 2
+    assert solver.fallbacks == 5
