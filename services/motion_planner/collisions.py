@@ -39,6 +39,9 @@ ARM_LINKS = frozenset(
     }
 )
 BASE_LINKS = frozenset({"base_link", "arm_mount"})
+# links that work close to what the hand handles: the gripper's margin, not the arm's (a
+# side grasp puts wrist_2 0.015 m above the table the can stands on)
+HAND_LINKS = GRIPPER_LINKS | {"wrist_2_link"}
 
 
 @dataclass(frozen=True)
@@ -99,7 +102,7 @@ class CollisionModel:
                     margin = o.base_margin
                 elif g in vkc.object_geoms:
                     margin = o.object_margin
-                elif name in GRIPPER_LINKS:
+                elif name in HAND_LINKS:
                     margin = o.gripper_margin
                 else:
                     margin = o.scene_margin

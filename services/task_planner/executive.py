@@ -170,8 +170,11 @@ class Executive:
                 if failures > self.options.action_retries:
                     return self._fail(status, f"{action} failed {failures} times; last: {err}")
                 facts = self.ports.facts(self._settled())
+                changed = _diff(status.plans[-1].facts, facts.facts)
                 plan = self.make_plan(
-                    status, facts, f"{action} failed ({err}); replanned from the state it left"
+                    status,
+                    facts,
+                    f"{action} failed ({err}); replanned from the state it left: {changed}",
                 )
                 if plan is None:
                     return status
