@@ -123,9 +123,17 @@ def _close_with_timeout(closer: Callable[[], Any], timeout: float, what: str) ->
 class Publisher(Generic[M]):
     """Publishes one model on one key."""
 
-    def __init__(self, bus: Bus, key: str, model: type[M], express: bool) -> None:
+    def __init__(self, bus: Bus, key: str, model: type[M], express: bool, lossless: bool) -> None:
         self.key, self.model, self._bus = key, model, bus
-        self._pub = bus.session.declare_publisher(key, encoding=_encoding(model), express=express)
+        self._pub = bus.session.declare_publisher(
+            key,
+            encoding=_encoding(model),
+            express=express,
+            congestion_control=(
+                zenoh.CongestionControl.BLOCK if lossless else zenoh.CongestionControl.DROP
+            ),
+            reliability=zenoh.Reliability.RELIABLE,
+        )
 
     def put(self, message: M) -> None:
         if not isinstance(message, self.model):
@@ -174,8 +182,15 @@ class Bus:
         return "/".join([self.root, *parts])
 
     # --- publish / subscribe -------------------------------------------------------------
-    def publisher(self, key: str, model: type[M], express: bool = False) -> Publisher[M]:
-        pub = Publisher(self, key, model, express)
+    def publisher(
+        self, key: str, model: type[M], express: bool = False, lossless: bool = False
+    ) -> Publisher[M]:
+        """``lossless``: never dropped when a queue on the way is full (the put waits), for
+        commands, results and the lockstep handshake. Otherwise zenoh may drop a sample
+        under congestion, which suits streams whose newest sample supersedes the last (a
+        slow subscriber once lost an ExecuteAction that way, behind 200 Hz tracked states).
+        """
+        pub = Publisher(self, key, model, express, lossless)
         self._entities.append(pub._pub)
         return pub
 

@@ -81,9 +81,17 @@ class Node:
         assert self.bus is not None
         return self.bus.key(topic)
 
-    def publisher(self, topic: str, model: type[M], express: bool = False) -> Publisher[M]:
+    def publisher(
+        self, topic: str, model: type[M], express: bool = False, lossless: bool = False
+    ) -> Publisher[M]:
+        """See ``Bus.publisher``; ``lossless`` for what must arrive."""
         assert self.bus is not None
-        return self.bus.publisher(self.key(topic), model, express=express)
+        return self.bus.publisher(self.key(topic), model, express=express, lossless=lossless)
+
+    @property
+    def lockstep(self) -> bool:
+        """In lockstep a lost tick, state or command stalls the loop: its streams are lossless."""
+        return self.settings.clock == "lockstep"
 
     def subscribe(self, topic: str, model: type[M], handler: Callable[[M], None]) -> None:
         """``handler`` runs on the node's loop thread."""
@@ -155,7 +163,7 @@ class Node:
     def run(self) -> None:
         self.bus = Bus(self.bus_settings, self.name)
         try:
-            self._event_pub = self.publisher(topics.EVENTS, Event)
+            self._event_pub = self.publisher(topics.EVENTS, Event, lossless=True)
             health_pub = self.publisher(f"{topics.STATUS}/{self.name}", Health)
             self.every(self.settings.health_period, lambda: health_pub.put(self.health()))
             self.setup()

@@ -69,11 +69,13 @@ class MpcNode(Node):
         self.action_id: str | None = None
         self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="solve")
         self.running = None
-        self.cmd_pub = self.publisher(topics.MPC_COMMAND, VelocityCommand, express=True)
+        self.cmd_pub = self.publisher(
+            topics.MPC_COMMAND, VelocityCommand, express=True, lossless=self.lockstep
+        )
         self.pred_pub = self.publisher(topics.MPC_PREDICTION, MpcPrediction)
         self.stats_pub = self.publisher(topics.MPC_STATS, SolveStats)
         self.progress_pub = self.publisher(topics.MPC_PROGRESS, ActionProgress)
-        self.result_pub = self.publisher(topics.MPC_RESULT, ActionResult)
+        self.result_pub = self.publisher(topics.MPC_RESULT, ActionResult, lossless=True)
         self.subscribe(topics.EXECUTE, ExecuteAction, self.on_execute)
         self.subscribe_now(topics.TRACKED, TrackedState, self.on_tracked)
         self.detail.update(ticks=0, missed_deadlines=0, fallbacks=0, safe_stops=0)

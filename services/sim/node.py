@@ -67,7 +67,6 @@ class SimNode(Node):
         opts = self.options
         self.dt = getattr(opts, "dt", 0.005)
         self.control_every = getattr(opts, "control_every", 10)
-        self.lockstep = self.settings.clock == "lockstep"
         self.lockstep_timeout = getattr(opts, "lockstep_timeout", 1.0)
         self.command_timeout = getattr(opts, "command_timeout", 0.25)
         self.world = World(
@@ -77,9 +76,9 @@ class SimNode(Node):
             self.world.base = np.array(opts.base, float)
         if getattr(opts, "arm", None):
             self.world.arm = np.array(opts.arm, float)
-        self.truth_pub = self.publisher(topics.GROUND_TRUTH, GroundTruth)
-        self.clock_pub = self.publisher(topics.CLOCK, ClockTick)
-        self.contact_pub = self.publisher(topics.CONTACTS, ContactReport)
+        self.truth_pub = self.publisher(topics.GROUND_TRUTH, GroundTruth, lossless=self.lockstep)
+        self.clock_pub = self.publisher(topics.CLOCK, ClockTick, lossless=self.lockstep)
+        self.contact_pub = self.publisher(topics.CONTACTS, ContactReport, lossless=True)
         self.subscribe(topics.MPC_COMMAND, VelocityCommand, self.on_command)
         self.queryable(topics.ATTACH, AttachRequest, self.on_attach)
         self.queryable(topics.INTERVENE, InterventionCommand, self.on_intervention)

@@ -24,7 +24,7 @@ class StateValidatorNode(Node):
 
     def setup(self) -> None:
         self.rules = FactRules(load_scene(self.settings.scene))
-        self.pub = self.publisher(topics.FACTS, FactSet)
+        self.pub = self.publisher(topics.FACTS, FactSet, lossless=True)
         self.stamp = 0.0
         self.lock = threading.Lock()
         self.pending: list[tuple[float, float, Responder]] = []

@@ -37,8 +37,8 @@ class TaskPlannerNode(Node):
         self.goals: dict[str, GoalStatus] = {g.id: g for g in self.store.load_all()}
         self.queue: deque[str] = deque(g.id for g in self.goals.values() if g.status in ACTIVE)
         self.wake = threading.Event()
-        status_pub = self.publisher(topics.GOAL_STATUS, GoalStatus)
-        plan_pub = self.publisher(topics.TASK_PLAN, TaskPlan)
+        status_pub = self.publisher(topics.GOAL_STATUS, GoalStatus, lossless=True)
+        plan_pub = self.publisher(topics.TASK_PLAN, TaskPlan, lossless=True)
         self.ports = BusPorts(self.bus, self.emit, self._remember, status_pub, plan_pub)
         self.ports.on_progress = self._on_progress
         self.ports.on_clock = lambda stamp: setattr(self, "sim_time", stamp)

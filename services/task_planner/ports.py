@@ -62,7 +62,7 @@ class BusPorts:
         self._emit = emit
         self._on_status = on_status
         self.status_pub, self.plan_pub = status_pub, plan_pub
-        self.execute_pub = bus.publisher(bus.key(topics.EXECUTE), ExecuteAction)
+        self.execute_pub = bus.publisher(bus.key(topics.EXECUTE), ExecuteAction, lossless=True)
         self.lock = threading.Condition()
         self.tracked: TrackedState | None = None
         self.results: dict[str, ActionResult] = {}
