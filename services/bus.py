@@ -135,6 +135,11 @@ class Publisher(Generic[M]):
             reliability=zenoh.Reliability.RELIABLE,
         )
 
+    @property
+    def lossless(self) -> bool:
+        """Whether zenoh blocks rather than drops this publisher's samples under congestion."""
+        return self._pub.congestion_control == zenoh.CongestionControl.BLOCK
+
     def put(self, message: M) -> None:
         if not isinstance(message, self.model):
             raise TypeError(f"{self.key} carries {self.model.__name__}, not {type(message)}")

@@ -187,3 +187,10 @@ def test_zenoh_cli_shows_the_json_of_a_published_message(router, client):
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+def test_lossless_publishers_block_instead_of_dropping(client):
+    # read back from zenoh's publisher; a burst to a slow subscriber on loopback did not
+    # provoke a drop here (20000 samples), so the setting itself is what is checked
+    assert client.publisher("smmp/test/cmd", Pose, lossless=True).lossless
+    assert not client.publisher("smmp/test/stream", Pose).lossless
