@@ -3,7 +3,6 @@ would: the Fig. 6 story, a pedestrian mid-action, and services killed mid-action
 
 from __future__ import annotations
 
-import os
 import signal
 import threading
 import time
@@ -108,4 +107,3 @@ def test_killing_the_mpc_and_the_motion_planner_mid_action_is_survived(stack):
     assert goal["status"] == "succeeded", goal.get("reason")
     assert launcher.children["mpc"].restarts >= 1
     assert launcher.children["motion_planner"].restarts >= 1
-    _ = os

@@ -212,3 +212,18 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
         check()
     assert calls["n"] > 50
     assert not failures, failures
+
+
+def test_a_service_that_does_not_answer_is_a_503(client):
+    bridge = GatewayBridge(client, load_scene("household"), query_timeout=0.3)
+    with TestClient(create_app(bridge, GatewaySettings())) as http:
+        for resp in (
+            http.post("/v1/goals", json={"facts": ["(closed cabinet)"]}),
+            http.get("/v1/goals/g1"),
+            http.post(
+                "/v1/interventions",
+                json={"kind": "set_joint", "object": "cabinet", "value": 0.0},
+            ),
+        ):
+            assert resp.status_code == 503, resp.text
+            assert "no reply" in resp.json()["detail"]

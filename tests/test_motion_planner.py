@@ -199,10 +199,9 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene):
     tried: list[tuple[int, float]] = []  # (candidate, summed seed violation in m)
 
     class Recording(MotionPlanner):
-        def _try(self, vkc, collisions, goal, seed, attempt, optimize_args, failures):
+        def _optimize_and_time(self, job, vkc, collisions, goal, seed, attempt):
             tried.append((attempt, seed_violation(collisions, seed)))
-            failures.append(f"candidate {attempt}: not optimized in this test")
-            return None
+            raise PlanFailure("infeasible", "not optimized in this test")
 
     case = make_case(scene, "place-can-on-table", 9)
     planner = Recording(scene, options=PlannerOptions(defer_violation=0.5))

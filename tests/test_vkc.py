@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 import pytest
 
 from services.core.robot_model import load_robot
@@ -88,4 +87,3 @@ def test_grasp_frames_are_rotations():
         assert np.allclose(g.rotation.T @ g.rotation, np.eye(3))
         assert np.isclose(np.linalg.det(g.rotation), 1.0)
         assert abs(g.rotation[2, 2]) < 1e-12, "approaches are horizontal"
-    _ = pin

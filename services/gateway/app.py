@@ -7,7 +7,7 @@ from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
-from services.gateway.bridge import GatewayBridge
+from services.gateway.bridge import GatewayBridge, ServiceUnavailable
 from services.gateway.routes import events, goals, health, interventions, state
 from services.gateway.settings import GatewaySettings
 
@@ -40,5 +40,10 @@ def create_app(bridge: GatewayBridge, settings: GatewaySettings) -> FastAPI:
         return JSONResponse(
             status_code=422, content=jsonable_encoder({"detail": message, "errors": errors})
         )
+
+    @app.exception_handler(ServiceUnavailable)
+    async def service_unavailable(_request: Request, exc: ServiceUnavailable):
+        # any route whose answer needs a service that does not answer
+        return JSONResponse(status_code=503, content={"detail": str(exc)})
 
     return app

@@ -33,8 +33,9 @@ class ServiceUnavailable(RuntimeError):
 
 
 class GatewayBridge:
-    def __init__(self, bus: Bus, scene: Scene) -> None:
-        self.bus, self.scene = bus, scene
+    def __init__(self, bus: Bus, scene: Scene, query_timeout: float = 10.0) -> None:
+        """``query_timeout`` (s): how long a service may take to answer before a 503."""
+        self.bus, self.scene, self.query_timeout = bus, scene, query_timeout
         self.domain = VkcDomain(scene)
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
@@ -87,9 +88,9 @@ class GatewayBridge:
             self.listeners = [(lp, q) for lp, q in self.listeners if q is not queue]
 
     # --- queries -------------------------------------------------------------------------
-    def _query(self, topic: str, request, model, timeout: float = 10.0):
+    def _query(self, topic: str, request, model):
         try:
-            return self.bus.query(self.bus.key(topic), request, model, timeout=timeout)
+            return self.bus.query(self.bus.key(topic), request, model, timeout=self.query_timeout)
         except BusTimeout as exc:
             raise ServiceUnavailable(str(exc)) from None
 

@@ -18,7 +18,7 @@ from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.seed import base_placements, find_goal, interpolate
 from services.motion_planner.vkc import Vkc
 
-__all__ = ["TUCK", "SeedOptions", "initial_trajectory", "seed_violation"]
+__all__ = ["TUCK", "Seed", "SeedOptions", "initial_trajectory", "seed_violation"]
 
 TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over the base
 
@@ -29,6 +29,12 @@ class SeedOptions:
     joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
     max_transit: int = 26  # waypoints of the transit segment at most
     tuck_above: float = 0.05  # m of summed violation past which the tucked seed is tried
+
+
+@dataclass(frozen=True)
+class Seed:
+    waypoints: np.ndarray  # T x nq
+    violation: float  # m, summed over the waypoints after the start (``seed_violation``)
 
 
 def seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
@@ -46,9 +52,9 @@ def initial_trajectory(
     bounds: tuple[np.ndarray, np.ndarray],
     options: SeedOptions,
     rng: np.random.Generator,
-) -> np.ndarray | None:
+) -> Seed | None:
     """Waypoints from ``keys0`` (the start, and a retreat if any, ``counts0`` apart) through
-    the pre-goal to the goal; None if the goal has no collision-free IK.
+    the pre-goal to the goal, with their violation; None if the goal has no collision-free IK.
 
     ``approach``: the direction the base should face the target from; ``bounds``: the room.
     """
@@ -74,9 +80,10 @@ def initial_trajectory(
     violation = seed_violation(collisions, seed)
     if violation > options.tuck_above:
         tucked = _tucked(keys0, counts0, found.x_pre, found.x_goal, path, length, goal, options)
-        if seed_violation(collisions, tucked) < violation:
-            seed = tucked
-    return seed
+        tucked_violation = seed_violation(collisions, tucked)
+        if tucked_violation < violation:
+            seed, violation = tucked, tucked_violation
+    return Seed(seed, violation)
 
 
 def _tucked(

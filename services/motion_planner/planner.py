@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -25,7 +26,7 @@ from services.motion_planner.collisions import CollisionModel, CollisionOptions
 from services.motion_planner.dense_check import first_contact
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
 from services.motion_planner.grasps import APPROACH_DISTANCE, handle_grasps, side_grasps
-from services.motion_planner.initial_path import SeedOptions, initial_trajectory, seed_violation
+from services.motion_planner.initial_path import SeedOptions, initial_trajectory
 from services.motion_planner.placements import placement_candidates
 from services.motion_planner.sco import ScoOptions, ScoResult, optimize
 from services.motion_planner.seed import ARM_MOUNT_X
@@ -62,6 +63,18 @@ class PlannerOptions:
     defer_violation: float = 3.5
     dense_step: float = 0.015  # m or rad between densely checked configurations
     dt: float = 0.05  # s between trajectory samples (the MPC's period)
+
+
+@dataclass(frozen=True)
+class _Job:
+    """What one plan is for, as the trajectory will say it."""
+
+    action: str
+    name: str
+    link: str
+    target: str | None
+    speed: float  # m/s, the base's limit for the action (Table I)
+    deadline: float | None  # time.monotonic() by which to give up
 
 
 @dataclass
@@ -186,20 +199,8 @@ class MotionPlanner:
                     pre_index=4,
                 )
             )
-        return self._solve(
-            vkc,
-            collisions,
-            goals,
-            snap,
-            deadline,
-            self.options.pick_speed,
-            "pick",
-            name,
-            link,
-            None,
-            rng,
-            retreat=True,
-        )
+        job = _Job("pick", name, link, None, self.options.pick_speed, deadline)
+        return self._solve(job, vkc, collisions, goals, snap, rng, retreat=True)
 
     def _container_inward(self, name: str, point: np.ndarray, snap: _Snapshot) -> np.ndarray | None:
         """The horizontal direction into the container ``point`` is in (its -x), if any."""
@@ -259,21 +260,8 @@ class MotionPlanner:
                     pre_index=4,
                 )
             )
-        return self._solve(
-            vkc,
-            collisions,
-            goals,
-            snap,
-            deadline,
-            self.options.place_speed,
-            "place",
-            name,
-            name,
-            target,
-            rng,
-            retreat=True,
-            lift=0.04,
-        )
+        job = _Job("place", name, name, target, self.options.place_speed, deadline)
+        return self._solve(job, vkc, collisions, goals, snap, rng, retreat=True, lift=0.04)
 
     # --- place of an articulated object (open / close) -----------------------------------
     def _place_door(
@@ -326,19 +314,10 @@ class MotionPlanner:
             x = res.q
             rows.append(x)
         seed = np.array(rows)
-        return self._optimize_and_time(
-            vkc,
-            collisions,
-            goal,
-            seed,
-            deadline,
-            self.options.place_speed,
-            "place",
-            name,
-            spec.handle,
-            DOOR_TARGETS[target],
-            attempts=1,
+        job = _Job(
+            "place", name, spec.handle, DOOR_TARGETS[target], self.options.place_speed, deadline
         )
+        return self._optimize_and_time(job, vkc, collisions, goal, seed, attempt=1)
 
     # --- shared --------------------------------------------------------------------------
     def _arm_base(self, x: np.ndarray) -> np.ndarray:
@@ -364,16 +343,11 @@ class MotionPlanner:
 
     def _solve(
         self,
+        job: _Job,
         vkc: Vkc,
         collisions: CollisionModel,
         goals: list[GoalSet],
         snap: _Snapshot,
-        deadline: float | None,
-        speed: float,
-        action: str,
-        name: str,
-        link: str,
-        target: str | None,
         rng: np.random.Generator,
         retreat: bool,
         lift: float = 0.0,
@@ -387,84 +361,63 @@ class MotionPlanner:
                 keys0.append(back)
                 counts0.append(3)
         failures: list[str] = []
-        deferred: list[tuple[float, int, GoalSet, np.ndarray]] = []
-        optimize_args = (deadline, speed, action, name, link, target)
-        bounds = (self.scene.bounds_min, self.scene.bounds_max)
-        for attempt, goal in enumerate(goals, start=1):
-            if deadline is not None and time.monotonic() > deadline:
+
+        def candidates() -> Iterator[tuple[int, GoalSet, np.ndarray]]:
+            """Goal candidates with their seeds, best first; seeds deep in collision last,
+            shallowest first."""
+            deferred = []
+            bounds = (self.scene.bounds_min, self.scene.bounds_max)
+            for attempt, goal in enumerate(goals, start=1):
+                final = goal.final[0]
+                assert isinstance(final, FrameGoal)
+                approach = (
+                    final.target.rotation[:, 2]
+                    if job.action == "pick"
+                    else (final.target.translation - self._arm_base(keys0[-1]))
+                )
+                seeded = initial_trajectory(
+                    vkc, collisions, goal, keys0, counts0, approach, bounds, self.options.seed, rng
+                )
+                if seeded is None:
+                    failures.append(f"candidate {attempt}: no collision-free IK of the goal")
+                elif seeded.violation > self.options.defer_violation:
+                    deferred.append((seeded.violation, attempt, goal, seeded.waypoints))
+                else:
+                    yield attempt, goal, seeded.waypoints
+            for _violation, attempt, goal, seed in sorted(deferred, key=lambda d: d[0]):
+                yield attempt, goal, seed
+
+        for attempt, goal, seed in candidates():
+            if job.deadline is not None and time.monotonic() > job.deadline:
                 raise PlanFailure("timed_out", "the planning budget ran out")
-            final = goal.final[0]
-            assert isinstance(final, FrameGoal)
-            approach = (
-                final.target.rotation[:, 2]
-                if action == "pick"
-                else (final.target.translation - self._arm_base(keys0[-1]))
-            )
-            seed = initial_trajectory(
-                vkc, collisions, goal, keys0, counts0, approach, bounds, self.options.seed, rng
-            )
-            if seed is None:
-                failures.append(f"candidate {attempt}: no collision-free IK of the goal")
-                continue
-            violation = seed_violation(collisions, seed)
-            if violation > self.options.defer_violation:
-                deferred.append((violation, attempt, goal, seed))
-                continue
-            outcome = self._try(vkc, collisions, goal, seed, attempt, optimize_args, failures)
-            if outcome is not None:
-                return outcome
-        for _violation, attempt, goal, seed in sorted(deferred, key=lambda d: d[0]):
-            if deadline is not None and time.monotonic() > deadline:
-                raise PlanFailure("timed_out", "the planning budget ran out")
-            outcome = self._try(vkc, collisions, goal, seed, attempt, optimize_args, failures)
-            if outcome is not None:
-                return outcome
+            try:
+                return self._optimize_and_time(job, vkc, collisions, goal, seed, attempt)
+            except PlanFailure as failure:
+                if failure.kind == "timed_out":
+                    raise
+                failures.append(f"candidate {attempt}: {failure.reason}")
         raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
 
-    def _try(
+    def _optimize_and_time(
         self,
+        job: _Job,
         vkc: Vkc,
         collisions: CollisionModel,
         goal: GoalSet,
         seed: np.ndarray,
         attempt: int,
-        optimize_args: tuple,
-        failures: list[str],
-    ) -> PlanOutcome | None:
-        """Optimize and time one candidate; its failure is appended to ``failures``."""
-        try:
-            return self._optimize_and_time(vkc, collisions, goal, seed, *optimize_args, attempt)
-        except PlanFailure as failure:
-            if failure.kind == "timed_out":
-                raise
-            failures.append(f"candidate {attempt}: {failure.reason}")
-            return None
-
-    def _optimize_and_time(
-        self,
-        vkc: Vkc,
-        collisions: CollisionModel,
-        goal: GoalSet,
-        seed: np.ndarray,
-        deadline: float | None,
-        speed: float,
-        action: str,
-        name: str,
-        link: str,
-        target: str | None,
-        attempts: int,
     ) -> PlanOutcome:
         X = seed
         sco = self.options.sco
         for _refine in range(3):
-            result = optimize(vkc, collisions, goal, X, sco, deadline)
+            result = optimize(vkc, collisions, goal, X, sco, job.deadline)
             if result.status == "timed out":
                 raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
             if not result.success:
                 raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
             # the spline through the waypoints, and PCHIP: the faster of those that pass the
             # dense check (toppra can crawl along a spline that bends sharply)
-            limits = TimingLimits(base_speed=speed)
+            limits = TimingLimits(base_speed=job.speed)
             steps = np.abs(np.diff(result.X, axis=0)).sum(axis=0)
             bound = float(np.max(steps / limits.velocity(result.X.shape[1])))
             bad, timed = "not checked", None
@@ -487,8 +440,8 @@ class MotionPlanner:
             if timed is not None:
                 bad = None
             if bad is None:
-                traj = self._trajectory(vkc, timed, action, name, link, target, speed)
-                return PlanOutcome(traj, timed, result.X, vkc, collisions, result, attempts, 0.0)
+                traj = self._trajectory(job, vkc, timed)
+                return PlanOutcome(traj, timed, result.X, vkc, collisions, result, attempt, 0.0)
             log.info("dense check: %s; re-optimizing with denser continuous checks", bad)
             # the continuous path grazes something between the optimizer's samples: sample
             # segments twice as densely and go on from this solution
@@ -496,29 +449,20 @@ class MotionPlanner:
             sco = replace(sco, sweep_step=sco.sweep_step / 2, max_interior=2 * sco.max_interior)
         raise PlanFailure("infeasible", f"the timed path stays in collision: {bad}")
 
-    def _trajectory(
-        self,
-        vkc: Vkc,
-        timed: TimedPath,
-        action: str,
-        name: str,
-        link: str,
-        target: str | None,
-        speed: float,
-    ) -> Trajectory:
+    def _trajectory(self, job: _Job, vkc: Vkc, timed: TimedPath) -> Trajectory:
         names = list(BASE_JOINTS + ARM_JOINTS)
         if vkc.nq > 9:
-            names.append(f"{name}/{vkc.object_joint}")
+            names.append(f"{job.name}/{vkc.object_joint}")
         return Trajectory(
             joint_names=names,
             times=timed.times.tolist(),
             positions=timed.positions.tolist(),
             velocities=timed.velocities.tolist(),
             accelerations=timed.accelerations.tolist(),
-            action=action,
-            object=name,
-            link=link,
-            target=target,
+            action=job.action,
+            object=job.name,
+            link=job.link,
+            target=job.target,
             articulated=vkc.nq > 9,
-            base_speed_limit=speed,
+            base_speed_limit=job.speed,
         )

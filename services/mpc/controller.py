@@ -12,6 +12,7 @@ robot brakes to zero within its acceleration limit. Every command is clipped to 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -258,23 +259,46 @@ class Controller:
             return u
         return None
 
+    def _input_now(
+        self, solver: HorizonSolver, res: SolveResult, out: TickOutput
+    ) -> np.ndarray | None:
+        """The solve's first input; after a failed solve the previous plan's next one (None:
+        brake)."""
+        if res.ok:
+            self.last_plan, self.last_plan_solver = res, solver
+            return res.u0
+        return self._fallback(solver, out)
+
     def _solve_whole(self, state, z, z_ref, times) -> TickOutput:
         xi0 = np.concatenate([z, self.last_command])
         P = self._parameters(state, z, z_ref, times, 9, None)
         res = self.whole.solve(xi0, P)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
         out.min_distance = self._min_distance(res.states, state, times, base_only=False)
-        if not res.ok:
-            u = self._fallback(self.whole, out)
-            if u is None:
-                return self._brake("brake")
-        else:
-            u = res.u0
-            self.last_plan, self.last_plan_solver = res, self.whole
+        u = self._input_now(self.whole, res, out)
+        if u is None:
+            return self._brake("brake")
         u = np.clip(u, -self.opts.limits(self.action.linear), self.opts.limits(self.action.linear))
         out.base, out.arm = u[:3], u[3:]
         out.prediction = res.states
         return out
+
+    @functools.cache  # noqa: B019 - one controller per process, a handful of doors
+    def _door_box(self, name: str) -> tuple[str, pin.SE3, np.ndarray]:
+        """The door link of articulated ``name``, its box in that link, the box's half sizes."""
+        obj = self.scene.objects[name]
+        assert obj.articulated is not None
+        hinge = obj.model.getJointId(obj.articulated.joint)
+        door = next(
+            f.name
+            for f in obj.model.frames
+            if f.parentJoint == hinge and f.type == pin.FrameType.BODY
+        )
+        shape = next(
+            g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
+        )
+        in_link = obj.model.frames[shape.parentFrame].placement.inverse() * shape.placement
+        return door, in_link, np.array(shape.geometry.halfSide)
 
     def _door_boxes(self, state: TrackedState, z_ref: np.ndarray) -> np.ndarray | None:
         """Per stage, the held door's footprint at its planned angle: it sweeps towards the
@@ -287,17 +311,7 @@ class Controller:
         if obj is None or obj.articulated is None or track is None:
             return None
         pose = pose_to_se3(track.pose.position, track.pose.orientation)
-        hinge = obj.model.getJointId(obj.articulated.joint)
-        door = next(
-            f.name
-            for f in obj.model.frames
-            if f.parentJoint == hinge and f.type == pin.FrameType.BODY
-        )
-        shape = next(
-            g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
-        )
-        half = np.array(shape.geometry.halfSide)
-        in_link = obj.model.frames[shape.parentFrame].placement.inverse() * shape.placement
+        door, in_link, half = self._door_box(name)
         rows = []
         for q in z_ref[:, 9]:
             box = obj.link_pose(door, pose, {obj.articulated.joint: float(q)}) * in_link
@@ -317,13 +331,9 @@ class Controller:
         res = self.base.solve(xi0, P)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
         out.min_distance = self._min_distance(res.states, state, times, base_only=True)
-        if not res.ok:
-            u = self._fallback(self.base, out)
-            if u is None:
-                return self._brake("brake")
-        else:
-            u = res.u0
-            self.last_plan, self.last_plan_solver = res, self.base
+        u = self._input_now(self.base, res, out)
+        if u is None:
+            return self._brake("brake")
         lim = o.limits(self.action.linear)
         u_base = np.clip(u[:3], -lim[:3], lim[:3])
         # Alg. 1: the arm follows by IK at the predicted base pose, along the planned TCP

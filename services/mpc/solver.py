@@ -10,7 +10,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
 from services.mpc.ocp import Ocp
@@ -137,6 +136,3 @@ class HorizonSolver:
 
     def cost(self, W: np.ndarray, P: np.ndarray) -> float:
         return float(self.data(W, P)[4])
-
-
-_ = ca

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from schemas import AddPedestrian, MoveObject, RemovePedestrian, SetJoint
 from schemas.interventions import Intervention
@@ -129,6 +128,3 @@ def apply_intervention(world: World, intervention: Intervention) -> str:
     if isinstance(intervention, RemovePedestrian):
         return _remove_pedestrian(world, intervention)
     raise Refused(f"unknown intervention {type(intervention).__name__}")
-
-
-_ = pin  # pinocchio types flow through World

@@ -96,9 +96,7 @@ class Executive:
                 status, f"no plan reaches the goal from {' '.join(facts.facts)}: {result.reason}"
             )
             return None
-        actions = [
-            Action(name="place" if n == "place" else n, args=list(a)) for n, a in result.actions
-        ]
+        actions = [Action(name=n, args=list(a)) for n, a in result.actions]
         version = len(status.plans) + 1
         return TaskPlan(
             goal_id=status.id,
@@ -146,15 +144,10 @@ class Executive:
                 facts = self.ports.facts(self._settled())
                 if self._holds(status, facts):
                     return self._succeed(status, facts)
-                plan = self.make_plan(
-                    status,
-                    facts,
-                    f"the goal does not hold: {_diff(status.plans[-1].facts, facts.facts)}",
-                )
-                if plan is None:
+                replaced = self._replace_plan(status, facts, "the goal does not hold")
+                if replaced is None:
                     return status
-                self._adopt(status, plan, "replan")
-                remaining = list(plan.actions)
+                remaining = replaced
                 continue
             action = remaining[0]
             status.status = GoalState.executing
@@ -170,16 +163,11 @@ class Executive:
                 if failures > self.options.action_retries:
                     return self._fail(status, f"{action} failed {failures} times; last: {err}")
                 facts = self.ports.facts(self._settled())
-                changed = _diff(status.plans[-1].facts, facts.facts)
-                plan = self.make_plan(
-                    status,
-                    facts,
-                    f"{action} failed ({err}); replanned from the state it left: {changed}",
-                )
-                if plan is None:
+                why = f"{action} failed ({err}); replanned from the state it left"
+                replaced = self._replace_plan(status, facts, why)
+                if replaced is None:
                     return status
-                self._adopt(status, plan, "replan")
-                remaining = list(plan.actions)
+                remaining = replaced
                 continue
             failures = 0
             done += 1
@@ -190,12 +178,10 @@ class Executive:
             facts = self.ports.facts(self._settled())
             if self._holds(status, facts):
                 return self._succeed(status, facts)
-            plan = self.make_plan(status, facts, "")
+            plan = self.make_plan(status, facts, self._why(status, facts, "the world changed"))
             if plan is None:
                 return status
             if [str(a) for a in plan.actions] != [str(a) for a in remaining]:
-                previous = status.plans[-1].facts
-                plan.reason = f"the world changed: {_diff(previous, facts.facts)}"
                 self._adopt(status, plan, "replan")
                 remaining = list(plan.actions)
             else:
@@ -205,6 +191,20 @@ class Executive:
                     status.id,
                     changed=False,
                 )
+
+    @staticmethod
+    def _why(status: GoalStatus, facts: FactSet, reason: str) -> str:
+        """``reason``, and what differs from the facts the last plan was made from."""
+        return f"{reason}: {_diff(status.plans[-1].facts, facts.facts)}"
+
+    def _replace_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> list[Action] | None:
+        """Plan again from ``facts`` and adopt it; None if no plan reaches the goal (the goal
+        has failed)."""
+        plan = self.make_plan(status, facts, self._why(status, facts, reason))
+        if plan is None:
+            return None
+        self._adopt(status, plan, "replan")
+        return list(plan.actions)
 
     def run_action(self, status: GoalStatus, action: Action) -> None:
         name = action.args[0]

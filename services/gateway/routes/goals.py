@@ -7,7 +7,7 @@ from pydantic import Field
 
 from schemas import GoalAccepted, GoalView, PlanView, parse_fact
 from schemas.base import Message
-from services.gateway.bridge import GatewayBridge, ServiceUnavailable
+from services.gateway.bridge import GatewayBridge
 from services.gateway.deps import bridge, require_token
 from services.task_planner.domain import GoalError
 
@@ -38,10 +38,7 @@ def submit_goal(body: GoalBody, b: GatewayBridge = Depends(bridge)) -> GoalAccep
         facts = b.domain.check_goal(body.facts)
     except (GoalError, ValueError) as err:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(err)) from None
-    try:
-        accepted = b.submit_goal(facts)
-    except ServiceUnavailable as err:
-        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    accepted = b.submit_goal(facts)
     if not accepted.accepted:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, accepted.reason)
     return accepted
@@ -49,10 +46,7 @@ def submit_goal(body: GoalBody, b: GatewayBridge = Depends(bridge)) -> GoalAccep
 
 @router.get("/{goal_id}", response_model=GoalView, responses={404: {"description": "no such goal"}})
 def get_goal(goal_id: str, b: GatewayBridge = Depends(bridge)) -> GoalView:
-    try:
-        goal = b.goal(goal_id)
-    except ServiceUnavailable as err:
-        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    goal = b.goal(goal_id)
     if goal is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"unknown goal {goal_id!r}")
     plans = [

@@ -6,7 +6,7 @@ from fastapi import APIRouter, Body, Depends, HTTPException, status
 
 from schemas import InterventionReply
 from schemas.interventions import Intervention, RemovePedestrian
-from services.gateway.bridge import GatewayBridge, ServiceUnavailable
+from services.gateway.bridge import GatewayBridge
 from services.gateway.deps import bridge, require_token
 
 router = APIRouter(prefix="/v1/interventions", tags=["interventions"])
@@ -32,10 +32,7 @@ def intervene(
                 status.HTTP_404_NOT_FOUND,
                 f"unknown object {name!r}; the scene has {', '.join(sorted(b.scene.objects))}",
             )
-    try:
-        reply = b.intervene(intervention)
-    except ServiceUnavailable as err:
-        raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(err)) from None
+    reply = b.intervene(intervention)
     if not reply.accepted:
         raise HTTPException(status.HTTP_409_CONFLICT, reply.reason)
     return reply
