@@ -1,19 +1,24 @@
-# One venv in .venv; `make install` is idempotent and quick when nothing changed.
+# One venv per interpreter (.venv for the default python3.11, .venv-python3.12 for
+# `make test PYTHON=python3.12`); `make install` is idempotent and quick when nothing changed.
+# Installs pin every dependency to constraints.txt, the lock (`make lock` rewrites it).
 PYTHON ?= python3.11
-VENV   := .venv
+# a pyenv shim that is not activated answers "command not found": use the version's own binary
+PYTHON_BIN := $(shell $(PYTHON) --version >/dev/null 2>&1 && command -v $(PYTHON) || \
+	ls -1 $${PYENV_ROOT:-$$HOME/.pyenv}/versions/*/bin/$(PYTHON) 2>/dev/null | tail -n 1)
+VENV   := $(if $(filter python3.11,$(PYTHON)),.venv,.venv-$(notdir $(PYTHON)))
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SCENE  ?= household
 CLOCK  ?= lockstep
 PYTEST_ARGS ?=
 
-.PHONY: install demo test bench up down lint format schemas clean
+.PHONY: install demo test bench up down lint format schemas lock clean
 
-$(STAMP): pyproject.toml
-	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON)"; exit 1; }
-	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+$(STAMP): pyproject.toml setup.py constraints.txt
+	@test -n "$(PYTHON_BIN)" || { echo "needs $(PYTHON) (on PATH or under pyenv)"; exit 1; }
+	@test -x $(PY) || $(PYTHON_BIN) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -c constraints.txt -e ".[dev]"
 	@touch $(STAMP)
 
 install: $(STAMP)
@@ -44,5 +49,10 @@ format: $(STAMP)
 schemas: $(STAMP)
 	$(PY) -m schemas export build/schemas
 
+# the lock: what the default venv resolved from pyproject.toml, without the project itself
+lock: $(STAMP)
+	{ sed -n '1,3p' constraints.txt; $(PY) -m pip freeze --exclude-editable | grep -v '^smmp'; } \
+		> constraints.txt.new && mv constraints.txt.new constraints.txt
+
 clean:
-	rm -rf $(VENV) build .bench .pytest_cache .ruff_cache
+	rm -rf .venv .venv-* build .bench .pytest_cache .ruff_cache

@@ -13,11 +13,12 @@ import subprocess
 import sys
 import time
 
+from benchmarks import REPO_ROOT
 from benchmarks.common import Result, percentiles
 from schemas import Pose
 from services.bus import Bus, BusError, Router
 from services.launcher import free_endpoint
-from services.settings import REPO_ROOT, BusSettings
+from services.settings import BusSettings
 
 SAMPLES = int(os.environ.get("SMMP_BENCH_BUS_SAMPLES", "2000"))
 ECHO_KEY = "smmp/test/answerer/echo"

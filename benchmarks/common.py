@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from services.settings import REPO_ROOT
+from benchmarks import REPO_ROOT
 
 __all__ = ["RESULTS", "Result", "percentiles", "write_results"]
 

@@ -9,12 +9,13 @@ import time
 
 import numpy as np
 
+from benchmarks import REPO_ROOT
 from benchmarks.common import Result
 from schemas import AddPedestrian, ClockTick, InterventionCommand, InterventionReply
 from services.bus import Bus, Router
 from services.core.scene import load_scene
 from services.launcher import free_endpoint
-from services.settings import REPO_ROOT, BusSettings
+from services.settings import BusSettings
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
 

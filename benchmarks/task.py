@@ -12,6 +12,7 @@ import time
 
 import numpy as np
 
+from benchmarks import REPO_ROOT
 from benchmarks.common import Result, percentiles
 from schemas import (
     FactSet,
@@ -29,7 +30,7 @@ from services.bus import Bus, Router
 from services.core.scene import load_scene
 from services.launcher import free_endpoint
 from services.perception.tracker import Tracker
-from services.settings import REPO_ROOT, BusSettings
+from services.settings import BusSettings
 from services.sim.world import World
 from services.task_planner.domain import DOMAIN_PATH
 from services.task_planner.fast_downward import FastDownward

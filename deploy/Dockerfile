@@ -1,15 +1,31 @@
-# One image for every service: `docker run smmp python -m services.<name>`.
-FROM python:3.11-slim
-ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1
-RUN apt-get update && apt-get install -y --no-install-recommends gcc libc6-dev \
-    && rm -rf /var/lib/apt/lists/*
-WORKDIR /app
-COPY pyproject.toml README.md ./
+# One image for every service: `docker run smmp python -m services.<name>` (or `smmp ...`).
+# Stage 1 builds the wheel from the checkout; stage 2 installs only that wheel, every
+# dependency pinned by constraints.txt, so no source tree shadows the installed package.
+# The install steps are deploy/install.sh's; tests/test_wheel.py runs the same steps.
+FROM python:3.11-slim AS wheel
+ENV PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
+WORKDIR /src
+COPY pyproject.toml setup.py README.md constraints.txt ./
 COPY schemas ./schemas
 COPY services ./services
 COPY robots ./robots
 COPY pddl ./pddl
-RUN pip install --upgrade pip && pip install .
-ENV SMMP_ZENOH_MODE=client SMMP_DATA_DIR=/data
-VOLUME /data
-CMD ["python", "-m", "services", "up", "--help"]
+COPY deploy/install.sh ./deploy/install.sh
+RUN sh deploy/install.sh wheel /src /dist
+
+FROM python:3.11-slim
+ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
+    PIP_DISABLE_PIP_VERSION_CHECK=1
+# gcc compiles the MPC's linearization once (cached under SMMP_CACHE_DIR)
+RUN apt-get update && apt-get install -y --no-install-recommends gcc libc6-dev \
+    && rm -rf /var/lib/apt/lists/*
+COPY --from=wheel /dist /dist
+COPY --from=wheel /src/constraints.txt /src/deploy/install.sh /tmp/
+RUN sh /tmp/install.sh install /dist /tmp/constraints.txt && rm -rf /dist
+RUN useradd --create-home --uid 1000 smmp && mkdir -p /data /cache \
+    && chown smmp:smmp /data /cache
+USER smmp
+WORKDIR /data
+ENV SMMP_ZENOH_MODE=client SMMP_DATA_DIR=/data SMMP_CACHE_DIR=/cache
+VOLUME ["/data", "/cache"]
+CMD ["smmp", "--help"]

@@ -4,6 +4,7 @@ name: smmp
 x-service: &service
   image: smmp:latest
   build: {context: .., dockerfile: deploy/Dockerfile}
+  init: true        # a real PID 1: signals reach the service, zombies are reaped
   restart: unless-stopped
   depends_on: [zenoh]
   environment: &env
@@ -11,7 +12,7 @@ x-service: &service
     SMMP_ZENOH_CONNECT: '["tcp/zenoh:7447"]'
     SMMP_SCENE: ${SMMP_SCENE:-household}
     SMMP_CLOCK: ${SMMP_CLOCK:-realtime}
-  volumes: [smmp-data:/data]
+  volumes: [smmp-data:/data, smmp-cache:/cache]
 services:
   zenoh:
     image: eclipse/zenoh:1.10.2
@@ -25,7 +26,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "sim"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   perception:
@@ -34,7 +35,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "perception"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   state_validator:
@@ -43,7 +44,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "state_validator"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   task_planner:
@@ -52,7 +53,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "task_planner"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   motion_planner:
@@ -61,7 +62,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "motion_planner"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   mpc:
@@ -70,7 +71,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "mpc"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
   gateway:
@@ -79,7 +80,7 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "gateway"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
     environment:
@@ -93,8 +94,9 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "services.healthcheck", "recorder"]
       interval: 10s
-      timeout: 5s
+      timeout: 8s
       retries: 3
       start_period: 30s
 volumes:
   smmp-data: {}
+  smmp-cache: {}

@@ -28,7 +28,14 @@ from schemas.interventions import (
     SetJoint,
 )
 from schemas.motion import MotionPlanError, MotionPlanReply, MotionPlanRequest, Trajectory
-from schemas.rest import GoalView, HealthView, PlanView, StateView
+from schemas.rest import (
+    GoalStatusEvent,
+    GoalView,
+    HealthView,
+    PlanView,
+    StateView,
+    StreamEvent,
+)
 from schemas.task import (
     Action,
     FactSet,
@@ -102,6 +109,7 @@ ALL_MODELS: tuple[type[Message], ...] = (
     GoalView,
     StateView,
     HealthView,
+    GoalStatusEvent,
 )
 
 MODELS_BY_ID: dict[str, type[Message]] = {m.schema_id(): m for m in ALL_MODELS}
@@ -128,6 +136,7 @@ __all__ = [
     "GoalRequest",
     "GoalState",
     "GoalStatus",
+    "GoalStatusEvent",
     "GoalView",
     "GroundTruth",
     "Health",
@@ -151,6 +160,7 @@ __all__ = [
     "SetJoint",
     "SolveStats",
     "StateView",
+    "StreamEvent",
     "TaskPlan",
     "TrackedObject",
     "TrackedPedestrian",

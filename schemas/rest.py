@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+from typing import Annotated, Literal
+
 from pydantic import Field
 
 from schemas.base import Message
+from schemas.events import Event
 from schemas.task import GoalState
 from schemas.world import RobotState, TrackedObject, TrackedPedestrian
 
-__all__ = ["GoalView", "HealthView", "PlanView", "StateView"]
+__all__ = ["GoalStatusEvent", "GoalView", "HealthView", "PlanView", "StateView", "StreamEvent"]
 
 
 class PlanView(Message):
@@ -27,6 +30,7 @@ class GoalView(Message):
     reason: str | None = None
     plans: list[PlanView]
     current_action: str | None = None
+    step: int = Field(default=0, ge=0, description="actions of the goal done so far")
     progress: float = Field(ge=0, le=1)
 
 
@@ -43,3 +47,19 @@ class HealthView(Message):
     schema_name = "smmp.rest.HealthView"
     ok: bool
     services: dict[str, bool]
+
+
+class GoalStatusEvent(Message):
+    """On ``/v1/events``: a goal's status changed (beside the bus's :class:`Event` s)."""
+
+    schema_name = "smmp.rest.GoalStatusEvent"
+    kind: Literal["goal_status"] = "goal_status"
+    goal_id: str
+    status: GoalState
+    current_action: str | None = None
+    progress: float = Field(ge=0, le=1)
+    reason: str | None = None
+
+
+StreamEvent = Annotated[Event | GoalStatusEvent, Field(discriminator="kind")]
+"""What one server-sent event of ``/v1/events`` carries as its data, told apart by ``kind``."""

@@ -8,7 +8,6 @@ Prints the story, writes an MCAP and plots, and exits 0 only when the final fact
 
 from __future__ import annotations
 
-import os
 import shutil
 import time
 from pathlib import Path
@@ -64,23 +63,17 @@ def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
         print(f"all healthy after {time.monotonic() - start:.0f} s: {', '.join(launcher.alive())}")
         story = Story(f"http://127.0.0.1:{port}", printer=lambda s: print(s, flush=True))
         story.triggers = fig6_triggers()
-        time.sleep(1.0)
         print(f"goal: {' '.join(GOAL)}")
-        goal_id = story.submit(GOAL)
-        goal = story.wait(goal_id, timeout)
+        goal = story.wait(story.submit(GOAL).id, timeout)
         state = story.state()
-        holds = set(GOAL) <= set(state["facts"])
+        holds = set(GOAL) <= set(state.facts)
+        print(f"\ngoal {goal.id}: {goal.status}" + (f" ({goal.reason})" if goal.reason else ""))
+        for plan in goal.plans:
+            print(f"  plan v{plan.version} ({plan.reason}): {', '.join(plan.actions)}")
+        print(f"final facts: {' '.join(state.facts)}")
         print(
-            f"\ngoal {goal_id}: {goal['status']}"
-            + (f" ({goal['reason']})" if goal.get("reason") else "")
-        )
-        for plan in goal["plans"]:
-            print(f"  plan v{plan['version']} ({plan['reason']}): {', '.join(plan['actions'])}")
-        print(f"final facts: {' '.join(state['facts'])}")
-        collisions = [e for e in story.events if e.get("kind") == "collision"]
-        print(
-            f"interventions: {len(story.interventions)}, replans: {len(goal['plans']) - 1}, "
-            f"collision events: {len(collisions)}"
+            f"interventions: {len(story.interventions)}, replans: {len(goal.plans) - 1}, "
+            f"collision events: {len(story.collisions())}"
         )
     finally:
         if story is not None:
@@ -94,16 +87,6 @@ def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
         + ", ".join(str(p) for p in plots)
     )
     print(f"wall time: {time.monotonic() - start:.0f} s")
-    ok = goal["status"] == "succeeded" and holds
+    ok = goal.status == "succeeded" and holds
     print("demo: the goal holds" if ok else "demo: FAILED")
     return 0 if ok else 1
-
-
-def add_parser(sub) -> None:
-    demo = sub.add_parser("demo", help="the Fig. 6 tea-can task with two interventions")
-    demo.add_argument("--scene", default="household")
-    demo.add_argument("--clock", choices=["lockstep", "realtime"], default="lockstep")
-    demo.add_argument(
-        "--output", type=Path, default=Path(os.environ.get("SMMP_DEMO_OUTPUT", "demo_output"))
-    )
-    demo.add_argument("--timeout", type=float, default=900.0, help="wall s for the goal")

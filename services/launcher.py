@@ -22,7 +22,6 @@ from pathlib import Path
 
 from services import topics
 from services.bus import Router
-from services.settings import REPO_ROOT
 
 __all__ = ["SERVICES", "Launcher", "free_endpoint"]
 
@@ -120,7 +119,6 @@ class Launcher:
             out = child.log_path.open("ab")
         child.process = subprocess.Popen(
             child.argv,
-            cwd=REPO_ROOT,
             env=self.env,
             stdout=out,
             stderr=subprocess.STDOUT,

@@ -1,17 +1,39 @@
-"""Settings shared by every service, read from the environment (``SMMP_*``) and CLI flags."""
+"""Settings shared by every service, read from the environment (``SMMP_*``) and CLI flags.
+
+Files a run writes go under the user's data and cache directories (platformdirs), never into
+the installed package: ``SMMP_DATA_DIR`` (goals, recordings) and ``SMMP_CACHE_DIR`` (the
+MPC's compiled linearization) override them.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import Literal
 
+import platformdirs
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-__all__ = ["DEFAULT_ROUTER", "REPO_ROOT", "BusSettings", "ServiceSettings"]
+__all__ = [
+    "DEFAULT_ROUTER",
+    "BusSettings",
+    "ServiceSettings",
+    "default_cache_dir",
+    "default_data_dir",
+]
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_ROUTER = "tcp/127.0.0.1:7447"
+APP_NAME = "smmp"
+
+
+def default_data_dir() -> Path:
+    """Where goals and recordings live unless ``SMMP_DATA_DIR`` says otherwise."""
+    return platformdirs.user_data_path(APP_NAME)
+
+
+def default_cache_dir() -> Path:
+    """Where rebuildable artefacts live unless ``SMMP_CACHE_DIR`` says otherwise."""
+    return platformdirs.user_cache_path(APP_NAME)
 
 
 class BusSettings(BaseSettings):
@@ -32,8 +54,9 @@ class ServiceSettings(BaseSettings):
 
     model_config = SettingsConfigDict(env_prefix="SMMP_", extra="ignore")
 
-    scene: str = "household"
+    scene: str = Field(default="household", description="a scene's name or a YAML file's path")
     clock: Literal["lockstep", "realtime"] = "lockstep"
     log_level: str = "INFO"
-    data_dir: Path = Field(default=REPO_ROOT / ".data")
+    data_dir: Path = Field(default_factory=default_data_dir)
+    cache_dir: Path = Field(default_factory=default_cache_dir)
     health_period: float = Field(default=1.0, gt=0, description="s between health reports")

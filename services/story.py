@@ -1,15 +1,15 @@
 """Driving the system through its REST API as a user would: submit a goal, follow the events,
-intervene when a condition holds. Shared by ``make demo``, the CLI and the end-to-end tests."""
+intervene when a condition holds. Shared by ``make demo``, the CLI and the end-to-end tests;
+it speaks through :class:`services.client.Client`."""
 
 from __future__ import annotations
 
-import json
 import threading
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-import httpx
+from schemas import Event, GoalStatusEvent, GoalView, StateView, StreamEvent
+from services.client import ApiError, Client
 
 __all__ = ["Story", "Trigger"]
 
@@ -32,43 +32,44 @@ class Story:
     base_url: str
     printer: Callable[[str], None] = print
     token: str | None = None
-    events: list[dict] = field(default_factory=list)
+    connect_timeout: float = 30.0
+    events: list[StreamEvent] = field(default_factory=list)
     triggers: list[Trigger] = field(default_factory=list)
     runs: dict[str, int] = field(default_factory=dict)
     current: str | None = None
     interventions: list[dict] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        headers = {"Authorization": f"Bearer {self.token}"} if self.token else {}
-        self.client = httpx.Client(base_url=self.base_url, timeout=30.0, headers=headers)
+        self.api = Client(self.base_url, token=self.token)
         self._stop = threading.Event()
+        self._connected = threading.Event()
         self._lock = threading.Lock()
         self._thread = threading.Thread(target=self._listen, daemon=True)
         self._thread.start()
+        # what happens after the goal is submitted must be seen: wait for the stream to open
+        if not self._connected.wait(self.connect_timeout):
+            raise TimeoutError(f"no event stream from {self.base_url}/v1/events")
 
     def _listen(self) -> None:
-        while not self._stop.is_set():
-            try:
-                with httpx.stream("GET", f"{self.base_url}/v1/events", timeout=None) as resp:
-                    kind = None
-                    for line in resp.iter_lines():
-                        if self._stop.is_set():
-                            return
-                        if line.startswith("event:"):
-                            kind = line[6:].strip()
-                        elif line.startswith("data:"):
-                            self._on_event(kind, json.loads(line[5:]))
-            except httpx.HTTPError:
-                time.sleep(0.5)
+        with Client(self.base_url, token=self.token) as stream:
+            for event in stream.events(stop=self._stop, on_connect=self._connected.set):
+                self._on_event(event)
 
-    def _on_event(self, kind: str | None, event: dict) -> None:
+    def _on_event(self, event: StreamEvent) -> None:
         with self._lock:
             self.events.append(event)
-        k = event.get("kind")
+        if isinstance(event, GoalStatusEvent):
+            if self.current is not None:
+                self._maybe_intervene(event)
+            return
+        self._tell(event)
+
+    def _tell(self, event: Event) -> None:
+        k = event.kind
         if k == "action_start":
-            self.current = event["data"].get("action")
+            self.current = event.data.get("action")
             self.runs[self.current] = self.runs.get(self.current, 0) + 1
-            self.printer(f"  [t={event['stamp']:6.1f} s] action  {self.current} ...")
+            self.printer(f"  [t={event.stamp:6.1f} s] action  {self.current} ...")
             for trig in self.triggers:
                 if (
                     not trig.done
@@ -77,16 +78,12 @@ class Story:
                 ):
                     threading.Timer(trig.delay, self._fire, args=(trig,)).start()
         elif k == "action_end":
-            ok = "done" if event["data"].get("success") else "FAILED"
-            self.printer(
-                f"  [t={event['stamp']:6.1f} s] action  {event['data'].get('action')} {ok}"
-            )
-        elif k in ("plan", "replan") or k in ("intervention", "collision", "safe_stop", "warning"):
-            self.printer(f"  [t={event['stamp']:6.1f} s] {k:7s} {event['message']}")
-        elif k == "goal_status" and self.current is not None:
-            self._maybe_intervene(event)
+            ok = "done" if event.data.get("success") else "FAILED"
+            self.printer(f"  [t={event.stamp:6.1f} s] action  {event.data.get('action')} {ok}")
+        elif k in ("plan", "replan", "intervention", "collision", "safe_stop", "warning"):
+            self.printer(f"  [t={event.stamp:6.1f} s] {k:7s} {event.message}")
 
-    def _maybe_intervene(self, status: dict) -> None:
+    def _maybe_intervene(self, status: GoalStatusEvent) -> None:
         for trig in self.triggers:
             if trig.done or self.current != trig.action:
                 continue
@@ -94,9 +91,9 @@ class Story:
                 continue
             # the second status of the action carries progress: the robot is moving
             if trig.armed_at is None:
-                trig.armed_at = status.get("progress", 0.0)
+                trig.armed_at = status.progress
                 continue
-            if status.get("progress", 0.0) <= trig.armed_at:
+            if status.progress <= trig.armed_at:
                 continue
             self._fire(trig)
 
@@ -109,27 +106,28 @@ class Story:
 
     def _intervene(self, body: dict) -> None:
         self.printer(f"  [human]        {body}")
-        resp = self.client.post("/v1/interventions", json=body)
-        self.interventions.append({"body": body, "status": resp.status_code, "reply": resp.json()})
+        try:
+            reply = self.api.intervene(body)
+            record = {"body": body, "status": 200, "reply": reply.model_dump(mode="json")}
+        except ApiError as err:
+            record = {"body": body, "status": err.status, "reply": {"detail": err.detail}}
+        self.interventions.append(record)
 
     # --- the user's side ------------------------------------------------------------------
-    def submit(self, facts: list[str]) -> str:
-        resp = self.client.post("/v1/goals", json={"facts": facts})
-        resp.raise_for_status()
-        return resp.json()["id"]
+    def submit(self, facts: list[str]) -> GoalView:
+        return self.api.submit(facts)
 
-    def wait(self, goal_id: str, timeout: float) -> dict:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            goal = self.client.get(f"/v1/goals/{goal_id}").json()
-            if goal.get("status") in ("succeeded", "failed"):
-                return goal
-            time.sleep(0.5)
-        raise TimeoutError(f"goal {goal_id} did not finish within {timeout:.0f} s")
+    def wait(self, goal_id: str, timeout: float) -> GoalView:
+        return self.api.wait(goal_id, timeout)
 
-    def state(self) -> dict:
-        return self.client.get("/v1/state").json()
+    def state(self) -> StateView:
+        return self.api.state()
+
+    def collisions(self) -> list[Event]:
+        """The collision events seen so far."""
+        with self._lock:
+            return [e for e in self.events if isinstance(e, Event) and e.kind == "collision"]
 
     def close(self) -> None:
         self._stop.set()
-        self.client.close()
+        self.api.close()

@@ -12,7 +12,8 @@ import pytest
 
 from services.bus import Bus, Router
 from services.launcher import free_endpoint
-from services.settings import REPO_ROOT, BusSettings
+from services.settings import BusSettings
+from tests import REPO_ROOT
 
 
 @pytest.fixture

@@ -22,6 +22,7 @@ from schemas import (
     GoalRequest,
     GoalState,
     GoalStatus,
+    GoalStatusEvent,
     GoalView,
     GroundTruth,
     Health,
@@ -132,4 +133,5 @@ SAMPLES: list[Message] = [
     GoalView(id="g1", facts=["(closed cabinet)"], status=GoalState.queued, plans=[], progress=0.0),
     StateView(facts=["(closed cabinet)"], objects=[], robot=ROBOT, pedestrians=[]),
     HealthView(ok=True, services={"sim": True}),
+    GoalStatusEvent(goal_id="g1", status=GoalState.executing, current_action="pick", progress=0.5),
 ]

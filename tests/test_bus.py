@@ -14,7 +14,8 @@ import pytest
 
 from schemas import Health, Pose
 from services.bus import Bus, BusTimeout, RemoteError
-from services.settings import REPO_ROOT, BusSettings
+from services.settings import BusSettings
+from tests import REPO_ROOT
 from tests.conftest import wait_for
 
 

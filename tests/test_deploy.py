@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import time
 
 import pytest
 import yaml
 
 from services.launcher import SERVICES
-from services.settings import REPO_ROOT
+from tests import REPO_ROOT
+from tests.conftest import wait_for
 
 COMPOSE = REPO_ROOT / "deploy" / "docker-compose.yml"
 
@@ -53,3 +55,31 @@ def test_zenoh_configs_parse_as_json5_subset():
             line for line in path.read_text().splitlines() if not line.strip().startswith("//")
         )
         assert "mode" in text and "endpoints" in text
+
+
+@pytest.mark.service
+def test_the_healthcheck_sees_a_wedged_loop_behind_a_live_token(spawn, client):
+    from services.healthcheck import check
+
+    node = spawn("tests.nodes.wedged", "--after", "4")
+    wait_for(lambda: client.alive("smmp/health/wedged"), 30, "the node's token")
+    assert check(client, "wedged", timeout=3.0) is None  # up, and its loop reports
+    time.sleep(5.0)  # past --after: the loop hangs in a handler
+    assert client.alive("smmp/health/wedged"), "the token outlives the loop"
+    problem = check(client, "wedged", timeout=3.0)
+    assert problem is not None and "no health report" in problem
+    assert check(client, "nobody", timeout=1.0) == "no liveliness token"
+    node.kill()  # a wedged loop cannot honour SIGTERM either
+
+
+def test_the_image_installs_the_wheel_from_the_lock_and_runs_as_its_own_user():
+    dockerfile = (REPO_ROOT / "deploy" / "Dockerfile").read_text()
+    assert "sh deploy/install.sh wheel" in dockerfile and "install.sh install" in dockerfile
+    assert "constraints.txt" in dockerfile and "USER smmp" in dockerfile
+    assert "COPY tests" not in dockerfile and "WORKDIR /app" not in dockerfile
+    ignored = (REPO_ROOT / ".dockerignore").read_text().split()
+    assert {".git", ".venv", "tests"} <= set(ignored)
+    spec = _compose()
+    assert spec["x-service"]["init"] is True
+    for name in SERVICES:
+        assert spec["services"][name]["init"] is True

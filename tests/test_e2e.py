@@ -37,7 +37,6 @@ def stack(tmp_path) -> Iterator[tuple[Launcher, Story]]:
         assert launcher.wait_healthy(300) == [], "the stack did not come up"
         supervisor.start()
         story = Story(f"http://127.0.0.1:{port}", printer=lambda _s: None)
-        time.sleep(1.0)
         yield launcher, story
     finally:
         stop.set()
@@ -46,22 +45,18 @@ def stack(tmp_path) -> Iterator[tuple[Launcher, Story]]:
         launcher.shutdown()
 
 
-def _collisions(story: Story) -> list[dict]:
-    return [e for e in story.events if e.get("kind") == "collision"]
-
-
 def test_figure_6_story_through_the_rest_api(stack):
     _, story = stack
     story.triggers = fig6_triggers()
-    goal = story.wait(story.submit(GOAL), timeout=1500)
-    assert goal["status"] == "succeeded", goal.get("reason")
-    assert set(GOAL) <= set(story.state()["facts"])
+    goal = story.wait(story.submit(GOAL).id, timeout=1500)
+    assert goal.status == "succeeded", goal.reason
+    assert set(GOAL) <= set(story.state().facts)
     assert [i["status"] for i in story.interventions] == [200, 200]
-    reasons = [p["reason"] for p in goal["plans"]]
-    assert len(goal["plans"]) >= 3
+    reasons = [p.reason for p in goal.plans]
+    assert len(goal.plans) >= 3
     assert any("+(on tea_can desk)" in r for r in reasons), reasons
     assert any("+(open cabinet)" in r for r in reasons), reasons
-    assert not _collisions(story), _collisions(story)
+    assert not story.collisions(), story.collisions()
 
 
 def test_a_pedestrian_added_mid_action_is_avoided(stack):
@@ -78,10 +73,10 @@ def test_a_pedestrian_added_mid_action_is_avoided(stack):
             },
         )
     ]
-    goal = story.wait(story.submit(["(open cabinet)"]), timeout=900)
-    assert goal["status"] == "succeeded", goal.get("reason")
+    goal = story.wait(story.submit(["(open cabinet)"]).id, timeout=900)
+    assert goal.status == "succeeded", goal.reason
     assert story.interventions and story.interventions[0]["status"] == 200
-    hits = [e for e in _collisions(story) if "pedestrian" in e["message"]]
+    hits = [e for e in story.collisions() if "pedestrian" in e.message]
     assert not hits, hits
 
 
@@ -102,8 +97,8 @@ def test_killing_the_mpc_and_the_motion_planner_mid_action_is_survived(stack):
         killed.append("motion_planner")
 
     threading.Thread(target=killer, daemon=True).start()
-    goal = story.wait(story.submit(["(open cabinet)"]), timeout=1200)
+    goal = story.wait(story.submit(["(open cabinet)"]).id, timeout=1200)
     assert killed == ["mpc", "motion_planner"]
-    assert goal["status"] == "succeeded", goal.get("reason")
+    assert goal.status == "succeeded", goal.reason
     assert launcher.children["mpc"].restarts >= 1
     assert launcher.children["motion_planner"].restarts >= 1

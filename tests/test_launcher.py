@@ -10,7 +10,7 @@ import time
 import pytest
 
 from services.launcher import Launcher, free_endpoint
-from services.settings import REPO_ROOT
+from tests import REPO_ROOT
 from tests.conftest import wait_for
 
 
@@ -51,8 +51,7 @@ def test_services_up_check_exits_zero_when_all_are_healthy(tmp_path):
             "--endpoint",
             free_endpoint(),
             "--services",
-            "perception",
-            "state_validator",
+            "perception,state_validator",
             "--log-dir",
             str(tmp_path),
         ],

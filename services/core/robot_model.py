@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
-from services.settings import REPO_ROOT
+from services.assets import robots_dir
 
 __all__ = [
     "ARM_JOINTS",
@@ -27,7 +27,7 @@ __all__ = [
     "load_robot",
 ]
 
-ROBOTS_DIR = REPO_ROOT / "robots"
+ROBOTS_DIR = robots_dir()
 BASE_JOINTS = ("base_x", "base_y", "base_theta")
 ARM_JOINTS = (
     "shoulder_pan_joint",

@@ -268,14 +268,33 @@ def _object(spec: dict, base: Path) -> SceneObject:
 
 
 def load_scene(scene: str | Path) -> Scene:
-    """Load ``robots/scenes/<scene>.yaml`` (or a path to a scene file)."""
+    """Load ``robots/scenes/<scene>.yaml`` (or a path to a scene file).
+
+    Raises :class:`SceneError` naming the file and what is wrong (a missing key, a value of
+    the wrong shape, an unknown joint or link, a URDF that is not there)."""
     path = Path(scene)
     if not path.suffix:
         path = ROBOTS_DIR / "scenes" / f"{scene}.yaml"
     if not path.exists():
         available = sorted(p.stem for p in (ROBOTS_DIR / "scenes").glob("*.yaml"))
         raise SceneError(f"no scene {str(scene)!r}; available: {available}")
-    spec = yaml.safe_load(path.read_text())
+    try:
+        spec = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise SceneError(f"{path}: not YAML: {err}") from None
+    if not isinstance(spec, dict):
+        raise SceneError(f"{path}: a scene is a mapping of name, robot, bounds, objects, walls")
+    try:
+        return _scene(spec, path)
+    except SceneError as err:
+        raise SceneError(f"{path}: {err}") from None
+    except KeyError as err:
+        raise SceneError(f"{path}: missing key {err.args[0]!r}") from None
+    except (TypeError, ValueError, AttributeError) as err:
+        raise SceneError(f"{path}: {err}") from None
+
+
+def _scene(spec: dict, path: Path) -> Scene:
     robots_dir = ROBOTS_DIR
     robot = spec["robot"]
     objects = {}

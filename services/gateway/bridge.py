@@ -4,7 +4,10 @@ state, live events for server-sent-event clients, and the services' liveliness."
 from __future__ import annotations
 
 import asyncio
+import secrets
 import threading
+from collections import deque
+from dataclasses import dataclass
 from typing import Any
 
 from schemas import (
@@ -14,6 +17,7 @@ from schemas import (
     GoalQuery,
     GoalRequest,
     GoalStatus,
+    GoalStatusEvent,
     InterventionCommand,
     InterventionReply,
     TrackedState,
@@ -25,22 +29,39 @@ from services.core.scene import Scene
 from services.launcher import SERVICES
 from services.task_planner.domain import VkcDomain
 
-__all__ = ["GatewayBridge", "ServiceUnavailable"]
+__all__ = ["GatewayBridge", "ServiceUnavailable", "StreamItem"]
 
 
 class ServiceUnavailable(RuntimeError):
     """The service that must answer did not (it is down or restarting)."""
 
 
+@dataclass(frozen=True)
+class StreamItem:
+    """One server-sent event: its id (``<run>-<sequence>``), kind and JSON data."""
+
+    id: str
+    kind: str
+    data: dict[str, Any]
+
+
 class GatewayBridge:
-    def __init__(self, bus: Bus, scene: Scene, query_timeout: float = 10.0) -> None:
-        """``query_timeout`` (s): how long a service may take to answer before a 503."""
+    def __init__(
+        self, bus: Bus, scene: Scene, query_timeout: float = 10.0, history: int = 2000
+    ) -> None:
+        """``query_timeout`` (s): how long a service may take to answer before a 503.
+        ``history``: how many events a client that reconnects with ``Last-Event-ID`` can
+        catch up on."""
         self.bus, self.scene, self.query_timeout = bus, scene, query_timeout
         self.domain = VkcDomain(scene)
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
         self.tracked: TrackedState | None = None
         self.listeners: list[tuple[asyncio.AbstractEventLoop, asyncio.Queue]] = []
+        # ids of another gateway run are not comparable with ours: they carry the run's token
+        self.run_token = secrets.token_hex(4)
+        self._sequence = 0
+        self.history: deque[tuple[int, StreamItem]] = deque(maxlen=history)
         bus.subscribe(bus.key(topics.EVENTS), Event, self._on_event)
         bus.subscribe(bus.key(topics.FACTS), FactSet, self._on_facts)
         bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
@@ -53,35 +74,47 @@ class GatewayBridge:
     def _on_tracked(self, state: TrackedState) -> None:
         self.tracked = state
 
-    def _broadcast(self, payload: dict[str, Any]) -> None:
+    def _broadcast(self, kind: str, data: dict[str, Any]) -> None:
+        # numbered, remembered and handed to every listener under one lock: ids stay in order
+        # and a client that registers in between misses nothing and sees nothing twice
         with self.lock:
-            listeners = list(self.listeners)
-        for loop, queue in listeners:
-            try:
-                loop.call_soon_threadsafe(queue.put_nowait, payload)
-            except RuntimeError:  # the client's loop has gone
-                self.remove_listener(queue)
+            self._sequence += 1
+            item = StreamItem(f"{self.run_token}-{self._sequence}", kind, data)
+            self.history.append((self._sequence, item))
+            for loop, queue in list(self.listeners):
+                try:
+                    loop.call_soon_threadsafe(queue.put_nowait, item)
+                except RuntimeError:  # the client's loop has gone
+                    self.listeners = [(lp, q) for lp, q in self.listeners if q is not queue]
 
     def _on_event(self, event: Event) -> None:
-        self._broadcast(event.model_dump(mode="json"))
+        self._broadcast(event.kind, event.model_dump(mode="json"))
 
     def _on_status(self, status: GoalStatus) -> None:
-        self._broadcast(
-            {
-                "kind": "goal_status",
-                "goal_id": status.id,
-                "status": status.status.value,
-                "current_action": status.current_action,
-                "progress": status.progress,
-                "reason": status.reason,
-            }
+        event = GoalStatusEvent(
+            goal_id=status.id,
+            status=status.status,
+            current_action=status.current_action,
+            progress=status.progress,
+            reason=status.reason,
         )
+        self._broadcast(event.kind, event.model_dump(mode="json"))
 
-    def add_listener(self) -> asyncio.Queue:
+    def add_listener(self, last_event_id: str | None = None) -> tuple[asyncio.Queue, list]:
+        """A queue of live :class:`StreamItem` s, and the remembered ones after
+        ``last_event_id`` (all of them when the id is from another gateway run; none
+        without an id)."""
         queue: asyncio.Queue = asyncio.Queue(maxsize=1000)
         with self.lock:
             self.listeners.append((asyncio.get_running_loop(), queue))
-        return queue
+            backlog = self._after(last_event_id) if last_event_id else []
+        return queue, backlog
+
+    def _after(self, last_event_id: str) -> list[StreamItem]:
+        run, _, sequence = last_event_id.strip().rpartition("-")
+        if run != self.run_token or not sequence.isdigit():
+            return [item for _, item in self.history]
+        return [item for n, item in self.history if n > int(sequence)]
 
     def remove_listener(self, queue: asyncio.Queue) -> None:
         with self.lock:

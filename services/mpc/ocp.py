@@ -18,6 +18,7 @@ import hashlib
 import shutil
 import subprocess
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -25,11 +26,14 @@ import numpy as np
 from services.core.robot_model import RobotModel
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
-from services.settings import REPO_ROOT
+from services.settings import ServiceSettings
 
-__all__ = ["Ocp", "OcpLayout"]
+__all__ = ["Ocp", "OcpLayout", "compiled_cache"]
 
-CACHE = REPO_ROOT / ".cache" / "mpc"
+
+def compiled_cache() -> Path:
+    """The folder of compiled linearizations: ``$SMMP_CACHE_DIR/mpc``."""
+    return ServiceSettings().cache_dir / "mpc"
 
 
 @dataclass(frozen=True)
@@ -214,13 +218,14 @@ class Ocp:
     def compiled(self) -> ca.Function:
         """The linearization as compiled C (gcc -O2), built once and cached on disk."""
         name = f"mpc_{'base' if self.base_only else 'whole'}_{self._hash()}"
-        so = CACHE / f"{name}.so"
+        cache = compiled_cache()
+        so = cache / f"{name}.so"
         if not so.exists() and shutil.which("gcc"):
-            CACHE.mkdir(parents=True, exist_ok=True)
-            c_file = CACHE / f"{name}.c"
+            cache.mkdir(parents=True, exist_ok=True)
+            c_file = cache / f"{name}.c"
             gen = ca.CodeGenerator(c_file.name, {"with_header": False})
             gen.add(self.qp_data)
-            gen.generate(str(CACHE) + "/")
+            gen.generate(str(cache) + "/")
             tmp = so.with_suffix(".so.tmp")
             subprocess.run(
                 ["gcc", "-O2", "-fPIC", "-shared", str(c_file), "-o", str(tmp)],

@@ -41,13 +41,13 @@ class RecorderNode(Node):
         )
 
     def setup(self) -> None:
+        self.scene = load_scene(self.settings.scene)
         out = getattr(self.options, "output", None)
         if out is None:
             stamp = time.strftime("%Y%m%d-%H%M%S")
-            out = self.settings.data_dir / "recordings" / f"{self.settings.scene}-{stamp}.mcap"
+            out = self.settings.data_dir / "recordings" / f"{self.scene.name}-{stamp}.mcap"
         self.recorder = McapRecorder(out)
         self.period = 1.0 / getattr(self.options, "high_rate", 20.0)
-        self.scene = load_scene(self.settings.scene)
         self.robot = load_robot(self.scene.robot.urdf, self.scene.robot.spheres)
         self.last_kept: dict[str, float] = {}
         self.high = {self.key(t) for t in HIGH_RATE}

@@ -10,12 +10,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from schemas import parse_fact
+from services.assets import pddl_dir
 from services.core.scene import Scene
-from services.settings import REPO_ROOT
 
 __all__ = ["DOMAIN_PATH", "GOAL_PREDICATES", "GoalError", "VkcDomain"]
 
-DOMAIN_PATH = REPO_ROOT / "pddl" / "vkc_domain.pddl"
+DOMAIN_PATH = pddl_dir() / "vkc_domain.pddl"
 # predicates a goal may use, with their arity
 GOAL_PREDICATES = {"on": 2, "inside": 2, "open": 1, "closed": 1, "holding": 1, "handempty": 0}
 STATE_PREDICATES = {"on", "inside", "open", "closed", "holding", "handempty"}

@@ -30,9 +30,11 @@ class TaskPlannerNode(Node):
     description = "Fast Downward over the VKC domain; runs and replans goals (Sec. II-A, II-C)."
 
     def setup(self) -> None:
-        self.domain = VkcDomain(load_scene(self.settings.scene))
+        scene = load_scene(self.settings.scene)
+        self.domain = VkcDomain(scene)
         self.planner = FastDownward(self.domain.path)
-        self.store = GoalStore(self.settings.data_dir / "goals" / self.settings.scene)
+        # keyed by the scene's name: ``--scene`` may be a path to a file of the user's
+        self.store = GoalStore(self.settings.data_dir / "goals" / scene.name)
         self.lock = threading.Lock()
         self.goals: dict[str, GoalStatus] = {g.id: g for g in self.store.load_all()}
         self.queue: deque[str] = deque(g.id for g in self.goals.values() if g.status in ACTIVE)

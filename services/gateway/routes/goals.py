@@ -65,5 +65,6 @@ def get_goal(goal_id: str, b: GatewayBridge = Depends(bridge)) -> GoalView:
         reason=goal.reason,
         plans=plans,
         current_action=goal.current_action,
+        step=goal.action_index,
         progress=goal.progress,
     )

@@ -1,0 +1,1 @@
+"""The VKC planning domain (PDDL): package data of smmp."""

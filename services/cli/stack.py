@@ -1,0 +1,105 @@
+"""``smmp up``, ``smmp demo``, ``smmp bench``: the whole stack on this machine."""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import os
+import signal
+import threading
+from pathlib import Path
+from typing import Annotated, Literal
+
+import typer
+
+from services.launcher import SERVICES, Launcher
+from services.settings import DEFAULT_ROUTER, ServiceSettings
+
+__all__ = ["bench", "demo", "up"]
+
+_defaults = ServiceSettings()
+Clock = Literal["lockstep", "realtime"]
+
+SceneOption = Annotated[
+    str, typer.Option(help="a scene's name (robots/scenes) or a YAML file's path; env SMMP_SCENE")
+]
+ClockOption = Annotated[
+    Clock,
+    typer.Option(help="lockstep: deterministic, as fast as it goes; realtime: wall clock"),
+]
+
+
+def _service_names(names: list[str] | None) -> list[str]:
+    """``--services a,b --services c`` -> [a, b, c], each checked against the services."""
+    chosen = [n for item in names or [] for n in item.split(",") if n] or list(SERVICES)
+    unknown = sorted(set(chosen) - set(SERVICES))
+    if unknown:
+        raise typer.BadParameter(f"unknown {unknown}; the services are {', '.join(SERVICES)}")
+    return chosen
+
+
+def up(
+    scene: SceneOption = _defaults.scene,
+    clock: ClockOption = _defaults.clock,
+    endpoint: Annotated[str, typer.Option(help="the router's listen endpoint")] = DEFAULT_ROUTER,
+    services: Annotated[
+        list[str] | None,
+        typer.Option(help=f"a subset of {', '.join(SERVICES)} (repeat, or comma-separated)"),
+    ] = None,
+    log_dir: Annotated[
+        Path | None, typer.Option(help="each service's output (default: <data dir>/logs)")
+    ] = None,
+    timeout: Annotated[float, typer.Option(help="s to wait until every service is up")] = 60.0,
+    check: Annotated[bool, typer.Option(help="exit 0 once every service is up")] = False,
+) -> None:
+    """Start the Zenoh router and every service; Ctrl-C or SIGTERM stops them all."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    launcher = Launcher(
+        services=_service_names(services),
+        scene=scene,
+        clock=clock,
+        endpoint=endpoint,
+        log_dir=log_dir or ServiceSettings().data_dir / "logs",
+    )
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    launcher.start()
+    try:
+        missing = launcher.wait_healthy(timeout)
+        if missing:
+            logging.error("not healthy after %.0f s: %s", timeout, ", ".join(missing))
+            raise typer.Exit(1)
+        logging.info("all services healthy: %s", ", ".join(launcher.alive()))
+        if not check:
+            launcher.supervise(stop)
+    finally:
+        launcher.shutdown()
+
+
+def demo(
+    scene: SceneOption = "household",
+    clock: ClockOption = "lockstep",
+    output: Annotated[
+        Path, typer.Option(help="recording, plots and logs; env SMMP_DEMO_OUTPUT")
+    ] = Path(os.environ.get("SMMP_DEMO_OUTPUT", "demo_output")),
+    timeout: Annotated[float, typer.Option(help="wall s for the goal")] = 900.0,
+) -> None:
+    """The Fig. 6 tea-can task with two human interventions, through the REST API."""
+    from services.demo import run_demo
+
+    raise typer.Exit(run_demo(scene, clock, output, timeout))
+
+
+def bench(
+    names: Annotated[
+        list[str] | None, typer.Argument(help="bus, sim, motion, task, mpc (default all)")
+    ] = None,
+) -> None:
+    """Run the benchmarks: figures printed and written to .bench/results.json."""
+    try:
+        runner = importlib.import_module("benchmarks.__main__")
+    except ModuleNotFoundError:
+        typer.echo("the benchmarks ship with the source checkout: run this from a clone", err=True)
+        raise typer.Exit(2) from None
+    raise typer.Exit(runner.main(list(names or [])))
