@@ -9,6 +9,7 @@ import pytest
 
 from schemas import GoalAccepted, GoalQuery, GoalRequest, GoalState, GoalStatus
 from services.bus import RemoteError
+from services.core.robot_model import ROBOTS_DIR
 from tests.conftest import wait_for
 
 
@@ -39,3 +40,21 @@ def test_refuses_unknown_names_and_keeps_goals_across_a_restart(router, client, 
     assert status.status in (GoalState.queued, GoalState.planning)
     with pytest.raises(RemoteError, match="unknown goal 'nope'"):
         client.query("smmp/robot/task_planner/goals/get", GoalQuery(id="nope"), GoalStatus)
+
+
+@pytest.mark.service
+def test_a_scene_given_by_path_keys_the_goal_store_by_the_scenes_name(client, spawn, tmp_path):
+    scene_file = tmp_path / "rooms" / "my_room.yaml"
+    scene_file.parent.mkdir()
+    scene_file.write_text((ROBOTS_DIR / "scenes" / "household.yaml").read_text())
+    data = tmp_path / "data"
+    proc = spawn("services.task_planner", "--scene", str(scene_file), "--data-dir", str(data))
+    # it used to call mkdir on the scene file's own path, and crash in a loop
+    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the task planner")
+    accepted = client.query(
+        "smmp/robot/task_planner/goals/submit",
+        GoalRequest(facts=["(closed cabinet)"], id="g"),
+        GoalAccepted,
+    )
+    assert accepted.accepted and proc.poll() is None
+    wait_for(lambda: (data / "goals" / "household" / "g.json").exists(), 10, "the goal file")
