@@ -29,6 +29,8 @@ from services.gateway.bridge import GatewayBridge
 from services.gateway.settings import GatewaySettings
 from tests.conftest import wait_for
 
+LOOPBACK = "http://127.0.0.1:8080"  # the Host a local client sends
+
 
 @pytest.fixture
 def doubles(client):
@@ -67,7 +69,7 @@ def doubles(client):
 @pytest.fixture
 def api(client):
     bridge = GatewayBridge(client, load_scene("household"))
-    with TestClient(create_app(bridge, GatewaySettings())) as test_client:
+    with TestClient(create_app(bridge, GatewaySettings()), base_url=LOOPBACK) as test_client:
         yield test_client, client
 
 
@@ -132,14 +134,15 @@ def test_interventions_validate_and_relay(api, doubles):
 def test_mutating_endpoints_need_a_token_off_loopback(client, doubles):
     bridge = GatewayBridge(client, load_scene("household"))
     app = create_app(bridge, GatewaySettings(host="0.0.0.0", token="s3cret"))
-    with TestClient(app) as http:
+    with TestClient(app, base_url=LOOPBACK) as http:
         body = {"facts": ["(closed cabinet)"]}
         assert http.post("/v1/goals", json=body).status_code == 401
         wrong = {"Authorization": "Bearer nope"}
         assert http.post("/v1/goals", json=body, headers=wrong).status_code == 401
         right = {"Authorization": "Bearer s3cret"}
         assert http.post("/v1/goals", json=body, headers=right).status_code == 202
-        assert http.get("/v1/state").status_code == 200  # reading needs no token
+        assert http.get("/v1/state").status_code == 401  # off loopback reading needs it too
+        assert http.get("/v1/state", headers=right).status_code == 200
 
 
 def test_state_health_and_events(api, doubles):
@@ -185,7 +188,8 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
         spawn(module, "--clock", "realtime", "--data-dir", str(tmp_path))
     wait_for(lambda: len(client.alive("smmp/health/*")) == 2, 60, "the sim and the planner")
     bridge = GatewayBridge(client, load_scene("household"))
-    app = create_app(bridge, GatewaySettings())
+    # schemathesis's ASGI transport sends Host: testserver
+    app = create_app(bridge, GatewaySettings(allowed_hosts=["testserver"]))
     schema = schemathesis.openapi.from_asgi("/openapi.json", app).exclude(path="/v1/events")
     from hypothesis import given
 
@@ -216,7 +220,7 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
 
 def test_a_service_that_does_not_answer_is_a_503(client):
     bridge = GatewayBridge(client, load_scene("household"), query_timeout=0.3)
-    with TestClient(create_app(bridge, GatewaySettings())) as http:
+    with TestClient(create_app(bridge, GatewaySettings()), base_url=LOOPBACK) as http:
         for resp in (
             http.post("/v1/goals", json={"facts": ["(closed cabinet)"]}),
             http.get("/v1/goals/g1"),

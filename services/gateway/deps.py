@@ -2,27 +2,27 @@
 
 from __future__ import annotations
 
-import secrets
-
-from fastapi import Header, HTTPException, Request, status
+from fastapi import Depends, HTTPException, Request, status
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from services.gateway.bridge import GatewayBridge
-from services.gateway.settings import GatewaySettings
+from services.gateway.guard import token_ok
 
-__all__ = ["bridge", "require_token"]
+__all__ = ["bearer", "bridge", "require_token"]
+
+# declares the scheme in OpenAPI; the check itself is token_ok, here and in the EdgeGuard
+bearer = HTTPBearer(auto_error=False, description="SMMP_GATEWAY_TOKEN; required off loopback")
 
 
 def bridge(request: Request) -> GatewayBridge:
     return request.app.state.bridge
 
 
-def require_token(request: Request, authorization: str | None = Header(default=None)) -> None:
-    settings: GatewaySettings = request.app.state.settings
-    if not settings.requires_token:
-        return
-    expected = settings.token
-    given = authorization.removeprefix("Bearer ").strip() if authorization else ""
-    if not expected or not secrets.compare_digest(given, expected):
+def require_token(
+    request: Request, credentials: HTTPAuthorizationCredentials | None = Depends(bearer)
+) -> None:
+    header = f"Bearer {credentials.credentials}" if credentials else None
+    if not token_ok(request.app.state.settings, header):
         raise HTTPException(
             status.HTTP_401_UNAUTHORIZED,
             "a valid bearer token is required",

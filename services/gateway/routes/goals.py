@@ -8,7 +8,7 @@ from pydantic import Field
 from schemas import GoalAccepted, GoalView, PlanView, parse_fact
 from schemas.base import Message
 from services.gateway.bridge import GatewayBridge
-from services.gateway.deps import bridge, require_token
+from services.gateway.deps import bridge
 from services.task_planner.domain import GoalError
 
 router = APIRouter(prefix="/v1/goals", tags=["goals"])
@@ -25,7 +25,6 @@ class GoalBody(Message):
     "",
     status_code=status.HTTP_202_ACCEPTED,
     response_model=GoalAccepted,
-    dependencies=[Depends(require_token)],
     responses={
         422: {"description": "a fact names an unknown predicate or object"},
         503: {"description": "the task planner does not answer"},
