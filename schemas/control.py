@@ -7,7 +7,7 @@ from typing import Literal
 from pydantic import Field
 
 from schemas.base import Message
-from schemas.geometry import Vec3
+from schemas.geometry import Finite, Vec3
 from schemas.motion import Trajectory
 
 __all__ = [
@@ -36,9 +36,10 @@ class VelocityCommand(Message):
 
     schema_name = "smmp.control.VelocityCommand"
     tick: int = Field(ge=0, description="the clock step this answers (lockstep)")
-    stamp: float
+    stamp: Finite
     base: Vec3 = Field(description="[vx, vy, wz] in the base frame (m/s, m/s, rad/s)")
-    arm: list[float] = Field(min_length=6, max_length=6, description="joint velocities (rad/s)")
+    # finite: one NaN applied once would make the simulated robot NaN for good
+    arm: list[Finite] = Field(min_length=6, max_length=6, description="joint velocities (rad/s)")
     mode: Literal["track", "hold", "brake", "safe_stop"] = "track"
     action_id: str | None = None
 

@@ -9,7 +9,7 @@ from pydantic import AfterValidator, Field
 
 from schemas.base import Message
 
-__all__ = ["Pose", "Quaternion", "Vec2", "Vec3"]
+__all__ = ["Finite", "Pose", "Quaternion", "Vec2", "Vec3"]
 
 
 def _finite(values: list[float]) -> list[float]:
@@ -25,6 +25,8 @@ def _unit_quaternion(q: list[float]) -> list[float]:
     return [v / norm for v in q]
 
 
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+"""A float that is neither NaN nor infinite (JSON parsers accept both)."""
 Vec2 = Annotated[list[float], Field(min_length=2, max_length=2), AfterValidator(_finite)]
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3), AfterValidator(_finite)]
 Quaternion = Annotated[

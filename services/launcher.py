@@ -1,14 +1,27 @@
 """The launcher: a Zenoh router on loopback and every service as its own supervised process.
 
-``python -m services up --scene household --clock lockstep`` starts the router in this process
-(the PyPI wheel runs ``mode: router``), starts each service, waits until every liveliness token
-is up, restarts a service that dies (exponential backoff, logged), and on Ctrl-C or SIGTERM
-stops them all: SIGTERM first, SIGKILL for whatever outlives the grace period.
+``smmp up --scene household --clock lockstep`` starts the router in this process (the PyPI
+wheel runs ``mode: router``), starts each service, waits until every liveliness token is up,
+and supervises them:
+
+- a service that dies is restarted with exponential backoff; ``crash_limit`` exits within
+  ``crash_window`` s mark it **failed**: it is not restarted again, an event says so, and
+  ``/healthz`` shows it down;
+- a service whose loop stops reporting its health for ``wedge_timeout`` s (a hung handler, a
+  SIGSTOP) is killed and restarted like a crash;
+- every child's output goes to ``<log dir>/<name>.log`` (default ``<data dir>/logs``);
+- children stop by themselves when the launcher is gone (even after ``kill -9``: each node
+  watches its parent, ``SMMP_PARENT_PID``), and a lock keeps a second stack off the same
+  data directory.
+
+On Ctrl-C or SIGTERM it stops them all: SIGTERM first, SIGKILL for whatever outlives the grace
+period.
 """
 
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import logging
 import os
 import signal
@@ -17,13 +30,17 @@ import subprocess
 import sys
 import threading
 import time
+from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import IO
 
+from schemas import Event, Health
 from services import topics
 from services.bus import Router
+from services.settings import default_data_dir
 
-__all__ = ["SERVICES", "Launcher", "free_endpoint"]
+__all__ = ["SERVICES", "Launcher", "StackRunning", "free_endpoint"]
 
 log = logging.getLogger("smmp.launcher")
 
@@ -46,6 +63,10 @@ def free_endpoint() -> str:
     return f"tcp/127.0.0.1:{port}"
 
 
+class StackRunning(RuntimeError):
+    """Another launcher holds the data directory's lock."""
+
+
 @dataclass
 class _Child:
     name: str
@@ -56,6 +77,9 @@ class _Child:
     started_at: float = 0.0
     log_path: Path | None = None
     exits: list[int] = field(default_factory=list)
+    crashes: deque[float] = field(default_factory=deque)  # monotonic times of recent exits
+    failed: bool = False
+    heartbeat: tuple[int, float] | None = None  # (pid, monotonic time) of its last report
 
 
 class Launcher:
@@ -72,7 +96,12 @@ class Launcher:
         log_dir: Path | None = None,
         root: str = "smmp",
         max_backoff: float = 10.0,
+        crash_limit: int = 5,
+        crash_window: float = 120.0,
+        wedge_timeout: float = 20.0,
     ) -> None:
+        """``crash_limit`` exits within ``crash_window`` s mark a service failed;
+        ``wedge_timeout`` s without a health report from its loop get it restarted."""
         self.endpoint = endpoint or "tcp/127.0.0.1:7447"
         self.root = root
         self.env = {
@@ -80,9 +109,15 @@ class Launcher:
             **(env or {}),
             "SMMP_ZENOH_MODE": "client",
             "PYTHONUNBUFFERED": "1",
+            "SMMP_PARENT_PID": str(os.getpid()),
         }
-        self.log_dir = log_dir
+        self.data_dir = Path(self.env.get("SMMP_DATA_DIR") or default_data_dir())
+        self.log_dir = log_dir or self.data_dir / "logs"
         self.max_backoff = max_backoff
+        self.crash_limit, self.crash_window = crash_limit, crash_window
+        self.wedge_timeout = wedge_timeout
+        self._data_lock: IO[str] | None = None
+        self._events = None  # the router's event publisher, from start()
         self.router: Router | None = None
         self._lock = threading.Lock()
         self._stopping = False
@@ -106,17 +141,50 @@ class Launcher:
 
     # --- lifecycle -----------------------------------------------------------------------
     def start(self) -> None:
+        self._lock_data_dir()
         self.router = Router([self.endpoint], root=self.root)
         log.info("zenoh router listening on %s", self.endpoint)
+        bus = self.router.bus
+        bus.subscribe(bus.key(topics.STATUS, "*"), Health, self._on_health)
+        self._events = bus.publisher(bus.key(topics.EVENTS), Event, lossless=True)
         for child in self.children.values():
             self._spawn(child)
 
+    def _lock_data_dir(self) -> None:
+        """One stack per data directory: two would run two planners on the same goals."""
+        self.data_dir.mkdir(parents=True, exist_ok=True)
+        handle = (self.data_dir / "stack.lock").open("a+")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.seek(0)
+            holder = handle.read().strip() or "?"
+            handle.close()
+            raise StackRunning(
+                f"a stack already runs on {self.data_dir} (launcher pid {holder})"
+            ) from None
+        handle.truncate(0)
+        handle.write(str(os.getpid()))
+        handle.flush()
+        self._data_lock = handle  # held (and so locked) until this process ends
+
+    def _on_health(self, health: Health) -> None:
+        child = self.children.get(health.service)
+        if child is not None:
+            child.heartbeat = (health.pid, time.monotonic())
+
+    def heartbeat_age(self, name: str) -> float | None:
+        """s since the running process of ``name`` last reported (None: not yet)."""
+        child = self.children[name]
+        if child.heartbeat is None or child.process is None:
+            return None
+        pid, at = child.heartbeat
+        return time.monotonic() - at if pid == child.process.pid else None
+
     def _spawn(self, child: _Child) -> None:
-        out = subprocess.DEVNULL
-        if self.log_dir is not None:
-            self.log_dir.mkdir(parents=True, exist_ok=True)
-            child.log_path = self.log_dir / f"{child.name}.log"
-            out = child.log_path.open("ab")
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        child.log_path = self.log_dir / f"{child.name}.log"
+        out = child.log_path.open("ab")
         child.process = subprocess.Popen(
             child.argv,
             env=self.env,
@@ -148,30 +216,53 @@ class Launcher:
         return sorted(missing)
 
     def poll(self) -> None:
-        """Restart any service that died, with exponential backoff."""
+        """Restart what died or wedged, with exponential backoff; fail a crash loop."""
         with self._lock:
             if self._stopping:
                 return
             now = time.monotonic()
             for child in self.children.values():
+                age = self.heartbeat_age(child.name)
+                if age is not None and age > self.wedge_timeout:
+                    log.warning("%s sent no health report for %.0f s: killing it", child.name, age)
+                    self._emit(f"{child.name} wedged (no health report for {age:.0f} s)")
+                    self.kill(child.name)
+                    child.process.wait(10)
                 proc = child.process
                 if proc is not None and proc.poll() is not None:
-                    child.exits.append(proc.returncode)
-                    child.restarts += 1
-                    if now - child.started_at > 30.0:
-                        child.restarts = 1  # it ran well for a while: forget old failures
-                    delay = min(self.max_backoff, 0.5 * 2 ** (child.restarts - 1))
-                    child.next_start = now + delay
-                    child.process = None
-                    log.warning(
-                        "%s exited with %s; restart #%d in %.1f s",
-                        child.name,
-                        proc.returncode,
-                        child.restarts,
-                        delay,
-                    )
-                if child.process is None and now >= child.next_start:
+                    self._exited(child, proc.returncode, now)
+                if child.process is None and not child.failed and now >= child.next_start:
                     self._spawn(child)
+
+    def _exited(self, child: _Child, code: int, now: float) -> None:
+        child.exits.append(code)
+        child.process, child.heartbeat = None, None
+        child.crashes.append(now)
+        while child.crashes and now - child.crashes[0] > self.crash_window:
+            child.crashes.popleft()
+        if len(child.crashes) >= self.crash_limit:
+            child.failed = True
+            why = f"{len(child.crashes)} exits in {self.crash_window:.0f} s"
+            log.error("%s failed: %s; not restarted (see %s)", child.name, why, child.log_path)
+            self._emit(f"{child.name} failed: {why}; not restarted", exits=child.exits[-5:])
+            return
+        child.restarts += 1
+        if now - child.started_at > 30.0:
+            child.restarts = 1  # it ran well for a while: forget old failures
+        delay = min(self.max_backoff, 0.5 * 2 ** (child.restarts - 1))
+        child.next_start = now + delay
+        log.warning(
+            "%s exited with %s; restart #%d in %.1f s", child.name, code, child.restarts, delay
+        )
+
+    def _emit(self, message: str, **data: object) -> None:
+        if self._events is None:
+            return
+        self._events.put(
+            Event(
+                kind="service", source="launcher", message=message, wall_time=time.time(), data=data
+            )
+        )
 
     def kill(self, name: str, sig: int = signal.SIGKILL) -> None:
         """Kill one service (tests use this to prove restarts)."""
@@ -203,6 +294,9 @@ class Launcher:
         if self.router is not None:
             self.router.close()
             self.router = None
+        if self._data_lock is not None:
+            self._data_lock.close()
+            self._data_lock = None
 
     def __enter__(self) -> Launcher:
         self.start()

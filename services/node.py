@@ -180,8 +180,18 @@ class Node:
                 self.bus.close()
                 self.log.info("%s stopped", self.name)
 
+    def _orphaned(self) -> bool:
+        """Launched by a launcher that is gone (even by ``kill -9``): nobody supervises us."""
+        parent = self.settings.parent_pid
+        return parent is not None and os.getppid() != parent
+
     def _loop(self) -> None:
         while not self._stop.is_set():
+            if self._orphaned():
+                self.log.warning(
+                    "the launcher (pid %s) is gone: stopping", self.settings.parent_pid
+                )
+                break
             timeout = 0.5
             if self._timers:
                 self._timers.sort()

@@ -60,3 +60,6 @@ class ServiceSettings(BaseSettings):
     data_dir: Path = Field(default_factory=default_data_dir)
     cache_dir: Path = Field(default_factory=default_cache_dir)
     health_period: float = Field(default=1.0, gt=0, description="s between health reports")
+    parent_pid: int | None = Field(
+        default=None, description="the launcher's pid: the node stops when it is gone"
+    )

@@ -208,7 +208,8 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
         def check(case):
             response = case.call()
             calls["n"] += 1
-            if response.status_code >= 500:
+            down = case.path == "/healthz" and response.status_code == 503  # documented
+            if response.status_code >= 500 and not down:
                 failures.append(
                     (case.method, case.formatted_path, response.status_code, response.text[:200])
                 )

@@ -87,3 +87,22 @@ def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, sp
         InterventionReply,
     )
     assert not reply.accepted and "unknown object 'sofa'" in reply.reason
+
+
+@pytest.mark.service
+def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(client, spawn):
+    truths: list[GroundTruth] = []
+    client.subscribe("smmp/world/sim/ground_truth", GroundTruth, truths.append)
+    spawn("services.sim", "--clock", "realtime")
+    wait_for(lambda: truths, 30, "ground truth")
+    command = "smmp/robot/mpc/command"
+    encoding = "application/json;smmp.control.VelocityCommand/1"
+    for arm in ("[NaN, 0, 0, 0, 0, 0]", "[Infinity, 0, 0, 0, 0, 0]", "[1e308, 0, 0, 0, 0, 0]"):
+        body = f'{{"tick": 0, "stamp": 0.0, "base": [0.1, 0, 0], "arm": {arm}}}'
+        client.session.put(command, body.encode(), encoding=encoding)
+        time.sleep(0.3)  # one at a time: each would be applied for at least a step
+    seen = len(truths)
+    # the world keeps publishing valid (finite) ground truth: the commands were not applied
+    wait_for(lambda: len(truths) > seen + 20, 10, "valid ground truth after the bad commands")
+    latest = truths[-1].robot
+    assert all(abs(v) < 10 for v in [*latest.base, *latest.arm])

@@ -239,3 +239,13 @@ def test_no_contacts_in_the_initial_scene(scene):
     report = world.step(0.005)
     assert report.contacts == []
     assert report.min_distance > 0
+
+
+def test_the_world_refuses_a_non_finite_command_and_keeps_the_last_good_one():
+    world = World(load_scene("household"))
+    world.set_command([0.1, 0.0, 0.0], [0.0] * 6)
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="non-finite"):
+            world.set_command([0.1, 0.0, 0.0], [bad, 0, 0, 0, 0, 0])
+    world.step(0.005)
+    assert np.all(np.isfinite(world.arm)) and world.base[0] > 1.0

@@ -3,6 +3,8 @@ executive's replanning on the Fig. 6 story (over an in-process simulated world).
 
 from __future__ import annotations
 
+import errno
+import os
 import time
 
 import pytest
@@ -13,7 +15,7 @@ from services.core.scene import load_scene
 from services.task_planner.domain import GoalError, VkcDomain
 from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
-from services.task_planner.store import GoalStore
+from services.task_planner.store import GoalStore, StoreError
 from tests.doubles.replay_ports import ReplayPorts
 
 FIG6_GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
@@ -160,15 +162,42 @@ def test_an_action_that_keeps_failing_fails_the_goal(scene, domain, fd):
     assert "pick cabinet failed 3 times" in status.reason
 
 
-def test_goals_survive_on_disk(tmp_path):
+def test_goals_survive_on_disk(tmp_path, caplog):
     store = GoalStore(tmp_path)
     goal = _goal("g1", FIG6_GOAL)
     goal.status = GoalState.executing
     store.save(goal)
+    store.close()
     (tmp_path / "broken.json").write_text("{not json")
-    loaded = GoalStore(tmp_path).load_all()
+    (tmp_path / "renamed.json").write_text((tmp_path / "g1.json").read_text())  # id != name
+    with GoalStore(tmp_path) as again:
+        loaded = again.load_all()
     assert [g.id for g in loaded] == ["g1"] and loaded[0].status is GoalState.executing
-    assert (tmp_path / "broken.corrupt").exists()
+    assert (tmp_path / "broken.corrupt").exists() and (tmp_path / "renamed.corrupt").exists()
+    assert "broken.json" in caplog.text and "renamed.json" in caplog.text  # said, not silent
+
+
+def test_a_write_that_fails_is_a_store_error_and_leaves_the_old_file(tmp_path, monkeypatch):
+    with GoalStore(tmp_path) as store:
+        goal = _goal("g1", FIG6_GOAL)
+        store.save(goal)
+        before = (tmp_path / "g1.json").read_text()
+
+        def full(_fd: int) -> None:
+            raise OSError(errno.ENOSPC, "No space left on device")
+
+        monkeypatch.setattr(os, "fsync", full)
+        goal.status = GoalState.executing
+        with pytest.raises(StoreError, match="No space left") as err:
+            store.save(goal)
+        assert err.value.goal_id == "g1"
+        assert (tmp_path / "g1.json").read_text() == before
+        assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_a_second_store_on_the_same_directory_is_refused(tmp_path):
+    with GoalStore(tmp_path), pytest.raises(StoreError, match="another task planner"):
+        GoalStore(tmp_path)
 
 
 def test_a_resumed_goal_replans_from_the_current_state(scene, domain, fd):

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
@@ -58,3 +62,56 @@ def test_a_scene_given_by_path_keys_the_goal_store_by_the_scenes_name(client, sp
     )
     assert accepted.accepted and proc.poll() is None
     wait_for(lambda: (data / "goals" / "household" / "g.json").exists(), 10, "the goal file")
+
+
+@pytest.fixture
+def tiny_disk(tmp_path) -> Iterator[Path]:
+    """A 512 KiB tmpfs (root only): a disk that can be filled."""
+    mount = tmp_path / "disk"
+    mount.mkdir()
+    done = subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=512k", "tmpfs", str(mount)],
+        capture_output=True,
+        text=True,
+    )
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here (needs root): {done.stderr.strip()}")
+    yield mount
+    subprocess.run(["umount", "-l", str(mount)], check=False)
+
+
+def _fill(disk: Path) -> None:
+    with (disk / "filler").open("wb", buffering=0) as f, contextlib.suppress(OSError):
+        while True:
+            f.write(bytes(65536))
+
+
+@pytest.mark.service
+def test_a_full_disk_is_a_clear_error_and_a_failed_goal_never_a_dead_thread(
+    client, spawn, tiny_disk
+):
+    proc = spawn("services.task_planner", "--data-dir", str(tiny_disk))
+    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the task planner")
+    submit, get = "smmp/robot/task_planner/goals/submit", "smmp/robot/task_planner/goals/get"
+    assert client.query(
+        submit, GoalRequest(facts=["(open cabinet)"], id="a"), GoalAccepted
+    ).accepted
+    _fill(tiny_disk)
+    with pytest.raises(RemoteError, match="No space left"):
+        client.query(submit, GoalRequest(facts=["(open cabinet)"], id="b"), GoalAccepted)
+    with pytest.raises(RemoteError, match="unknown goal 'b'"):  # no ghost
+        client.query(get, GoalQuery(id="b"), GoalStatus)
+
+    def failed() -> GoalStatus | None:
+        goal = client.query(get, GoalQuery(id="a"), GoalStatus)
+        return goal if goal.status is GoalState.failed else None
+
+    # the executive's next save of goal a fails: the goal fails, with the reason
+    assert "No space left" in wait_for(failed, 60, "goal a to fail").reason
+    (tiny_disk / "filler").unlink()
+    assert client.query(
+        submit, GoalRequest(facts=["(open cabinet)"], id="c"), GoalAccepted
+    ).accepted
+    started = lambda: client.query(get, GoalQuery(id="c"), GoalStatus).status is GoalState.planning  # noqa: E731
+    wait_for(started, 30, "the executive to take goal c: its thread lives")
+    assert proc.poll() is None

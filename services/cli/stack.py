@@ -12,7 +12,7 @@ from typing import Annotated, Literal
 
 import typer
 
-from services.launcher import SERVICES, Launcher
+from services.launcher import SERVICES, Launcher, StackRunning
 from services.settings import DEFAULT_ROUTER, ServiceSettings
 
 __all__ = ["bench", "demo", "up"]
@@ -59,12 +59,16 @@ def up(
         scene=scene,
         clock=clock,
         endpoint=endpoint,
-        log_dir=log_dir or ServiceSettings().data_dir / "logs",
+        log_dir=log_dir,
     )
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())
-    launcher.start()
+    try:
+        launcher.start()
+    except StackRunning as err:
+        logging.error("%s", err)
+        raise typer.Exit(1) from None
     try:
         missing = launcher.wait_healthy(timeout)
         if missing:

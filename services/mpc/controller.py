@@ -262,9 +262,9 @@ class Controller:
     def _input_now(
         self, solver: HorizonSolver, res: SolveResult, out: TickOutput
     ) -> np.ndarray | None:
-        """The solve's first input; after a failed solve the previous plan's next one (None:
-        brake)."""
-        if res.ok:
+        """The solve's first input; after a failed (or non-finite) solve the previous plan's
+        next one (None: brake)."""
+        if res.ok and np.all(np.isfinite(res.u0)):
             self.last_plan, self.last_plan_solver = res, solver
             return res.u0
         return self._fallback(solver, out)

@@ -107,8 +107,13 @@ class World:
 
     # --- commands ------------------------------------------------------------------------
     def set_command(self, base: np.ndarray | list[float], arm: np.ndarray | list[float]) -> None:
-        self.base_cmd = np.asarray(base, dtype=float)
-        self.arm_cmd = np.asarray(arm, dtype=float)
+        """The velocity command applied from the next step on (clamped to Table I there).
+
+        Raises ``ValueError`` for a non-finite one: integrated once, it would be for good."""
+        base_cmd, arm_cmd = np.asarray(base, dtype=float), np.asarray(arm, dtype=float)
+        if not (np.all(np.isfinite(base_cmd)) and np.all(np.isfinite(arm_cmd))):
+            raise ValueError(f"non-finite velocity command: base {base}, arm {arm}")
+        self.base_cmd, self.arm_cmd = base_cmd, arm_cmd
 
     def step(self, dt: float) -> StepReport:
         report = StepReport()

@@ -18,7 +18,7 @@ from services.task_planner.domain import GoalError, VkcDomain
 from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
 from services.task_planner.ports import BusPorts
-from services.task_planner.store import GoalStore
+from services.task_planner.store import GoalStore, StoreError
 
 __all__ = ["TaskPlannerNode"]
 
@@ -76,8 +76,13 @@ class TaskPlannerNode(Node):
             status = GoalStatus(
                 id=goal_id, facts=facts, status=GoalState.queued, created=now, updated=now
             )
+            try:
+                self.store.save(status)  # first: a goal that cannot be kept is not accepted
+            except StoreError as err:
+                self.log.error("refused goal %s: %s", goal_id, err)
+                responder.error(str(err))
+                return
             self.goals[goal_id] = status
-            self.store.save(status)
             self.queue.append(goal_id)
         self.emit(
             "goal",
@@ -103,9 +108,22 @@ class TaskPlannerNode(Node):
 
     # --- the worker ----------------------------------------------------------------------
     def _remember(self, status: GoalStatus) -> None:
+        """Keep ``status`` in memory and on disk; a :class:`StoreError` ends the goal's run
+        (``_work`` fails the goal with the reason)."""
         with self.lock:
             self.goals[status.id] = status
             self.store.save(status)
+
+    def _fail(self, goal: GoalStatus, reason: str) -> None:
+        """Fail ``goal`` for good: told on the bus even where it cannot be stored."""
+        goal.status, goal.reason, goal.updated = GoalState.failed, reason, time.time()
+        try:
+            self.ports.publish_status(goal)
+        except StoreError as err:
+            self.log.error("goal %s failed (%s); %s", goal.id, reason, err)
+            self.detail["store_errors"] = self.detail.get("store_errors", 0) + 1
+            self.ports.status_pub.put(goal)
+        self.emit("warning", f"goal {goal.id} failed: {reason}", goal_id=goal.id)
 
     def _on_progress(self, action_id: str, progress: float) -> None:
         goal = self.current
@@ -134,10 +152,11 @@ class TaskPlannerNode(Node):
                     self.log.error("goal %s interrupted: %s; retrying", goal.id, exc)
                     time.sleep(2.0)
                     continue
+                except StoreError as exc:
+                    self._fail(goal, str(exc))
                 except Exception as exc:
                     self.log.exception("goal %s crashed the executive", goal.id)
-                    goal.status, goal.reason = GoalState.failed, f"internal error: {exc}"
-                    self.ports.publish_status(goal)
+                    self._fail(goal, f"internal error: {exc}")
                 self.current = None
                 with self.lock:
                     self.queue.popleft()

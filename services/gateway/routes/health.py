@@ -1,8 +1,10 @@
-"""``/healthz``: each service, and whether its liveliness token is up."""
+"""``/healthz``: each service, and whether its liveliness token is up: 200 when all are,
+503 (naming which are not) otherwise, so a probe or a load balancer can read the status."""
 
 from __future__ import annotations
 
 from fastapi import APIRouter, Depends
+from fastapi.responses import JSONResponse
 
 from schemas import HealthView
 from services.gateway.bridge import GatewayBridge
@@ -11,7 +13,14 @@ from services.gateway.deps import bridge
 router = APIRouter(tags=["health"])
 
 
-@router.get("/healthz", response_model=HealthView)
-def healthz(b: GatewayBridge = Depends(bridge)) -> HealthView:
+@router.get(
+    "/healthz",
+    response_model=HealthView,
+    responses={503: {"model": HealthView, "description": "a service is down"}},
+)
+def healthz(b: GatewayBridge = Depends(bridge)) -> HealthView | JSONResponse:
     services = b.health()
-    return HealthView(ok=all(services.values()), services=services)
+    view = HealthView(ok=all(services.values()), services=services)
+    if view.ok:
+        return view
+    return JSONResponse(status_code=503, content=view.model_dump(mode="json"))
