@@ -32,11 +32,14 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m benchmarks
 
+# secrets from the environment or deploy/.env (deploy/.env.example lists them)
 up:
 	docker compose -f deploy/docker-compose.yml up --build
 
+# compose interpolates the whole file even to stop it: stopping needs none of the secrets
 down:
-	docker compose -f deploy/docker-compose.yml down
+	SMMP_ZENOH_PASSWORD=unused SMMP_GATEWAY_TOKEN=unused \
+		docker compose -f deploy/docker-compose.yml down
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -1,5 +1,10 @@
 # `make up`: the Zenoh router and one container per service (one image for all).
 # The router is the eclipse/zenoh release that matches the Python library (eclipse-zenoh 1.10.x).
+# Secrets come from the environment or deploy/.env (see deploy/.env.example). Nothing listens
+# beyond this machine unless asked: the router and the gateway publish on 127.0.0.1 (set
+# SMMP_ROUTER_BIND / SMMP_GATEWAY_BIND to open them), the router admits only sessions with the
+# stack's credentials, and its REST plugin is off (add "--rest-http-port", "127.0.0.1:8000" to
+# its command to debug; it bypasses the gateway's token).
 name: smmp
 x-service: &service
   image: smmp:latest
@@ -10,15 +15,21 @@ x-service: &service
   environment: &env
     SMMP_ZENOH_MODE: client
     SMMP_ZENOH_CONNECT: '["tcp/zenoh:7447"]'
+    SMMP_ZENOH_USER: ${SMMP_ZENOH_USER:-smmp}
+    SMMP_ZENOH_PASSWORD: ${SMMP_ZENOH_PASSWORD:?set SMMP_ZENOH_PASSWORD (see deploy/.env.example)}
     SMMP_SCENE: ${SMMP_SCENE:-household}
     SMMP_CLOCK: ${SMMP_CLOCK:-realtime}
   volumes: [smmp-data:/data, smmp-cache:/cache]
+configs:
+  zenoh_credentials:
+    content: "${SMMP_ZENOH_USER:-smmp}:${SMMP_ZENOH_PASSWORD:?set SMMP_ZENOH_PASSWORD}\n"
 services:
   zenoh:
     image: eclipse/zenoh:1.10.2
-    command: ["--config", "/etc/zenoh/router.json5", "--rest-http-port", "8000"]
+    command: ["--config", "/etc/zenoh/router.json5"]
     volumes: ["./zenoh/router.json5:/etc/zenoh/router.json5:ro"]
-    ports: ["7447:7447", "8000:8000"]
+    configs: [{source: zenoh_credentials, target: /etc/zenoh/credentials, mode: 0400}]
+    ports: ["${SMMP_ROUTER_BIND:-127.0.0.1}:7447:7447"]
     restart: unless-stopped
   sim:
     <<: *service
@@ -87,7 +98,7 @@ services:
       <<: *env
       SMMP_GATEWAY_HOST: 0.0.0.0
       SMMP_GATEWAY_TOKEN: ${SMMP_GATEWAY_TOKEN:?set a bearer token for the gateway}
-    ports: ["8080:8080"]
+    ports: ["${SMMP_GATEWAY_BIND:-127.0.0.1}:8080:8080"]
   recorder:
     <<: *service
     command: ["python", "-m", "services.recorder"]

@@ -8,6 +8,7 @@ from pydantic import Field
 
 from schemas.base import Message
 from schemas.geometry import Quaternion
+from schemas.world import MAX_WAYPOINTS
 
 # What a person can do to a household: numbers finite and within physical reach, lists short.
 # (The simulator checks positions against the scene's own bounds and joints against their
@@ -19,7 +20,6 @@ Point2 = Annotated[list[Coordinate], Field(min_length=2, max_length=2, descripti
 Point3 = Annotated[list[Coordinate], Field(min_length=3, max_length=3, description="m")]
 Velocity2 = Annotated[list[Speed], Field(min_length=2, max_length=2)]
 Name = Annotated[str, Field(min_length=1, max_length=64)]
-MAX_WAYPOINTS = 64
 
 __all__ = [
     "AddPedestrian",

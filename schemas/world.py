@@ -25,6 +25,12 @@ __all__ = [
     "TrackedState",
 ]
 
+# Lists on the 200 Hz streams are bounded: a household has a few dozen things in it, and one
+# absurd list must not ride on every message (the simulator refuses more than these).
+MAX_OBJECTS = 256
+MAX_PEDESTRIANS = 64
+MAX_WAYPOINTS = 64
+
 
 class JointState(Message):
     """Named joint positions (rad or m) and velocities (rad/s or m/s)."""
@@ -68,7 +74,7 @@ class PedestrianState(Message):
     velocity: Vec2 = Field(default_factory=lambda: [0.0, 0.0])
     radius: float = Field(default=0.25, gt=0)
     height: float = Field(default=2.0, gt=0)
-    waypoints: list[Vec2] = Field(default_factory=list)
+    waypoints: list[Vec2] = Field(default_factory=list, max_length=MAX_WAYPOINTS)
 
 
 class GroundTruth(Message):
@@ -78,8 +84,8 @@ class GroundTruth(Message):
     step: int = Field(ge=0)
     stamp: float = Field(ge=0, description="simulation time (s)")
     robot: RobotState
-    objects: list[ObjectState]
-    pedestrians: list[PedestrianState] = Field(default_factory=list)
+    objects: list[ObjectState] = Field(max_length=MAX_OBJECTS)
+    pedestrians: list[PedestrianState] = Field(default_factory=list, max_length=MAX_PEDESTRIANS)
     clamped: list[str] = Field(
         default_factory=list, description="command components clamped to a limit this step"
     )
@@ -124,8 +130,8 @@ class TrackedState(Message):
     step: int = Field(default=0, ge=0)
     robot: RobotState
     robot_stale: bool = False
-    objects: list[TrackedObject]
-    pedestrians: list[TrackedPedestrian] = Field(default_factory=list)
+    objects: list[TrackedObject] = Field(max_length=MAX_OBJECTS)
+    pedestrians: list[TrackedPedestrian] = Field(default_factory=list, max_length=MAX_PEDESTRIANS)
 
 
 class Contact(Message):

@@ -13,6 +13,7 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Generic, TypeVar
 
 import zenoh
@@ -84,6 +85,13 @@ def _config(settings: BusSettings) -> zenoh.Config:
     if settings.listen:
         conf.insert_json5("listen/endpoints", json.dumps(settings.listen))
     conf.insert_json5("scouting/multicast/enabled", json.dumps(settings.multicast_scouting))
+    if settings.user and settings.password:
+        conf.insert_json5("transport/auth/usrpwd/user", json.dumps(settings.user))
+        secret = settings.password.get_secret_value()
+        conf.insert_json5("transport/auth/usrpwd/password", json.dumps(secret))
+    if settings.credentials_file is not None and settings.mode == "router":
+        path = json.dumps(str(settings.credentials_file))
+        conf.insert_json5("transport/auth/usrpwd/dictionary_file", path)
     return conf
 
 
@@ -179,7 +187,11 @@ class Bus:
         self.name = name
         self.root = self.settings.root
         self.stats = BusStats()
-        self.session = zenoh.open(_config(self.settings))
+        try:
+            self.session = zenoh.open(_config(self.settings))
+        except zenoh.ZError as exc:  # no router there, or it refused our credentials
+            where = ", ".join(self.settings.connect) or "the network"
+            raise BusError(f"{name} cannot join the bus at {where}: {exc}") from None
         self._entities: list[Any] = []
         self._closed = False
 
@@ -345,8 +357,14 @@ class Bus:
 class Router:
     """A Zenoh router in this process (the PyPI wheel runs ``mode: router``)."""
 
-    def __init__(self, listen: list[str], root: str = "smmp") -> None:
-        self.bus = Bus(BusSettings(mode="router", listen=listen, connect=[], root=root), "router")
+    def __init__(
+        self, listen: list[str], root: str = "smmp", credentials_file: Path | None = None
+    ) -> None:
+        """``credentials_file``: admit only sessions with a user and password listed there."""
+        settings = BusSettings(
+            mode="router", listen=listen, connect=[], root=root, credentials_file=credentials_file
+        )
+        self.bus = Bus(settings, "router")
         self.listen = listen
 
     def close(self) -> None:

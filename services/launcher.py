@@ -142,13 +142,26 @@ class Launcher:
     # --- lifecycle -----------------------------------------------------------------------
     def start(self) -> None:
         self._lock_data_dir()
-        self.router = Router([self.endpoint], root=self.root)
+        self.router = Router([self.endpoint], root=self.root, credentials_file=self._credentials())
         log.info("zenoh router listening on %s", self.endpoint)
         bus = self.router.bus
         bus.subscribe(bus.key(topics.STATUS, "*"), Health, self._on_health)
         self._events = bus.publisher(bus.key(topics.EVENTS), Event, lossless=True)
         for child in self.children.values():
             self._spawn(child)
+
+    def _credentials(self) -> Path | None:
+        """With ``SMMP_ZENOH_USER`` and ``SMMP_ZENOH_PASSWORD`` set, the router admits only
+        sessions that present them (the children inherit both): the router's credentials file,
+        readable by this user alone."""
+        user, password = self.env.get("SMMP_ZENOH_USER"), self.env.get("SMMP_ZENOH_PASSWORD")
+        if not (user and password):
+            return None
+        path = self.data_dir / "zenoh-credentials"
+        path.touch(mode=0o600, exist_ok=True)
+        path.chmod(0o600)
+        path.write_text(f"{user}:{password}\n")
+        return path
 
     def _lock_data_dir(self) -> None:
         """One stack per data directory: two would run two planners on the same goals."""

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Literal
 
 import platformdirs
-from pydantic import Field
+from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 __all__ = [
@@ -47,6 +47,13 @@ class BusSettings(BaseSettings):
     root: str = Field(default="smmp", pattern=r"^[A-Za-z0-9_-]+$")
     multicast_scouting: bool = False
     close_timeout: float = Field(default=3.0, gt=0, description="s; close never waits longer")
+    # Zenoh's user/password authentication: a router with a credentials file admits only the
+    # sessions that present a user and password listed there (one "user:password" per line)
+    user: str | None = Field(default=None, description="SMMP_ZENOH_USER")
+    password: SecretStr | None = Field(default=None, description="SMMP_ZENOH_PASSWORD")
+    credentials_file: Path | None = Field(
+        default=None, description="router only: SMMP_ZENOH_CREDENTIALS_FILE"
+    )
 
 
 class ServiceSettings(BaseSettings):

@@ -25,7 +25,6 @@ def test_compose_has_the_router_and_every_service():
     assert set(services) == {"zenoh", *SERVICES}
     router = services["zenoh"]
     assert router["image"] == "eclipse/zenoh:1.10.2"
-    assert "--rest-http-port" in router["command"]
     from importlib.metadata import version
 
     assert version("eclipse-zenoh").startswith("1.10."), "router image must match the library"
@@ -83,3 +82,31 @@ def test_the_image_installs_the_wheel_from_the_lock_and_runs_as_its_own_user():
     assert spec["x-service"]["init"] is True
     for name in SERVICES:
         assert spec["services"][name]["init"] is True
+
+
+def test_compose_keeps_people_out_by_default():
+    spec = _compose()
+    router, gateway = spec["services"]["zenoh"], spec["services"]["gateway"]
+    assert "--rest-http-port" not in router["command"]  # no REST plugin unless asked for
+    for published in (*router["ports"], *gateway["ports"]):
+        assert published.startswith("${SMMP_") and ":-127.0.0.1}:" in published, published
+    router_conf = (REPO_ROOT / "deploy" / "zenoh" / "router.json5").read_text()
+    assert 'dictionary_file: "/etc/zenoh/credentials"' in router_conf
+    assert router["configs"][0]["target"] == "/etc/zenoh/credentials"
+    for name in SERVICES:
+        env = spec["services"][name]["environment"]
+        assert env["SMMP_ZENOH_PASSWORD"].startswith("${SMMP_ZENOH_PASSWORD:?")
+
+
+def test_every_required_secret_is_in_the_env_example_and_make_down_needs_none():
+    import re
+
+    text = COMPOSE.read_text()
+    required = set(re.findall(r"\$\{(\w+):\?", text))
+    assert required == {"SMMP_ZENOH_PASSWORD", "SMMP_GATEWAY_TOKEN"}
+    example = (REPO_ROOT / "deploy" / ".env.example").read_text()
+    assert all(re.search(rf"^{name}=", example, re.M) for name in required)
+    down = subprocess.run(
+        ["make", "-n", "down"], cwd=REPO_ROOT, capture_output=True, text=True, check=True
+    ).stdout
+    assert all(f"{name}=" in down for name in required)

@@ -97,7 +97,7 @@ def remote(client, doubles):  # noqa: F811
 )
 def test_off_loopback_every_route_needs_the_token(remote, path):
     assert remote.get(path).status_code == 401
-    assert remote.get(path, headers={"Authorization": "Bearer s3cret"}).status_code in (200, 404)
+    assert remote.get(path, headers={"Authorization": "Bearer s3cret"}).status_code != 401
 
 
 def test_a_non_ascii_token_is_a_401_not_a_500(remote):

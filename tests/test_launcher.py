@@ -13,8 +13,10 @@ import pytest
 
 from schemas import Event
 from services import topics
+from services.bus import Bus, BusError
 from services.client import Client
 from services.launcher import Launcher, free_endpoint
+from services.settings import BusSettings
 from tests import REPO_ROOT
 from tests.conftest import wait_for
 
@@ -180,3 +182,31 @@ def test_kill_9_of_the_launcher_leaves_no_service_behind_and_one_stack_per_data_
     finally:
         for pid in _processes_with(endpoint):
             os.kill(pid, signal.SIGKILL)
+
+
+@pytest.mark.service
+def test_with_credentials_only_the_stacks_services_reach_the_bus(tmp_path):
+    launcher = Launcher(
+        services=["perception"],
+        endpoint=free_endpoint(),
+        env={
+            "SMMP_DATA_DIR": str(tmp_path),
+            "SMMP_ZENOH_USER": "smmp",
+            "SMMP_ZENOH_PASSWORD": "a-long-random-secret",
+        },
+    )
+    launcher.start()
+    try:
+        assert launcher.wait_healthy(60) == []  # the services authenticated
+        assert oct((tmp_path / "zenoh-credentials").stat().st_mode & 0o777) == "0o600"
+        for user, password in ((None, None), ("smmp", "guessed")):
+            settings = BusSettings(connect=[launcher.endpoint], user=user, password=password)
+            with pytest.raises(BusError):  # refused at connect: it cannot publish a command
+                Bus(settings, "intruder")
+        settings = BusSettings(
+            connect=[launcher.endpoint], user="smmp", password="a-long-random-secret"
+        )
+        with Bus(settings, "operator") as bus:
+            assert bus.alive(bus.key(topics.ALIVE, "perception"))
+    finally:
+        launcher.shutdown()

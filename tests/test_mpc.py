@@ -95,3 +95,28 @@ def test_idle_controller_holds_still(controller):
     controller.cancel()
     out = controller.tick(state, state.stamp)
     assert out.mode == "hold" and not np.any(out.base) and not np.any(out.arm)
+
+
+def test_a_replayed_execute_action_does_not_restart_the_action():
+    from schemas import ExecuteAction
+    from services.mpc.node import MpcNode
+    from tests.samples import TRAJECTORY
+
+    class Recording:
+        def __init__(self) -> None:
+            self.started: list[str] = []
+
+        def start(self, action_id, trajectory) -> None:
+            self.started.append(action_id)
+
+        def cancel(self) -> None:
+            self.started.append("cancel")
+
+    node = MpcNode()
+    node.controller, node.action_id = Recording(), None
+    first = ExecuteAction(action_id="g/1/0/abc", trajectory=TRAJECTORY)
+    node.on_execute(first)
+    node.on_execute(first)  # replayed (a lossless retry, or someone else's put): not t = 0
+    node.on_execute(ExecuteAction(action_id="g/1/1/def", trajectory=TRAJECTORY))
+    node.on_execute(first)  # an old action never comes back either
+    assert node.controller.started == ["g/1/0/abc", "g/1/1/def"]

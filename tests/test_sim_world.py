@@ -249,3 +249,19 @@ def test_the_world_refuses_a_non_finite_command_and_keeps_the_last_good_one():
             world.set_command([0.1, 0.0, 0.0], [bad, 0, 0, 0, 0, 0])
     world.step(0.005)
     assert np.all(np.isfinite(world.arm)) and world.base[0] > 1.0
+
+
+def test_pedestrians_are_bounded_so_the_ground_truth_stays_valid():
+    from schemas.world import MAX_PEDESTRIANS
+
+    world = World(load_scene("household"))
+    for i in range(MAX_PEDESTRIANS):
+        add = AddPedestrian(kind="add_pedestrian", id=f"p{i}", position=[-1.0, -2.5 + 0.05 * i])
+        apply_intervention(world, add)
+    with pytest.raises(Refused, match="already"):
+        apply_intervention(
+            world, AddPedestrian(kind="add_pedestrian", id="one_more", position=[4.0, 2.0])
+        )
+    truth = world.ground_truth()
+    assert len(truth.pedestrians) == MAX_PEDESTRIANS
+    type(truth).model_validate_json(truth.model_dump_json())

@@ -12,8 +12,10 @@ from __future__ import annotations
 import argparse
 import threading
 import time
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
+from typing import Any
 
 import numpy as np
 
@@ -35,6 +37,8 @@ from services.node import Node
 
 __all__ = ["MpcNode"]
 
+STARTED_IDS_KEPT = 256  # action ids remembered to refuse a replayed ExecuteAction
+
 
 class MpcNode(Node):
     name = "mpc"
@@ -54,6 +58,10 @@ class MpcNode(Node):
             default=0.045,
             help="realtime: wall s a tick waits for its solve",
         )
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.started_ids: deque[str] = deque(maxlen=STARTED_IDS_KEPT)
 
     def setup(self) -> None:
         scene = load_scene(self.settings.scene)
@@ -92,6 +100,11 @@ class MpcNode(Node):
                 self.controller.cancel()
                 self.action_id = None
             return
+        # action ids are unique: one seen before is a replay, which must not restart from t = 0
+        if msg.action_id in self.started_ids:
+            self.log.warning("ignored a repeated ExecuteAction %s", msg.action_id)
+            return
+        self.started_ids.append(msg.action_id)
         self.controller.start(msg.action_id, msg.trajectory)
         self.action_id = msg.action_id
         self.log.info(

@@ -6,6 +6,7 @@ import numpy as np
 
 from schemas import AddPedestrian, MoveObject, RemovePedestrian, SetJoint
 from schemas.interventions import Intervention
+from schemas.world import MAX_PEDESTRIANS
 from services.core.collision import pair_distance
 from services.core.se3 import pose_to_se3
 from services.sim.attachments import settle_height
@@ -103,6 +104,8 @@ def _add_pedestrian(world: World, cmd: AddPedestrian) -> str:
         waypoints=[np.array(w, float) for w in cmd.waypoints],
         speed=cmd.speed,
     )
+    if cmd.id not in world.pedestrians and len(world.pedestrians) >= MAX_PEDESTRIANS:
+        raise Refused(f"{MAX_PEDESTRIANS} pedestrians are in the room already")
     centers = world.robot.sphere_centers(world.q)
     gaps = np.linalg.norm(centers[:, :2] - ped.position, axis=1) - world.robot.sphere_radii
     if np.any(gaps < ped.radius):
