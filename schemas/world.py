@@ -82,6 +82,9 @@ class GroundTruth(Message):
 
     schema_name = "smmp.world.GroundTruth"
     step: int = Field(ge=0)
+    epoch: int = Field(
+        default=0, ge=0, description="the simulator's run: a restart that resumed increments it"
+    )
     stamp: float = Field(ge=0, description="simulation time (s)")
     robot: RobotState
     objects: list[ObjectState] = Field(max_length=MAX_OBJECTS)
@@ -96,6 +99,9 @@ class ClockTick(Message):
 
     schema_name = "smmp.world.ClockTick"
     step: int = Field(ge=0)
+    epoch: int = Field(
+        default=0, ge=0, description="the simulator's run: a restart that resumed increments it"
+    )
     stamp: float = Field(ge=0)
     dt: float = Field(gt=0)
     lockstep: bool = False
@@ -128,6 +134,9 @@ class TrackedState(Message):
     schema_name = "smmp.world.TrackedState"
     stamp: float = Field(ge=0, description="simulation time of the measurement (s)")
     step: int = Field(default=0, ge=0)
+    epoch: int = Field(
+        default=0, ge=0, description="the simulator's run: a restart that resumed increments it"
+    )
     robot: RobotState
     robot_stale: bool = False
     objects: list[TrackedObject] = Field(max_length=MAX_OBJECTS)

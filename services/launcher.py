@@ -30,6 +30,7 @@ import subprocess
 import sys
 import threading
 import time
+import uuid
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -110,6 +111,7 @@ class Launcher:
             "SMMP_ZENOH_MODE": "client",
             "PYTHONUNBUFFERED": "1",
             "SMMP_PARENT_PID": str(os.getpid()),
+            "SMMP_RUN_ID": (env or {}).get("SMMP_RUN_ID") or uuid.uuid4().hex[:12],
         }
         self.data_dir = Path(self.env.get("SMMP_DATA_DIR") or default_data_dir())
         self.log_dir = log_dir or self.data_dir / "logs"

@@ -70,3 +70,7 @@ class ServiceSettings(BaseSettings):
     parent_pid: int | None = Field(
         default=None, description="the launcher's pid: the node stops when it is gone"
     )
+    run_id: str | None = Field(
+        default=None,
+        description="one launcher run: a simulator restarted within it resumes its checkpoint",
+    )

@@ -8,10 +8,14 @@ import threading
 import time
 from collections.abc import Iterator
 
+import numpy as np
 import pytest
 
+from schemas import Event
+from services.core.scene import load_scene
 from services.demo import GOAL, fig6_triggers
 from services.launcher import SERVICES, Launcher, free_endpoint
+from services.sim.node import CHECKPOINT_PERIOD
 from services.story import Story, Trigger
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
@@ -102,3 +106,32 @@ def test_killing_the_mpc_and_the_motion_planner_mid_action_is_survived(stack):
     assert goal.status == "succeeded", goal.reason
     assert launcher.children["mpc"].restarts >= 1
     assert launcher.children["motion_planner"].restarts >= 1
+
+
+def test_the_world_survives_a_killed_simulator_and_the_goal_succeeds(stack):
+    launcher, story = stack
+    seen: dict = {}
+
+    def killer() -> None:
+        while not story.runs.get("place cabinet open_pose"):
+            time.sleep(0.05)
+        time.sleep(4.0)  # the door turns in the gripper
+        seen["before"] = story.state()
+        launcher.kill("sim", signal.SIGKILL)
+
+    threading.Thread(target=killer, daemon=True).start()
+    goal = story.wait(story.submit(["(open cabinet)"]).id, timeout=1200)
+    assert "before" in seen, "the simulator was never killed"
+    assert goal.status == "succeeded", goal.reason
+    assert launcher.children["sim"].restarts >= 1
+    resumed = [e for e in story.events if isinstance(e, Event) and "resumed the world" in e.message]
+    assert resumed, "the restarted simulator started from the scene file"
+    at = resumed[0].data
+    before = seen["before"].robot.base
+    start = load_scene("household").robot.base
+    # where it was (within a checkpoint period of motion), not back at the scene's start
+    period_of_motion = CHECKPOINT_PERIOD * 0.5 * np.sqrt(2) + 0.1  # place speed limit, slack
+    assert np.hypot(at["base"][0] - before[0], at["base"][1] - before[1]) < period_of_motion
+    assert np.hypot(at["base"][0] - start[0], at["base"][1] - start[1]) > 1.0
+    assert at["holding"] == "cabinet/handle" and at["epoch"] == 1
+    assert at["joints"]["cabinet"]["door_joint"] > 0.05  # the door stayed open

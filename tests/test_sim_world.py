@@ -265,3 +265,47 @@ def test_pedestrians_are_bounded_so_the_ground_truth_stays_valid():
     truth = world.ground_truth()
     assert len(truth.pedestrians) == MAX_PEDESTRIANS
     type(truth).model_validate_json(truth.model_dump_json())
+
+
+def test_a_checkpoint_restores_the_world_exactly(tmp_path):
+    from services.sim.checkpoint import load_checkpoint, restore, save_checkpoint, snapshot
+
+    scene = load_scene("household")
+    world = World(scene)
+    world.joints["cabinet"]["door_joint"] = 0.7
+    world._moved("cabinet")
+    apply_intervention(
+        world,
+        AddPedestrian(
+            kind="add_pedestrian", id="p", position=[0.0, 2.0], waypoints=[[1, 1]], speed=0.8
+        ),
+    )
+    world.set_command([0.2, 0.0, 0.1], [0.1, 0, 0, 0, 0, 0])
+    for _ in range(300):
+        world.step(0.005)
+    handle = world.link_pose("cabinet", "handle")
+    world.poses["tea_can"] = world.tcp()  # held: the can follows the gripper from here
+    world._moved("tea_can")
+    world.attach("tea_can", None, tolerance=0.05)
+    path = tmp_path / "sim" / "household.json"
+    save_checkpoint(snapshot(world, "household", "run-1", epoch=0), path)
+    assert load_checkpoint(path, "household", "another-run") is None
+    checkpoint = load_checkpoint(path, "household", "run-1")
+    resumed = World(scene)
+    restore(resumed, checkpoint)
+    before, after = world.ground_truth(), resumed.ground_truth()
+    assert after.step == before.step == 300 and after.stamp == pytest.approx(before.stamp)
+    assert after.robot.base == pytest.approx(before.robot.base)
+    assert after.robot.holding == "tea_can/tea_can"
+    for a, b in zip(after.objects, before.objects, strict=True):
+        assert a.name == b.name and a.joints == pytest.approx(b.joints)
+        assert a.pose.position == pytest.approx(b.pose.position, abs=1e-12)
+        assert a.pose.orientation == pytest.approx(b.pose.orientation, abs=1e-12)
+    assert after.pedestrians == before.pedestrians
+    assert resumed.pedestrians["p"].speed == 0.8
+    assert resumed.link_pose("cabinet", "handle").isApprox(handle)
+    # the held can follows the gripper in the resumed world as it did in the original
+    for w in (world, resumed):
+        w.set_command([0.1, 0.0, 0.0], [0.0] * 6)
+        w.step(0.005)
+    assert np.allclose(resumed.poses["tea_can"].translation, world.poses["tea_can"].translation)

@@ -40,6 +40,13 @@ __all__ = ["MpcNode"]
 STARTED_IDS_KEPT = 256  # action ids remembered to refuse a replayed ExecuteAction
 
 
+def _answers(state: TrackedState, tick: ClockTick) -> bool:
+    """Whether ``state`` is the one to answer ``tick`` from: measured at or after it, in the
+    same epoch (after a resumed restart the steps start again from the checkpoint's, and a
+    state from before it would look as if from the future)."""
+    return state.epoch == tick.epoch and state.step >= tick.step
+
+
 class MpcNode(Node):
     name = "mpc"
     description = "Reactive NMPC (Sec. III): tracking, pedestrian and wall barriers, 20 Hz."
@@ -119,7 +126,7 @@ class MpcNode(Node):
         with self.lock:
             self.tracked = state
             tick = self.pending_tick
-            ready = tick is not None and state.step >= tick.step
+            ready = tick is not None and _answers(state, tick)
             if ready:
                 self.pending_tick = None
         if ready:
@@ -129,7 +136,7 @@ class MpcNode(Node):
         if not tick.control:
             return
         with self.lock:
-            ready = self.tracked is not None and self.tracked.step >= tick.step
+            ready = self.tracked is not None and _answers(self.tracked, tick)
             if not ready:
                 self.pending_tick = tick
         if ready:

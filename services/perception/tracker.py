@@ -56,6 +56,11 @@ class Tracker:
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.options.seed)
+        self.epoch = 0
+        self._forget()
+
+    def _forget(self) -> None:
+        """No tracks: a new epoch's stamps are not comparable with the old ones."""
         self.objects: dict[str, _Track] = {}
         self.base: tuple[np.ndarray, float] | None = None
         self.peds: dict[str, _PedTrack] = {}
@@ -76,6 +81,9 @@ class Tracker:
         """Take a ground-truth frame; return a tracked state when one is due (rate Hz)."""
         o = self.options
         t = truth.stamp
+        if truth.epoch != self.epoch:  # the simulator restarted and resumed: start afresh
+            self._forget()
+            self.epoch = truth.epoch
         self.last_truth_stamp = t
         for obj in truth.objects:
             if self._seen() or obj.name not in self.objects:
@@ -145,6 +153,7 @@ class Tracker:
         return TrackedState(
             stamp=now,
             step=step,
+            epoch=self.epoch,
             robot=tracked_robot,
             robot_stale=now - base_seen > o.stale_after,
             objects=objects,

@@ -28,10 +28,14 @@ from services import topics
 from services.bus import Responder
 from services.core.scene import load_scene
 from services.node import Node
+from services.sim.checkpoint import load_checkpoint, restore, save_checkpoint, snapshot
 from services.sim.interventions import apply_intervention
 from services.sim.world import Refused, StepReport, World
 
 __all__ = ["SimNode"]
+
+CHECKPOINT_PERIOD = 0.5  # simulated s between checkpoints (and one after each change a person
+# makes): in lockstep a wall second can be five simulated ones
 
 
 class SimNode(Node):
@@ -91,10 +95,57 @@ class SimNode(Node):
         self.last_command_wall = 0.0
         self.in_contact: set[tuple[str, str]] = set()
         self.detail.update(steps=0, tick_timeouts=0, clamped_commands=0, contacts=0)
+        self._resume(scene_name=self.world.scene.name)
         self.wall_start = time.monotonic()
-        self.step_at_start = 0
+        self.step_at_start = self.world.step_index
         self.every(0.01, self._pace)
         self._publish(StepReport())
+
+    # --- surviving a restart -------------------------------------------------------------
+    def _resume(self, scene_name: str) -> None:
+        """Within a launcher's run, pick the world up where the last simulator left it."""
+        self.checkpoint_path = self.settings.data_dir / "sim" / f"{scene_name}.json"
+        self.run_id = self.settings.run_id
+        self.last_checkpoint = self.world.time
+        if self.run_id is None:
+            return  # started by hand or by a test: the scene file is the world
+        checkpoint = load_checkpoint(self.checkpoint_path, scene_name, self.run_id)
+        if checkpoint is not None:
+            restore(self.world, checkpoint)
+            self.world.epoch = checkpoint.epoch + 1
+            if self.lockstep:
+                self.awaiting = self.world.step_index  # checkpoints are taken at control ticks
+            msg = (
+                f"resumed the world at t = {self.world.time:.2f} s (step {self.world.step_index}, "
+                f"epoch {self.world.epoch})"
+            )
+            self.log.warning(msg)
+            self.emit(
+                "service",
+                msg,
+                epoch=self.world.epoch,
+                stamp=self.world.time,
+                base=self.world.base.tolist(),
+                joints=self.world.joints,
+                holding=self.world.attachment.label if self.world.attachment else None,
+            )
+        self.detail.update(epoch=self.world.epoch, checkpoints=0)
+        self.last_checkpoint = self.world.time  # the resumed clock
+
+    def _checkpoint(self) -> None:
+        if self.run_id is None:
+            return
+        if self.lockstep and self.world.step_index % self.control_every:
+            return  # between control ticks: the next period catches a tick
+        self.last_checkpoint = self.world.time
+        try:
+            save_checkpoint(
+                snapshot(self.world, self.world.scene.name, self.run_id, self.world.epoch),
+                self.checkpoint_path,
+            )
+            self.detail["checkpoints"] += 1
+        except OSError as err:
+            self.log.warning("cannot write the checkpoint %s: %s", self.checkpoint_path, err)
 
     # --- stepping ------------------------------------------------------------------------
     def _controller(self, up: bool) -> None:
@@ -115,6 +166,8 @@ class SimNode(Node):
 
     def _step(self) -> None:
         report = self.world.step(self.dt)
+        if self.world.time - self.last_checkpoint >= CHECKPOINT_PERIOD:
+            self._checkpoint()
         self.sim_time = self.world.time
         self.detail["steps"] = self.world.step_index
         if report.clamped:
@@ -131,6 +184,7 @@ class SimNode(Node):
             self.clock_pub.put(
                 ClockTick(
                     step=w.step_index,
+                    epoch=w.epoch,
                     stamp=w.time,
                     dt=self.dt,
                     lockstep=self.lockstep,
@@ -212,6 +266,7 @@ class SimNode(Node):
             else:
                 msg = self.world.detach(req.object)
                 responder.reply(AttachReply(ok=True, reason=msg, stamp=self.world.time))
+            self._checkpoint()
             self.emit("service", msg)
         except Refused as err:
             responder.reply(AttachReply(ok=False, reason=err.reason, distance=err.distance))
@@ -225,6 +280,7 @@ class SimNode(Node):
             )
             self.emit("intervention", f"refused: {err.reason}", accepted=False)
             return
+        self._checkpoint()
         responder.reply(InterventionReply(accepted=True, reason=msg, stamp=self.world.time))
         self.emit(
             "intervention",

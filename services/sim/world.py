@@ -62,6 +62,7 @@ class World:
         self.contacts = ContactChecker(self.robot)
         self.time = 0.0
         self.step_index = 0
+        self.epoch = 0  # the simulator's run within a stack: a resume from a checkpoint adds 1
         self.base = scene.robot.base.copy()
         self.arm = scene.robot.arm.copy()
         self.base_cmd = np.zeros(3)
@@ -249,6 +250,7 @@ class World:
         )
         return GroundTruth(
             step=self.step_index,
+            epoch=self.epoch,
             stamp=self.time,
             robot=robot,
             objects=objects,
