@@ -15,9 +15,12 @@ __all__ = ["Message", "schema_id"]
 
 
 class Message(BaseModel):
-    """A versioned, strict message: unknown fields are refused, not dropped."""
+    """A versioned, strict message: unknown fields are refused, not dropped, and no number
+    is NaN or infinite (JSON parsers accept both; one NaN applied once poisons a state)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=False, populate_by_name=True)
+    model_config = ConfigDict(
+        extra="forbid", frozen=False, populate_by_name=True, allow_inf_nan=False
+    )
 
     schema_name: ClassVar[str] = "smmp.Message"
     schema_version: ClassVar[int] = 1

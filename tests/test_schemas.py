@@ -75,3 +75,36 @@ def test_export_writes_every_schema(tmp_path):
     schema = json.loads((tmp_path / "smmp.geometry.Pose.v1.json").read_text())
     assert schema["x-schema-name"] == "smmp.geometry.Pose"
     assert "position" in schema["properties"]
+
+
+def _float_paths(value, path=()):
+    """Every float in a dumped message, with its path."""
+    if isinstance(value, float):
+        yield path
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            yield from _float_paths(v, (*path, k))
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            yield from _float_paths(v, (*path, i))
+
+
+def _with(data, path, value):
+    data = json.loads(json.dumps(data))
+    node = data
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    return data
+
+
+@pytest.mark.parametrize("sample", SAMPLES, ids=lambda s: type(s).__name__)
+def test_no_message_carries_a_non_finite_number(sample):
+    """Every float of every message: NaN and infinities are refused wherever they appear
+    (typed fields; free-form ``data``/``detail`` dicts are the sender's own)."""
+    data = json.loads(sample.model_dump_json())
+    paths = [p for p in _float_paths(data) if "data" not in p and "detail" not in p]
+    for path in paths:
+        for bad in (float("nan"), float("inf"), float("-inf")):
+            with pytest.raises(ValidationError):
+                type(sample).model_validate(_with(data, path, bad))
