@@ -199,14 +199,14 @@ class Launcher:
     def _spawn(self, child: _Child) -> None:
         self.log_dir.mkdir(parents=True, exist_ok=True)
         child.log_path = self.log_dir / f"{child.name}.log"
-        out = child.log_path.open("ab")
-        child.process = subprocess.Popen(
-            child.argv,
-            env=self.env,
-            stdout=out,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
+        with child.log_path.open("ab") as out:  # the child keeps its own descriptor
+            child.process = subprocess.Popen(
+                child.argv,
+                env=self.env,
+                stdout=out,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
         child.started_at = time.monotonic()
         log.info("started %s (pid %d)", child.name, child.process.pid)
 
