@@ -21,7 +21,7 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 import httpx
-from pydantic import TypeAdapter
+from pydantic import TypeAdapter, ValidationError
 
 from schemas import (
     GoalAccepted,
@@ -61,6 +61,7 @@ class Client:
         self.headers = {"Authorization": f"Bearer {token}"} if token else {}
         self.http = httpx.Client(base_url=self.url, timeout=timeout, headers=self.headers)
         self.last_event_id: str | None = None
+        self.unreadable_events = 0  # events of a kind this client does not know, skipped
 
     # --- plumbing ------------------------------------------------------------------------
     def _call(self, method: str, path: str, ok: int = 200, **kwargs: Any) -> Any:
@@ -149,13 +150,9 @@ class Client:
         self.last_event_id = last_event_id or self.last_event_id
         stop = stop or threading.Event()
         while not stop.is_set():
-            headers = dict(self.headers)
-            if self.last_event_id:
-                headers["Last-Event-ID"] = self.last_event_id
+            headers = {"Last-Event-ID": self.last_event_id} if self.last_event_id else {}
             try:
-                with httpx.stream(
-                    "GET", f"{self.url}/v1/events", headers=headers, timeout=None
-                ) as resp:
+                with self.http.stream("GET", "/v1/events", headers=headers, timeout=None) as resp:
                     if resp.status_code != 200:
                         raise ApiError(resp.status_code, resp.read().decode(), "GET", "/v1/events")
                     if on_connect is not None:
@@ -172,11 +169,14 @@ class Client:
             if stop.is_set():
                 return
             if not line:
+                if event_id is not None:
+                    self.last_event_id = event_id  # seen, read or not: never asked for again
                 if data:
-                    event = _stream_event.validate_json("\n".join(data))
-                    if event_id is not None:
-                        self.last_event_id = event_id
-                    yield event
+                    try:
+                        yield _stream_event.validate_json("\n".join(data))
+                    except ValidationError:
+                        # a newer gateway's kind of event: skip it, keep following the stream
+                        self.unreadable_events += 1
                 event_id, data = None, []
             elif line.startswith(":"):
                 continue

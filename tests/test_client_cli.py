@@ -275,3 +275,20 @@ def test_python_m_services_is_the_same_cli_with_the_same_defaults():
     for flag in ("--scene", "--clock", "--log-dir", "--services", "--check", "--timeout"):
         assert flag in via_module
     assert "default: lockstep" in via_module
+
+
+def test_an_event_the_client_cannot_read_is_skipped_not_fatal():
+    lines = iter(
+        [
+            "id: r-1",
+            'data: {"kind": "something_newer", "what": 1}',
+            "",
+            "id: r-2",
+            'data: {"kind": "plan", "source": "t", "message": "after it", "wall_time": 1.0}',
+            "",
+        ]
+    )
+    api = Client()
+    got = list(api._parse(lines, threading.Event()))
+    assert [e.message for e in got] == ["after it"]
+    assert api.last_event_id == "r-2" and api.unreadable_events == 1

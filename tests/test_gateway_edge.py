@@ -110,3 +110,14 @@ def test_the_bearer_scheme_is_declared_in_openapi(http):
     schema = http.get("/openapi.json").json()
     assert schema["components"]["securitySchemes"]["HTTPBearer"]["scheme"] == "bearer"
     assert schema["paths"]["/v1/goals"]["post"]["security"] == [{"HTTPBearer": []}]
+
+
+def test_a_correct_non_ascii_token_is_accepted(client, doubles):  # noqa: F811
+    bridge = GatewayBridge(client, load_scene("household"))
+    app = create_app(bridge, GatewaySettings(host="0.0.0.0", token="s3crét"))
+    with TestClient(app, base_url=LOOPBACK) as http:
+        body = {"facts": ["(closed cabinet)"]}
+        right = {"Authorization": "Bearer s3crét".encode()}  # its UTF-8 bytes on the wire
+        assert http.post("/v1/goals", json=body, headers=right).status_code == 202
+        wrong = {"Authorization": b"Bearer s3cret"}
+        assert http.post("/v1/goals", json=body, headers=wrong).status_code == 401

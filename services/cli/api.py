@@ -38,6 +38,7 @@ class GoalProgress:
         self.progress = progress
         self.whole = progress.add_task("goal", total=1.0)
         self.actions: dict[tuple[int, str], TaskID] = {}
+        self.running: TaskID | None = None
         self.plans_seen = 0
 
     def update(self, view: GoalView) -> None:
@@ -53,14 +54,14 @@ class GoalProgress:
             if key not in self.actions:
                 self._finish_running()
                 label = f"{view.step + 1}. {view.current_action}"
-                self.actions[key] = self.progress.add_task(label, total=None)
+                self.actions[key] = self.running = self.progress.add_task(label, total=None)
         if view.status == GoalState.succeeded:
             self._finish_running()
 
     def _finish_running(self) -> None:
-        for task in self.actions.values():
-            if self.progress.tasks[task].total is None:
-                self.progress.update(task, total=1.0, completed=1.0)
+        if self.running is not None:
+            self.progress.update(self.running, total=1.0, completed=1.0)
+            self.running = None
 
 
 def goal(

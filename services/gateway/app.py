@@ -9,7 +9,7 @@ from fastapi.responses import JSONResponse
 
 from services.bus import RemoteError
 from services.gateway.bridge import GatewayBridge, ServiceUnavailable
-from services.gateway.deps import require_token
+from services.gateway.deps import bearer
 from services.gateway.guard import EdgeGuard
 from services.gateway.routes import events, goals, health, interventions, state
 from services.gateway.settings import GatewaySettings
@@ -31,7 +31,8 @@ def create_app(bridge: GatewayBridge, settings: GatewaySettings) -> FastAPI:
     app.state.settings = settings
     app.add_middleware(EdgeGuard, settings=settings)
     for module in (goals, interventions, state, events, health):
-        app.include_router(module.router, dependencies=[Depends(require_token)])
+        # the EdgeGuard checks the token on every route; this declares it in OpenAPI
+        app.include_router(module.router, dependencies=[Depends(bearer)])
 
     @app.exception_handler(RequestValidationError)
     async def named_validation_error(_request: Request, exc: RequestValidationError):

@@ -25,7 +25,8 @@ UNSAFE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 
 def token_ok(settings: GatewaySettings, authorization: str | None) -> bool:
     """Whether ``authorization`` (``Bearer <token>``) carries the gateway's token. Compared as
-    bytes: a header is latin-1 text, and a non-ASCII str would make compare_digest raise."""
+    the bytes that were sent: ASGI decodes a header as latin-1, so encoding it back gives them
+    exactly, whatever they are (a non-ASCII str would make compare_digest raise)."""
     if not settings.requires_token:
         return True
     if not settings.token or not authorization:
@@ -34,7 +35,7 @@ def token_ok(settings: GatewaySettings, authorization: str | None) -> bool:
     if scheme.lower() != "bearer":
         return False
     return secrets.compare_digest(
-        given.strip().encode("utf-8", "surrogateescape"), settings.token.encode("utf-8")
+        given.strip().encode("latin-1", "replace"), settings.token.encode("utf-8")
     )
 
 

@@ -166,7 +166,7 @@ class SimNode(Node):
 
     def _step(self) -> None:
         report = self.world.step(self.dt)
-        if self.world.time - self.last_checkpoint >= CHECKPOINT_PERIOD:
+        if self.run_id is not None and self.world.time - self.last_checkpoint >= CHECKPOINT_PERIOD:
             self._checkpoint()
         self.sim_time = self.world.time
         self.detail["steps"] = self.world.step_index
