@@ -12,7 +12,7 @@ SCENE  ?= household
 CLOCK  ?= lockstep
 PYTEST_ARGS ?=
 
-.PHONY: install demo test bench up down lint format schemas lock clean
+.PHONY: install demo test test-netns bench up down lint format schemas lock clean
 
 $(STAMP): pyproject.toml setup.py constraints.txt
 	@test -n "$(PYTHON_BIN)" || { echo "needs $(PYTHON) (on PATH or under pyenv)"; exit 1; }
@@ -28,6 +28,10 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q $(PYTEST_ARGS)
+
+# the stack across network namespaces, as separate hosts (needs root; skipped, saying why, if not)
+test-netns: $(STAMP)
+	$(PY) -m pytest -q -m netns $(PYTEST_ARGS)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks

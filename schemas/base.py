@@ -11,15 +11,22 @@ from typing import Any, ClassVar
 
 from pydantic import BaseModel, ConfigDict
 
+from schemas.limits import MAX_STRING
+
 __all__ = ["Message", "schema_id"]
 
 
 class Message(BaseModel):
-    """A versioned, strict message: unknown fields are refused, not dropped, and no number
-    is NaN or infinite (JSON parsers accept both; one NaN applied once poisons a state)."""
+    """A versioned, strict message: unknown fields are refused, not dropped, no number is NaN
+    or infinite (JSON parsers accept both; one NaN applied once poisons a state), and no
+    string, list or dict is larger than its bound in :mod:`schemas.limits`."""
 
     model_config = ConfigDict(
-        extra="forbid", frozen=False, populate_by_name=True, allow_inf_nan=False
+        extra="forbid",
+        frozen=False,
+        populate_by_name=True,
+        allow_inf_nan=False,
+        str_max_length=MAX_STRING,  # lists and dicts are bounded field by field (limits.py)
     )
 
     schema_name: ClassVar[str] = "smmp.Message"

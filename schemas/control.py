@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field
 
 from schemas.base import Message
-from schemas.geometry import Finite, Vec3
+from schemas.geometry import Bounded, Finite, Vec3
+from schemas.limits import MAX_DOF, MAX_HORIZON, Text
 from schemas.motion import Trajectory
 
 __all__ = [
@@ -36,10 +37,16 @@ class VelocityCommand(Message):
 
     schema_name = "smmp.control.VelocityCommand"
     tick: int = Field(ge=0, description="the clock step this answers (lockstep)")
+    epoch: int = Field(
+        default=0,
+        ge=0,
+        description="the simulator's epoch of the state it answers: a "
+        "restarted simulator applies only its own epoch's commands",
+    )
     stamp: Finite
     base: Vec3 = Field(description="[vx, vy, wz] in the base frame (m/s, m/s, rad/s)")
     # finite: one NaN applied once would make the simulated robot NaN for good
-    arm: list[Finite] = Field(min_length=6, max_length=6, description="joint velocities (rad/s)")
+    arm: list[Bounded] = Field(min_length=6, max_length=6, description="joint velocities (rad/s)")
     mode: Literal["track", "hold", "brake", "safe_stop"] = "track"
     action_id: str | None = None
 
@@ -49,7 +56,9 @@ class MpcPrediction(Message):
     stamp: float
     action_id: str | None
     dt: float
-    states: list[list[float]] = Field(description="predicted z over the horizon, 9 columns")
+    states: list[Annotated[list[Bounded], Field(max_length=MAX_DOF)]] = Field(
+        max_length=MAX_HORIZON, description="predicted z over the horizon, 9 columns"
+    )
 
 
 class SolveStats(Message):
@@ -79,7 +88,7 @@ class ActionResult(Message):
     action_id: str
     stamp: float
     success: bool
-    reason: str | None = None
+    reason: Text | None = None
     position_error: float | None = Field(default=None, description="final end-effector error (m)")
     orientation_error: float | None = Field(default=None, description="final error (rad)")
 
@@ -97,6 +106,6 @@ class AttachRequest(Message):
 class AttachReply(Message):
     schema_name = "smmp.control.AttachReply"
     ok: bool
-    reason: str | None = None
+    reason: Text | None = None
     distance: float | None = Field(default=None, description="gripper-to-link distance (m)")
     stamp: float | None = Field(default=None, description="simulation time it took effect (s)")

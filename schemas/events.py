@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import Field
 
 from schemas.base import Message
+from schemas.limits import Payload, Text
 
 __all__ = ["Event", "EventKind", "Health"]
 
@@ -28,11 +29,11 @@ class Event(Message):
     schema_name = "smmp.events.Event"
     kind: EventKind
     source: str
-    message: str
+    message: Text
     stamp: float = Field(default=0.0, description="simulation time (s)")
     wall_time: float = Field(description="s since epoch")
     goal_id: str | None = None
-    data: dict[str, Any] = Field(default_factory=dict)
+    data: Payload = Field(default_factory=dict)
 
 
 class Health(Message):
@@ -42,4 +43,4 @@ class Health(Message):
     pid: int
     uptime: float = Field(description="s")
     invalid_payloads: int = 0
-    detail: dict[str, Any] = Field(default_factory=dict)
+    detail: Payload = Field(default_factory=dict)

@@ -9,12 +9,17 @@ from pydantic import AfterValidator, Field
 
 from schemas.base import Message
 
-__all__ = ["Finite", "Pose", "Quaternion", "Vec2", "Vec3"]
+__all__ = ["PHYSICAL", "Bounded", "Finite", "Pose", "Quaternion", "Vec2", "Vec3"]
+
+
+PHYSICAL = 1e6  # no coordinate (m, rad) or velocity (m/s, rad/s) of a household is larger
 
 
 def _finite(values: list[float]) -> list[float]:
     if not all(math.isfinite(v) for v in values):
         raise ValueError("all components must be finite numbers")
+    if any(abs(v) > PHYSICAL for v in values):
+        raise ValueError(f"every component must be within +-{PHYSICAL:g}")
     return values
 
 
@@ -27,6 +32,8 @@ def _unit_quaternion(q: list[float]) -> list[float]:
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 """A float that is neither NaN nor infinite (JSON parsers accept both)."""
+Bounded = Annotated[float, Field(ge=-PHYSICAL, le=PHYSICAL, allow_inf_nan=False)]
+"""A finite coordinate, joint value or velocity within physical reach (+-``PHYSICAL``)."""
 Vec2 = Annotated[list[float], Field(min_length=2, max_length=2), AfterValidator(_finite)]
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3), AfterValidator(_finite)]
 Quaternion = Annotated[

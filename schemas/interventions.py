@@ -8,7 +8,7 @@ from pydantic import Field
 
 from schemas.base import Message
 from schemas.geometry import Quaternion
-from schemas.world import MAX_WAYPOINTS
+from schemas.limits import MAX_WAYPOINTS, Text
 
 # What a person can do to a household: numbers finite and within physical reach, lists short.
 # (The simulator checks positions against the scene's own bounds and joints against their
@@ -82,5 +82,5 @@ class InterventionCommand(Message):
 class InterventionReply(Message):
     schema_name = "smmp.interventions.InterventionReply"
     accepted: bool
-    reason: str | None = None
+    reason: Text | None = None
     stamp: float | None = None

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
 from schemas.base import Message
+from schemas.geometry import Bounded
+from schemas.limits import MAX_DOF, MAX_TRAJECTORY_POINTS, Text
 from schemas.world import GroundTruth
 
 __all__ = ["MotionPlanError", "MotionPlanReply", "MotionPlanRequest", "Trajectory"]
+
+Row = Annotated[list[Bounded], Field(max_length=MAX_DOF)]  # one time step's columns
 
 
 class Trajectory(Message):
@@ -21,11 +25,11 @@ class Trajectory(Message):
     """
 
     schema_name = "smmp.motion.Trajectory"
-    joint_names: list[str] = Field(min_length=9)
-    times: list[float] = Field(min_length=2)
-    positions: list[list[float]]
-    velocities: list[list[float]]
-    accelerations: list[list[float]]
+    joint_names: list[str] = Field(min_length=9, max_length=MAX_DOF)
+    times: list[float] = Field(min_length=2, max_length=MAX_TRAJECTORY_POINTS)
+    positions: list[Row] = Field(max_length=MAX_TRAJECTORY_POINTS)
+    velocities: list[Row] = Field(max_length=MAX_TRAJECTORY_POINTS)
+    accelerations: list[Row] = Field(max_length=MAX_TRAJECTORY_POINTS)
     action: Literal["pick", "place"]
     object: str
     link: str = Field(description="the attachable link the gripper grasps or holds")
@@ -64,7 +68,7 @@ class MotionPlanRequest(Message):
 class MotionPlanError(Message):
     schema_name = "smmp.motion.MotionPlanError"
     kind: Literal["infeasible", "unknown_object", "invalid_request", "timed_out", "internal"]
-    reason: str
+    reason: Text
 
 
 class MotionPlanReply(Message):

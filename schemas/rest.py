@@ -8,6 +8,15 @@ from pydantic import Field
 
 from schemas.base import Message
 from schemas.events import Event
+from schemas.limits import (
+    MAX_ACTIONS,
+    MAX_FACTS,
+    MAX_JOINTS,
+    MAX_OBJECTS,
+    MAX_PEDESTRIANS,
+    MAX_PLANS_KEPT,
+    Text,
+)
 from schemas.task import GoalState
 from schemas.world import RobotState, TrackedObject, TrackedPedestrian
 
@@ -17,18 +26,20 @@ __all__ = ["GoalStatusEvent", "GoalView", "HealthView", "PlanView", "StateView",
 class PlanView(Message):
     schema_name = "smmp.rest.PlanView"
     version: int
-    actions: list[str] = Field(description='e.g. "pick tea_can", "place cabinet closed_pose"')
-    reason: str
+    actions: list[str] = Field(
+        max_length=MAX_ACTIONS, description='e.g. "pick tea_can", "place cabinet closed_pose"'
+    )
+    reason: Text
     planning_time: float = Field(description="s")
 
 
 class GoalView(Message):
     schema_name = "smmp.rest.GoalView"
     id: str
-    facts: list[str]
+    facts: list[str] = Field(max_length=MAX_FACTS)
     status: GoalState
-    reason: str | None = None
-    plans: list[PlanView]
+    reason: Text | None = None
+    plans: list[PlanView] = Field(max_length=MAX_PLANS_KEPT)
     current_action: str | None = None
     step: int = Field(default=0, ge=0, description="actions of the goal done so far")
     progress: float = Field(ge=0, le=1)
@@ -37,16 +48,16 @@ class GoalView(Message):
 class StateView(Message):
     schema_name = "smmp.rest.StateView"
     stamp: float | None = Field(default=None, description="simulation time (s)")
-    facts: list[str]
-    objects: list[TrackedObject]
+    facts: list[str] = Field(max_length=MAX_FACTS)
+    objects: list[TrackedObject] = Field(max_length=MAX_OBJECTS)
     robot: RobotState | None = None
-    pedestrians: list[TrackedPedestrian]
+    pedestrians: list[TrackedPedestrian] = Field(max_length=MAX_PEDESTRIANS)
 
 
 class HealthView(Message):
     schema_name = "smmp.rest.HealthView"
     ok: bool
-    services: dict[str, bool]
+    services: dict[str, bool] = Field(max_length=MAX_JOINTS)
 
 
 class GoalStatusEvent(Message):
@@ -58,7 +69,7 @@ class GoalStatusEvent(Message):
     status: GoalState
     current_action: str | None = None
     progress: float = Field(ge=0, le=1)
-    reason: str | None = None
+    reason: Text | None = None
 
 
 StreamEvent = Annotated[Event | GoalStatusEvent, Field(discriminator="kind")]

@@ -9,6 +9,14 @@ from typing import Literal
 from pydantic import Field, field_validator
 
 from schemas.base import Message
+from schemas.limits import (
+    MAX_ACTIONS,
+    MAX_FACTS,
+    MAX_GOALS_LISTED,
+    MAX_OBJECTS,
+    MAX_PLANS_KEPT,
+    Text,
+)
 
 __all__ = [
     "Action",
@@ -41,9 +49,11 @@ class FactSet(Message):
     schema_name = "smmp.task.FactSet"
     stamp: float = Field(description="simulation time of the tracked state used (s)")
     version: int = Field(ge=0, description="increments each time the set changes")
-    facts: list[str]
+    facts: list[str] = Field(max_length=MAX_FACTS)
     stale_objects: list[str] = Field(
-        default_factory=list, description="objects whose tracks are stale: facts uncertain"
+        default_factory=list,
+        max_length=MAX_OBJECTS,
+        description="objects whose tracks are stale: facts uncertain",
     )
 
     @field_validator("facts")
@@ -66,7 +76,7 @@ class Action(Message):
 
     schema_name = "smmp.task.Action"
     name: Literal["pick", "place"]
-    args: list[str] = Field(min_length=1)
+    args: list[str] = Field(min_length=1, max_length=8)
 
     def __str__(self) -> str:
         return " ".join([self.name, *self.args])
@@ -78,9 +88,11 @@ class TaskPlan(Message):
     schema_name = "smmp.task.TaskPlan"
     goal_id: str
     version: int = Field(ge=1)
-    actions: list[Action]
-    reason: str
-    facts: list[str] = Field(default_factory=list, description="the state it was planned from")
+    actions: list[Action] = Field(max_length=MAX_ACTIONS)
+    reason: Text
+    facts: list[str] = Field(
+        default_factory=list, max_length=MAX_FACTS, description="the state it was planned from"
+    )
     planning_time: float = Field(ge=0, description="wall time of the planner run (s)")
     stamp: float = Field(default=0.0, description="simulation time when made (s)")
 
@@ -113,7 +125,7 @@ class GoalAccepted(Message):
     id: str
     status: GoalState
     accepted: bool = True
-    reason: str | None = None
+    reason: Text | None = None
 
 
 class GoalQuery(Message):
@@ -128,10 +140,12 @@ class GoalStatus(Message):
 
     schema_name = "smmp.task.GoalStatus"
     id: str
-    facts: list[str]
+    facts: list[str] = Field(max_length=MAX_FACTS)
     status: GoalState
-    reason: str | None = None
-    plans: list[TaskPlan] = Field(default_factory=list)
+    reason: Text | None = None
+    plans: list[TaskPlan] = Field(
+        default_factory=list, max_length=MAX_PLANS_KEPT, description="the latest, oldest first"
+    )
     current_action: str | None = None
     action_index: int = 0
     progress: float = Field(default=0.0, ge=0.0, le=1.0)
@@ -141,4 +155,4 @@ class GoalStatus(Message):
 
 class GoalList(Message):
     schema_name = "smmp.task.GoalList"
-    goals: list[GoalStatus]
+    goals: list[GoalStatus] = Field(max_length=MAX_GOALS_LISTED, description="the newest")

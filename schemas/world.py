@@ -9,7 +9,14 @@ from __future__ import annotations
 from pydantic import Field
 
 from schemas.base import Message
-from schemas.geometry import Pose, Vec2, Vec3
+from schemas.geometry import Bounded, Pose, Vec2, Vec3
+from schemas.limits import (
+    MAX_CONTACTS,
+    MAX_JOINTS,
+    MAX_OBJECTS,
+    MAX_PEDESTRIANS,
+    MAX_WAYPOINTS,
+)
 
 __all__ = [
     "ClockTick",
@@ -25,20 +32,14 @@ __all__ = [
     "TrackedState",
 ]
 
-# Lists on the 200 Hz streams are bounded: a household has a few dozen things in it, and one
-# absurd list must not ride on every message (the simulator refuses more than these).
-MAX_OBJECTS = 256
-MAX_PEDESTRIANS = 64
-MAX_WAYPOINTS = 64
-
 
 class JointState(Message):
     """Named joint positions (rad or m) and velocities (rad/s or m/s)."""
 
     schema_name = "smmp.world.JointState"
-    names: list[str]
-    positions: list[float]
-    velocities: list[float] = Field(default_factory=list)
+    names: list[str] = Field(max_length=MAX_JOINTS)
+    positions: list[Bounded] = Field(max_length=MAX_JOINTS)
+    velocities: list[Bounded] = Field(default_factory=list, max_length=MAX_JOINTS)
 
 
 class RobotState(Message):
@@ -46,11 +47,13 @@ class RobotState(Message):
 
     schema_name = "smmp.world.RobotState"
     base: Vec3 = Field(description="[x, y, theta] of the base in the world (m, m, rad)")
-    arm: list[float] = Field(min_length=6, max_length=6, description="UR5e joints (rad)")
+    arm: list[Bounded] = Field(min_length=6, max_length=6, description="UR5e joints (rad)")
     base_velocity: Vec3 = Field(
         default_factory=lambda: [0.0, 0.0, 0.0], description="[vx, vy, wz] in the base frame"
     )
-    arm_velocity: list[float] = Field(default_factory=lambda: [0.0] * 6)
+    arm_velocity: list[Bounded] = Field(
+        default_factory=lambda: [0.0] * 6, min_length=6, max_length=6
+    )
     holding: str | None = Field(
         default=None, description="'<object>/<link>' attached to the gripper, if any"
     )
@@ -62,7 +65,7 @@ class ObjectState(Message):
     schema_name = "smmp.world.ObjectState"
     name: str
     pose: Pose
-    joints: dict[str, float] = Field(default_factory=dict)
+    joints: dict[str, Bounded] = Field(default_factory=dict, max_length=MAX_JOINTS)
 
 
 class PedestrianState(Message):
@@ -90,7 +93,9 @@ class GroundTruth(Message):
     objects: list[ObjectState] = Field(max_length=MAX_OBJECTS)
     pedestrians: list[PedestrianState] = Field(default_factory=list, max_length=MAX_PEDESTRIANS)
     clamped: list[str] = Field(
-        default_factory=list, description="command components clamped to a limit this step"
+        default_factory=list,
+        max_length=MAX_JOINTS,
+        description="command components clamped to a limit this step",
     )
 
 
@@ -112,7 +117,7 @@ class TrackedObject(Message):
     schema_name = "smmp.world.TrackedObject"
     name: str
     pose: Pose
-    joints: dict[str, float] = Field(default_factory=dict)
+    joints: dict[str, Bounded] = Field(default_factory=dict, max_length=MAX_JOINTS)
     last_seen: float = Field(description="simulation time of the last measurement (s)")
     stale: bool = False
 
@@ -156,5 +161,5 @@ class ContactReport(Message):
     schema_name = "smmp.world.ContactReport"
     step: int
     stamp: float
-    contacts: list[Contact]
+    contacts: list[Contact] = Field(max_length=MAX_CONTACTS)
     min_distance: float = Field(description="smallest robot-obstacle distance this step (m)")

@@ -36,10 +36,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
 
+from pydantic import SecretStr
+
 from schemas import Event, Health
 from services import topics
-from services.bus import Router
-from services.settings import default_data_dir
+from services.bus import Bus, BusError, Router
+from services.settings import BusSettings, default_data_dir
 
 __all__ = ["SERVICES", "Launcher", "StackRunning", "free_endpoint"]
 
@@ -55,6 +57,23 @@ SERVICES = (
     "gateway",
     "recorder",
 )
+
+
+JOIN_TIMEOUT = 30.0  # s to wait for a router on another host (it may be starting too)
+
+
+def _join(settings: BusSettings, timeout: float) -> Bus:
+    """A client session of the router, retried while the router is not up yet."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            return Bus(settings, "launcher")
+        except BusError as err:
+            if time.monotonic() > deadline:
+                raise BusError(
+                    f"no router at {settings.connect} after {timeout:.0f} s: {err}"
+                ) from None
+            time.sleep(1.0)
 
 
 def free_endpoint() -> str:
@@ -100,10 +119,14 @@ class Launcher:
         crash_limit: int = 5,
         crash_window: float = 120.0,
         wedge_timeout: float = 20.0,
+        own_router: bool = True,
     ) -> None:
         """``crash_limit`` exits within ``crash_window`` s mark a service failed;
-        ``wedge_timeout`` s without a health report from its loop get it restarted."""
+        ``wedge_timeout`` s without a health report from its loop get it restarted.
+        ``own_router``: start the router at ``endpoint``; else join the one there (the stack
+        spread over several hosts, one router for all)."""
         self.endpoint = endpoint or "tcp/127.0.0.1:7447"
+        self.own_router = own_router
         self.root = root
         self.env = {
             **os.environ,
@@ -121,6 +144,7 @@ class Launcher:
         self._data_lock: IO[str] | None = None
         self._events = None  # the router's event publisher, from start()
         self.router: Router | None = None
+        self.bus: Bus | None = None  # the router's own session, or a client of the router
         self._lock = threading.Lock()
         self._stopping = False
         self.children: dict[str, _Child] = {}
@@ -144,9 +168,24 @@ class Launcher:
     # --- lifecycle -----------------------------------------------------------------------
     def start(self) -> None:
         self._lock_data_dir()
-        self.router = Router([self.endpoint], root=self.root, credentials_file=self._credentials())
-        log.info("zenoh router listening on %s", self.endpoint)
-        bus = self.router.bus
+        if self.own_router:
+            self.router = Router(
+                [self.endpoint], root=self.root, credentials_file=self._credentials()
+            )
+            log.info("zenoh router listening on %s", self.endpoint)
+            bus = self.router.bus
+        else:
+            password = self.env.get("SMMP_ZENOH_PASSWORD")
+            settings = BusSettings(
+                mode="client",
+                connect=[self.endpoint],
+                root=self.root,
+                user=self.env.get("SMMP_ZENOH_USER"),
+                password=SecretStr(password) if password else None,
+            )
+            bus = _join(settings, JOIN_TIMEOUT)
+            log.info("joined the zenoh router at %s", self.endpoint)
+        self.bus = bus
         bus.subscribe(bus.key(topics.STATUS, "*"), Health, self._on_health)
         self._events = bus.publisher(bus.key(topics.EVENTS), Event, lossless=True)
         for child in self.children.values():
@@ -212,9 +251,9 @@ class Launcher:
 
     def alive(self) -> list[str]:
         """Names of the services whose liveliness token is up."""
-        assert self.router is not None
+        assert self.bus is not None
         prefix = f"{self.root}/{topics.ALIVE}/"
-        keys = self.router.bus.alive(f"{prefix}*", timeout=1.0)
+        keys = self.bus.alive(f"{prefix}*", timeout=1.0)
         return sorted(k[len(prefix) :] for k in keys)
 
     def wait_healthy(self, timeout: float = 60.0, names: list[str] | None = None) -> list[str]:
@@ -308,7 +347,9 @@ class Launcher:
                 proc.wait(timeout=5)
         if self.router is not None:
             self.router.close()
-            self.router = None
+        elif self.bus is not None:
+            self.bus.close()
+        self.router = self.bus = None
         if self._data_lock is not None:
             self._data_lock.close()
             self._data_lock = None

@@ -5,6 +5,7 @@ state, events, health; then schemathesis against /openapi.json with the real ser
 from __future__ import annotations
 
 import json
+import math
 import threading
 import time
 
@@ -178,11 +179,26 @@ def test_state_health_and_events(api, doubles):
     assert json.loads(got[0][5:])["message"] == "plan v1"
 
 
+EXTREMES = [math.nan, math.inf, -math.inf, 1e308, -1e308, 1e200, -0.0, 5e-324, 2**63]
+
+
+def _extremes(body, rng):
+    """``body`` with each of its numbers replaced, at random, by a non-finite or extreme one."""
+    if isinstance(body, dict):
+        return {k: _extremes(v, rng) for k, v in body.items()}
+    if isinstance(body, list):
+        return [_extremes(v, rng) for v in body]
+    if isinstance(body, int | float) and not isinstance(body, bool) and rng.random() < 0.7:
+        return rng.choice(EXTREMES)
+    return body
+
+
 @pytest.mark.service
 @pytest.mark.slow
 def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
     import schemathesis
     from hypothesis import HealthCheck, settings
+    from hypothesis import strategies as st
 
     for module in ("services.sim", "services.task_planner"):
         spawn(module, "--clock", "realtime", "--data-dir", str(tmp_path))
@@ -193,20 +209,32 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
     schema = schemathesis.openapi.from_asgi("/openapi.json", app).exclude(path="/v1/events")
     from hypothesis import given
 
+    raw = TestClient(app)  # Host: testserver, like schemathesis's own calls
     failures: list[tuple] = []
-    calls = {"n": 0}
+    calls = {"n": 0, "extreme": 0}
     for operation in schema.get_all_operations():
         strategy = operation.ok().as_strategy()
 
         @settings(
-            max_examples=25,
+            max_examples=40,
             deadline=None,
             derandomize=True,
             suppress_health_check=list(HealthCheck),
         )
-        @given(strategy)
-        def check(case):
-            response = case.call()
+        @given(strategy, st.randoms(use_true_random=False))
+        def check(case, rng):
+            # JSON Schema has no NaN: half the cases get non-finite and extreme numbers
+            # spliced into their bodies (sent as the NaN/Infinity literals JSON parsers take)
+            if isinstance(case.body, dict | list) and rng.random() < 0.5:
+                calls["extreme"] += 1
+                response = raw.request(  # requests' encoder refuses NaN: encode it ourselves
+                    case.method,
+                    case.formatted_path,
+                    content=json.dumps(_extremes(case.body, rng)),
+                    headers={"content-type": "application/json"},
+                )
+            else:
+                response = case.call()
             calls["n"] += 1
             down = case.path == "/healthz" and response.status_code == 503  # documented
             if response.status_code >= 500 and not down:
@@ -215,7 +243,7 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
                 )
 
         check()
-    assert calls["n"] > 50
+    assert calls["n"] > 50 and calls["extreme"] > 10
     assert not failures, failures
 
 

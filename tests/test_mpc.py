@@ -17,8 +17,17 @@ from services.perception.tracker import Tracker
 
 
 @pytest.fixture(scope="module")
-def controller():
-    return Controller(load_robot(), load_scene("closet"))
+def shared_controller():
+    return Controller(load_robot(), load_scene("closet"))  # built once: it compiles the OCP
+
+
+@pytest.fixture
+def controller(shared_controller):
+    """The controller of a robot standing still, with no action and no plan."""
+    shared_controller.cancel()
+    shared_controller.last_command = np.zeros(9)
+    shared_controller.last_plan = shared_controller.last_plan_solver = None
+    return shared_controller
 
 
 def test_barrier_falls_with_distance():
@@ -43,6 +52,12 @@ def _limits_hold(run, linear):
     C = np.abs(np.array(run.commands))
     assert C[:, :2].max() <= linear + 1e-9
     assert C[:, 2:].max() <= 0.5 + 1e-9
+    # Alg. 1's arm, differenced from IK, once reversed at full speed from one tick to the next
+    change = np.abs(np.diff(np.vstack([np.zeros(9), run.commands]), axis=0))
+    assert np.all(change <= ACCELERATION * MpcOptions().dt + 1e-9)
+
+
+ACCELERATION = MpcOptions().acceleration_limits()
 
 
 @pytest.mark.slow
@@ -71,8 +86,37 @@ def test_no_fresh_state_means_a_safe_stop_within_the_limits(controller):
         commands.append(np.concatenate([out.base, out.arm]))
     assert out.mode == "safe_stop" and np.all(commands[-1] == 0)
     steps = np.abs(np.diff(np.array(commands), axis=0))
-    assert steps.max() <= MpcOptions().acceleration * MpcOptions().dt + 1e-12
+    assert np.all(steps <= ACCELERATION * MpcOptions().dt + 1e-12)
     controller.cancel()
+
+
+def test_no_path_jumps_the_command_by_more_than_a_ticks_acceleration(controller):
+    world, trajectory = setup("pick")
+    controller.start("c", trajectory)
+    state = Tracker().update(world.ground_truth())
+    controller.tick(state, state.stamp)
+    step = ACCELERATION * MpcOptions().dt
+    # a late solve replaying a plan that starts at full speed, from standing still
+    controller.last_command = np.zeros(9)
+    controller.last_plan.inputs[1:] = np.array([0.8, 0.8] + [0.5] * 7)
+    late = controller.late()
+    np.testing.assert_allclose(np.concatenate([late.base, late.arm]), step)
+    # an action that ends (or is cancelled) at speed brakes; it does not stop dead
+    controller.last_command = np.array([0.5, -0.3, 0.4] + [0.3] * 6)
+    controller.cancel()
+    out = controller.tick(state, state.stamp)
+    assert out.mode == "brake"
+    np.testing.assert_allclose(np.concatenate([out.base, out.arm]), controller.last_command)
+    assert np.all(np.abs(controller.last_command) >= np.array([0.5, 0.3, 0.4] + [0.3] * 6) - step)
+
+
+def test_a_state_from_the_future_is_stale(controller):
+    """A negative age is no freshness: such a state was measured on another clock."""
+    world, trajectory = setup("pick")
+    controller.start("f", trajectory)
+    state = Tracker().update(world.ground_truth())
+    assert controller.tick(state, state.stamp).mode == "track"
+    assert controller.tick(state, state.stamp - 1.0).mode == "safe_stop"
 
 
 def test_a_late_solve_replays_the_previous_plan_then_brakes(controller):

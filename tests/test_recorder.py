@@ -53,3 +53,18 @@ def test_recording_has_every_channel_its_schemas_and_counts(router, client, spaw
         _, _, first = next(make_reader(f).iter_messages(topics=["foxglove/scene"]))
     entities = {e["id"] for e in json.loads(first.data)["entities"]}
     assert {"cabinet", "tea_can", "robot", "walls"} <= entities
+
+
+def test_the_recorder_keeps_recording_when_the_simulators_clock_resumes_earlier():
+    """After a simulator restart its clock resumes from the last checkpoint, up to half a
+    simulated second back: the 20 Hz downsampling must not drop everything until then."""
+    from services.recorder.node import RecorderNode
+
+    node = RecorderNode()
+    node.period, node.last_kept = 0.05, {}
+    stamps = [round(0.005 * k, 3) for k in range(200)]  # 1 s at 200 Hz
+    stamps += [round(0.6 + 0.005 * k, 3) for k in range(100)]  # resumed at 0.6 s
+    kept = [t for t in stamps if node.keeps("truth", t)]
+    before, after = kept[:20], kept[20:]
+    assert before == pytest.approx([0.05 * k for k in range(20)])
+    assert after == pytest.approx([0.6 + 0.05 * k for k in range(10)])

@@ -108,3 +108,46 @@ def test_no_message_carries_a_non_finite_number(sample):
         for bad in (float("nan"), float("inf"), float("-inf")):
             with pytest.raises(ValidationError):
                 type(sample).model_validate(_with(data, path, bad))
+
+
+def _unbounded(node, path: str, out: list[str]) -> None:
+    if isinstance(node, dict):
+        kind = node.get("type")
+        if kind == "array" and "maxItems" not in node:
+            out.append(f"{path}: a list without maxItems")
+        if kind == "string" and not {"maxLength", "enum", "const"} & node.keys():
+            out.append(f"{path}: a string without maxLength")
+        extra = node.get("additionalProperties")
+        if kind == "object" and extra not in (None, False) and "maxProperties" not in node:
+            out.append(f"{path}: a dict without maxProperties")
+        for key, value in node.items():
+            _unbounded(value, f"{path}.{key}", out)
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            _unbounded(value, f"{path}[{i}]", out)
+
+
+def test_every_list_string_and_dict_of_every_message_is_bounded():
+    found: list[str] = []
+    for model in ALL_MODELS:
+        _unbounded(model.model_json_schema(), model.__name__, found)
+    assert not found, "\n".join(found)
+
+
+def test_bounds_refuse_what_is_too_large_and_cut_free_text():
+    from schemas import Event, FactSet, GoalStatus
+    from schemas.limits import MAX_FACTS, MAX_TEXT
+
+    with pytest.raises(ValidationError, match="facts"):
+        FactSet(stamp=0, version=1, facts=["(closed cabinet)"] * (MAX_FACTS + 1))
+    with pytest.raises(ValidationError, match="data"):
+        Event(kind="service", source="x", message="m", wall_time=0, data={"blob": "x" * 70_000})
+    long = GoalStatus(
+        id="g",
+        facts=["(closed cabinet)"],
+        status="failed",
+        reason="why " * 5000,
+        created=0,
+        updated=0,
+    )
+    assert len(long.reason) == MAX_TEXT and long.reason.startswith("why why")

@@ -106,3 +106,28 @@ def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(cl
     wait_for(lambda: len(truths) > seen + 20, 10, "valid ground truth after the bad commands")
     latest = truths[-1].robot
     assert all(abs(v) < 10 for v in [*latest.base, *latest.arm])
+
+
+@pytest.mark.service
+def test_only_the_current_epochs_controller_moves_the_robot(client, spawn):
+    """A controller still answering the world from before a simulator restart is ignored."""
+    from schemas import VelocityCommand
+
+    truths: list[GroundTruth] = []
+    client.subscribe("smmp/world/sim/ground_truth", GroundTruth, truths.append)
+    spawn("services.sim", "--clock", "realtime")
+    wait_for(lambda: truths, 30, "ground truth")
+    start = truths[-1].robot.base[0]
+    publisher = client.publisher("smmp/robot/mpc/command", VelocityCommand)
+
+    def drive(epoch: int) -> None:
+        for _ in range(10):
+            publisher.put(
+                VelocityCommand(tick=0, epoch=epoch, stamp=0.0, base=[0.5, 0, 0], arm=[0] * 6)
+            )
+            time.sleep(0.05)
+
+    drive(epoch=1)  # the world is in epoch 0
+    assert truths[-1].robot.base[0] == pytest.approx(start, abs=1e-9)
+    drive(epoch=0)
+    assert truths[-1].robot.base[0] > start + 0.05

@@ -40,16 +40,43 @@ def test_eq1_integration_matches_the_closed_form(cmd):
 
 def test_world_step_follows_eq1_and_clamps_commands(scene):
     world = World(scene, check_contacts=False)
-    start = world.base.copy()
     world.set_command([2.0, 0.0, 0.3], [0.0, 0.0, 0.0, 0.0, 0.0, 9.0])
     report = world.step(0.01)
     assert set(report.clamped) == {"vx", "arm6"}
-    for _ in range(99):
+    for _ in range(99):  # the drives have ramped up within 0.4 s
         assert world.step(0.01).clamped == []
+    np.testing.assert_allclose(world.base_velocity, [0.8, 0.0, 0.3], atol=1e-12)
+    assert world.arm_velocity[5] == pytest.approx(0.5)
+    start, arm6 = world.base.copy(), world.arm[5]
+    for _ in range(100):  # at a steady velocity the motion is Eq. 1's, exactly
+        world.step(0.01)
     np.testing.assert_allclose(
         world.base, integrate_base(start, np.array([0.8, 0, 0.3]), 1.0), atol=1e-12
     )
-    assert world.arm[5] == pytest.approx(scene.robot.arm[5] + 0.5 * 1.0)
+    assert world.arm[5] == pytest.approx(arm6 + 0.5 * 1.0)
+
+
+def test_no_command_jumps_the_drives_to_speed_or_stops_them_dead(scene):
+    """A cold start at full speed or a sudden zero is ramped at the acceleration bounds."""
+    world = World(scene, check_contacts=False)
+    accel = world.limits.acceleration()
+    full = np.array([0.8, -0.8, 0.5] + [0.5] * 6)
+    world.set_command(full[:3], full[3:])
+    velocities = []
+    for _ in range(200):
+        world.step(0.005)
+        velocities.append(np.concatenate([world.base_velocity, world.arm_velocity]))
+    world.set_command(np.zeros(3), np.zeros(6))  # the controller stops answering
+    for _ in range(200):
+        world.step(0.005)
+        velocities.append(np.concatenate([world.base_velocity, world.arm_velocity]))
+    v = np.array(velocities)
+    change = np.abs(np.diff(np.vstack([np.zeros(9), v]), axis=0)) / 0.005
+    assert np.all(change <= accel + 1e-9)
+    np.testing.assert_allclose(v[0], np.sign(full) * accel * 0.005)  # one step: a step's worth
+    np.testing.assert_allclose(v[199], full, atol=1e-12)  # then the command, held
+    np.testing.assert_allclose(v[-1], 0.0, atol=1e-12)  # and braked to zero
+    assert np.all(np.abs(v[200]) > 0)  # not in one step
 
 
 def test_joint_position_limit_stops_the_arm(scene):
@@ -252,7 +279,7 @@ def test_the_world_refuses_a_non_finite_command_and_keeps_the_last_good_one():
 
 
 def test_pedestrians_are_bounded_so_the_ground_truth_stays_valid():
-    from schemas.world import MAX_PEDESTRIANS
+    from schemas.limits import MAX_PEDESTRIANS
 
     world = World(load_scene("household"))
     for i in range(MAX_PEDESTRIANS):

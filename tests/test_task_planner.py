@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import os
+import threading
 import time
 
 import pytest
@@ -207,3 +208,52 @@ def test_a_resumed_goal_replans_from_the_current_state(scene, domain, fd):
     status = Executive(domain, fd, ports).run(goal)
     assert status.status is GoalState.succeeded
     assert status.plans[0].reason == "resumed after a restart"
+
+
+class _Bus:
+    """The few calls BusPorts makes on a bus, with the subscriptions kept for the test."""
+
+    def __init__(self) -> None:
+        self.handlers: dict[str, object] = {}
+
+    def key(self, *parts: str) -> str:
+        return "/".join(parts)
+
+    def publisher(self, key, model, **_kw):
+        return None
+
+    def subscribe(self, key, model, handler, **_kw) -> None:
+        self.handlers[key] = handler
+
+    def watch_liveliness(self, key, handler) -> None:
+        pass
+
+
+def test_the_ports_order_tracked_states_by_epoch_before_stamp():
+    """After the simulator resumes from a checkpoint its clock may be a little behind; its
+    states still count as newer than any from before, and a late old one is ignored."""
+    from schemas import TrackedState
+    from services import topics
+    from services.task_planner.ports import BusPorts
+    from tests.samples import ROBOT
+
+    bus = _Bus()
+    ports = BusPorts(bus, lambda *a, **k: None, lambda s: None, None, None)
+    resumed: list[float] = []
+    ports.on_epoch = resumed.append
+    deliver = bus.handlers[bus.key(topics.TRACKED)]
+
+    def state(epoch: int, stamp: float) -> TrackedState:
+        return TrackedState(step=0, epoch=epoch, stamp=stamp, robot=ROBOT, objects=[])
+
+    deliver(state(0, 10.0))
+    got: list = []
+    waiter = threading.Thread(target=lambda: got.append(ports.world(min_stamp=10.3)))
+    waiter.start()
+    time.sleep(0.1)
+    deliver(state(1, 9.8))  # resumed from the checkpoint at 9.8 s
+    waiter.join(timeout=5)
+    assert got and got[0].stamp == 9.8, "the resumed world was not taken as the newer one"
+    assert resumed == [9.8]
+    deliver(state(0, 10.1))  # from the old simulator, delivered late
+    assert ports.now() == 9.8

@@ -1,6 +1,8 @@
 """``smmp``: the one command line of the system (``python -m services`` is the same).
 
     smmp up [--scene S] [--clock C] [--check]   start the router and every service here
+    smmp router --listen E; smmp up --join E --services a,b
+                                                 one router, the services on several hosts
     smmp demo [--scene S]                        the Fig. 6 story, printed, recorded, plotted
     smmp goal FACT...                            submit a goal and follow it; exit 1 if it fails
     smmp intervene move|joint|add-ped|remove-ped change the world as a person would

@@ -49,6 +49,7 @@ def _options(
 
 # the stack on this machine
 app.command("up")(stack.up)
+app.command("router")(stack.router)
 app.command("demo")(stack.demo)
 app.command("bench")(stack.bench)
 # the REST API

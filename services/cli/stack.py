@@ -12,10 +12,11 @@ from typing import Annotated, Literal
 
 import typer
 
+from services.bus import Router
 from services.launcher import SERVICES, Launcher, StackRunning
 from services.settings import DEFAULT_ROUTER, ServiceSettings
 
-__all__ = ["bench", "demo", "up"]
+__all__ = ["bench", "demo", "router", "up"]
 
 _defaults = ServiceSettings()
 Clock = Literal["lockstep", "realtime"]
@@ -42,6 +43,13 @@ def up(
     scene: SceneOption = _defaults.scene,
     clock: ClockOption = _defaults.clock,
     endpoint: Annotated[str, typer.Option(help="the router's listen endpoint")] = DEFAULT_ROUTER,
+    join: Annotated[
+        str | None,
+        typer.Option(
+            help="join the router at this endpoint (`smmp router` on another host) instead "
+            "of starting one here; with --services, the stack spreads over hosts"
+        ),
+    ] = None,
     services: Annotated[
         list[str] | None,
         typer.Option(help=f"a subset of {', '.join(SERVICES)} (repeat, or comma-separated)"),
@@ -52,14 +60,15 @@ def up(
     timeout: Annotated[float, typer.Option(help="s to wait until every service is up")] = 60.0,
     check: Annotated[bool, typer.Option(help="exit 0 once every service is up")] = False,
 ) -> None:
-    """Start the Zenoh router and every service; Ctrl-C or SIGTERM stops them all."""
+    """Start the Zenoh router (or join one) and the services; Ctrl-C or SIGTERM stops them."""
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     launcher = Launcher(
         services=_service_names(services),
         scene=scene,
         clock=clock,
-        endpoint=endpoint,
+        endpoint=join or endpoint,
         log_dir=log_dir,
+        own_router=join is None,
     )
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
@@ -79,6 +88,39 @@ def up(
             launcher.supervise(stop)
     finally:
         launcher.shutdown()
+
+
+def router(
+    listen: Annotated[
+        list[str], typer.Option(help="endpoints to listen on, e.g. tcp/0.0.0.0:7447 (repeat)")
+    ],
+    credentials_file: Annotated[
+        Path | None,
+        typer.Option(
+            help="admit only sessions with a user:password listed here; env "
+            "SMMP_ZENOH_CREDENTIALS_FILE",
+            envvar="SMMP_ZENOH_CREDENTIALS_FILE",
+        ),
+    ] = None,
+) -> None:
+    """Run only the Zenoh router, for services spread over several hosts (``smmp up --join
+    ENDPOINT --services ...`` on each). Ctrl-C or SIGTERM stops it."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    if credentials_file is not None and not credentials_file.is_file():
+        raise typer.BadParameter(f"no credentials file {credentials_file}")
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    running = Router(listen, credentials_file=credentials_file)
+    logging.info(
+        "zenoh router listening on %s%s",
+        ", ".join(listen),
+        " (authenticated sessions only)" if credentials_file else "",
+    )
+    try:
+        stop.wait()
+    finally:
+        running.close()
 
 
 def demo(

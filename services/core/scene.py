@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from schemas.limits import MAX_JOINTS, MAX_OBJECTS
 from services.core.robot_model import ROBOTS_DIR
 from services.core.se3 import planar_se3, rpy_se3
 
@@ -302,7 +303,11 @@ def _scene(spec: dict, path: Path) -> Scene:
         obj = _object(item, robots_dir)
         if obj.name in objects:
             raise SceneError(f"duplicate object name {obj.name!r}")
+        if len(obj.joints) > MAX_JOINTS:
+            raise SceneError(f"{obj.name}: {len(obj.joints)} joints, at most {MAX_JOINTS}")
         objects[obj.name] = obj
+    if len(objects) > MAX_OBJECTS:  # every world state carries them all
+        raise SceneError(f"{len(objects)} objects, at most {MAX_OBJECTS}")
     walls = [
         Wall(
             w["name"],

@@ -7,7 +7,8 @@
 
 A failed solve falls back to the shifted previous plan while that plan stays clear of the
 pedestrians; otherwise, and whenever the tracked state is older than ``stale_after``, the
-robot brakes to zero within its acceleration limit. Every command is clipped to the limits.
+robot brakes to zero within its acceleration limits. Every command is clipped to the
+velocity limits and to one tick's acceleration from the last.
 """
 
 from __future__ import annotations
@@ -116,17 +117,28 @@ class Controller:
 
     # --- the tick ------------------------------------------------------------------------
     def _brake(self, mode: str) -> TickOutput:
-        step = self.opts.acceleration * self.opts.dt
-        v = np.sign(self.last_command) * np.maximum(np.abs(self.last_command) - step, 0.0)
+        """Towards zero at the acceleration limits (a stop within one tick would be a jolt)."""
+        v = self._within_acceleration(np.zeros(9))
         self.last_command = v
         return TickOutput(v[:3].copy(), v[3:].copy(), mode)
 
+    def _within_acceleration(self, u: np.ndarray) -> np.ndarray:
+        """``u`` moved at most one tick's acceleration away from the last command.
+
+        The OCP's smoothness cost (Q_du of Eq. 4) keeps its plans within these bounds; what
+        the clip catches is the rest: a cold start, a fallback, braking, and Alg. 1's arm,
+        whose IK near a stretched elbow can ask for a reversal at full speed in one tick."""
+        step = self.opts.acceleration_limits() * self.opts.dt
+        return np.clip(u, self.last_command - step, self.last_command + step)
+
     def tick(self, state: TrackedState | None, now: float) -> TickOutput:
         o = self.opts
-        if state is None or now - state.stamp > o.stale_after or state.robot_stale:
+        # a state from the future (beyond a tick's slack) is from another clock: stale too
+        if state is None or not -o.dt <= now - state.stamp <= o.stale_after or state.robot_stale:
             return self._brake("safe_stop")
         if self.action is None:
-            self.last_command = np.zeros(9)
+            if np.any(self.last_command):  # an action ended or was cancelled while moving
+                return self._brake("brake")
             return TickOutput(np.zeros(3), np.zeros(6), "hold")
         act = self.action
         z = np.concatenate([state.robot.base, state.robot.arm])
@@ -145,7 +157,9 @@ class Controller:
         out.tracking_error = float(np.linalg.norm(z - z_ref[0, :9]))
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
         self._check_end(out, z, now)
-        self.last_command = np.concatenate([out.base, out.arm])
+        u = self._within_acceleration(np.concatenate([out.base, out.arm]))
+        out.base, out.arm = u[:3], u[3:]
+        self.last_command = u
         return out
 
     def _parameters(
@@ -239,7 +253,7 @@ class Controller:
             if prev.inputs.shape[1] == 3:  # lead-follower: the arm holds still
                 u[3:] = 0.0
             lim = self.opts.limits(self.action.linear)
-            u = np.clip(u, -lim, lim)
+            u = self._within_acceleration(np.clip(u, -lim, lim))
             self.last_command = u
             return TickOutput(u[:3], u[3:], "track", fallback=True)
         return self._brake("brake")

@@ -151,12 +151,13 @@ class MpcNode(Node):
         elapsed = time.perf_counter() - start
         if elapsed > self.controller.opts.dt:
             self.detail["missed_deadlines"] += 1
-        self._publish(tick.step, tick.stamp, out, elapsed)
+        self._publish(tick.step, tick.epoch, tick.stamp, out, elapsed)
 
     def on_timer(self) -> None:
         """Realtime: never wait for a slow solve."""
         state = self.tracked
         now = state.stamp + 0.0 if state is not None else 0.0
+        epoch = state.epoch if state is not None else 0
         if (
             state is not None
             and time.monotonic() - self._wall_of(state) > self.controller.opts.stale_after
@@ -164,7 +165,7 @@ class MpcNode(Node):
             now = float("inf")  # no fresh tracked state: the controller stops safely
         if self.running is not None and not self.running.done():
             self.detail["missed_deadlines"] += 1
-            self._publish(self.ticks, now, self.controller.late(), None)
+            self._publish(self.ticks, epoch, now, self.controller.late(), None)
             return
         start = time.perf_counter()
         self.running = self.pool.submit(self.controller.tick, state, now)
@@ -173,7 +174,7 @@ class MpcNode(Node):
         except FutureTimeout:
             self.detail["missed_deadlines"] += 1
             out = self.controller.late()
-        self._publish(self.ticks, now, out, time.perf_counter() - start)
+        self._publish(self.ticks, epoch, now, out, time.perf_counter() - start)
 
     def _wall_of(self, state: TrackedState) -> float:
         # the wall time a tracked state arrived; tracked at 200 Hz, so "now" is close enough
@@ -181,7 +182,9 @@ class MpcNode(Node):
             self._last_stamp, self._last_wall = state.stamp, time.monotonic()
         return self._last_wall
 
-    def _publish(self, step: int, stamp: float, out: TickOutput, elapsed: float | None) -> None:
+    def _publish(
+        self, step: int, epoch: int, stamp: float, out: TickOutput, elapsed: float | None
+    ) -> None:
         self.ticks += 1
         self.detail["ticks"] = self.ticks
         if out.fallback:
@@ -193,6 +196,7 @@ class MpcNode(Node):
         self.cmd_pub.put(
             VelocityCommand(
                 tick=step,
+                epoch=epoch,
                 stamp=stamp,
                 base=out.base.tolist(),
                 arm=out.arm.tolist(),

@@ -36,7 +36,12 @@ class MpcOptions:
     max_pedestrians: int = 2
     max_walls: int = 4
     max_furniture: int = 3
-    acceleration: float = 1.0  # m/s^2 and rad/s^2, for braking
+    # the paper gives no acceleration limits: these are the UR5e's and Ridgeback's comfortable
+    # ones, above what Fig. 5's pick ever asks for (0.6 m/s^2, 1.0 rad/s^2 at the most); every
+    # command, braking included, changes by at most these per tick
+    linear_acceleration: float = 1.0  # m/s^2, base x and y
+    angular_acceleration: float = 1.5  # rad/s^2, base heading
+    arm_acceleration: float = 2.0  # rad/s^2, each arm joint
     stale_after: float = 0.2  # s without a fresh tracked state: safe stop
 
     @property
@@ -45,6 +50,14 @@ class MpcOptions:
 
     def limits(self, linear: float) -> np.ndarray:
         return np.array([linear, linear] + [self.angular] * 7)
+
+    def acceleration_limits(self) -> np.ndarray:
+        """Per-DoF acceleration bound [ax, ay, alpha, arm x 6] (m/s^2, rad/s^2)."""
+        return np.array(
+            [self.linear_acceleration] * 2
+            + [self.angular_acceleration]
+            + [self.arm_acceleration] * 6
+        )
 
     def key(self) -> str:
         return repr(self)

@@ -56,12 +56,22 @@ class RecorderNode(Node):
         self.detail.update(path=str(out), messages=0)
         self.log.info("recording to %s", out)
 
+    def keeps(self, key: str, stamp: float | None) -> bool:
+        """Whether a high-rate message at ``stamp`` is recorded: one per ``period``.
+
+        A stamp before the last one kept is a new epoch (the simulator resumed from a
+        checkpoint, a little back in time): it is kept, and the period counts from it."""
+        if stamp is None:
+            return True
+        last = self.last_kept.get(key)
+        if last is not None and 0.0 <= stamp - last < self.period - 1e-9:
+            return False
+        self.last_kept[key] = stamp
+        return True
+
     def on_message(self, key: str, data: bytes, schema_id: str | None) -> None:
-        if key in self.high:
-            stamp = _stamp(data)
-            if stamp is not None and stamp - self.last_kept.get(key, -1e9) < self.period - 1e-9:
-                return
-            self.last_kept[key] = stamp if stamp is not None else 0.0
+        if key in self.high and not self.keeps(key, _stamp(data)):
+            return
         self.recorder.write(key, data, schema_id)
         self.detail["messages"] = sum(self.recorder.counts.values())
         if key == self.truth_key:

@@ -115,7 +115,10 @@ def restore(world: World, checkpoint: WorldCheckpoint) -> None:
     world.time, world.step_index = truth.stamp, truth.step
     world.base = np.array(truth.robot.base, float)
     world.arm = np.array(truth.robot.arm, float)
-    world.set_command(np.zeros(3), np.zeros(6))  # the controller commands again from here
+    # the drives were moving; they ramp down from there unless the controller commands again
+    world.base_velocity = np.array(truth.robot.base_velocity, float)
+    world.arm_velocity = np.array(truth.robot.arm_velocity, float)
+    world.set_command(np.zeros(3), np.zeros(6))
     for obj in truth.objects:
         world.poses[obj.name] = pose_to_se3(obj.pose.position, obj.pose.orientation)
         world.joints[obj.name] = dict(obj.joints)

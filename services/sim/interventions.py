@@ -6,7 +6,7 @@ import numpy as np
 
 from schemas import AddPedestrian, MoveObject, RemovePedestrian, SetJoint
 from schemas.interventions import Intervention
-from schemas.world import MAX_PEDESTRIANS
+from schemas.limits import MAX_PEDESTRIANS
 from services.core.collision import pair_distance
 from services.core.se3 import pose_to_se3
 from services.sim.attachments import settle_height

@@ -1,4 +1,4 @@
-"""Base kinematics of Eq. 1 and the clamping of velocity commands.
+"""Base kinematics of Eq. 1, the clamping of velocity commands, and the acceleration bound.
 
 The base command [vx, vy, wz] is in the base frame. Over a step of constant command the exact
 motion is the exponential map of se(2), so the integration below has no discretisation error:
@@ -11,16 +11,32 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["CommandLimits", "clamp_command", "integrate_base"]
+__all__ = ["CommandLimits", "clamp_command", "integrate_base", "ramp_towards"]
 
 
 @dataclass(frozen=True)
 class CommandLimits:
-    """Table I limits: base linear (m/s per axis, base frame), angular (rad/s), arm (rad/s)."""
+    """Table I limits: base linear (m/s per axis, base frame), angular (rad/s), arm (rad/s);
+    and the drives' acceleration bounds (m/s^2, rad/s^2), which the paper does not give.
+
+    The acceleration bounds are twice the MPC's own (``MpcOptions``): a command from the
+    controller is reached within half a control period, and anything else that asks for a
+    jump (a cold start, another publisher, a stop) is ramped as a real base and arm would."""
 
     linear: float = 0.8
     angular: float = 0.5
     arm: float = 0.5
+    linear_acceleration: float = 2.0
+    angular_acceleration: float = 3.0
+    arm_acceleration: float = 4.0
+
+    def acceleration(self) -> np.ndarray:
+        """Per-DoF bound [ax, ay, alpha, arm x 6]."""
+        return np.array(
+            [self.linear_acceleration] * 2
+            + [self.angular_acceleration]
+            + [self.arm_acceleration] * 6
+        )
 
 
 def integrate_base(pose: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
@@ -47,3 +63,8 @@ def clamp_command(
     clamped = [names[i] for i in np.flatnonzero(base_c != base)]
     clamped += [f"arm{i + 1}" for i in np.flatnonzero(arm_c != arm)]
     return base_c, arm_c, clamped
+
+
+def ramp_towards(velocity: np.ndarray, target: np.ndarray, max_change: np.ndarray) -> np.ndarray:
+    """``velocity`` moved towards ``target`` by at most ``max_change`` per component."""
+    return velocity + np.clip(target - velocity, -max_change, max_change)

@@ -24,6 +24,7 @@ from schemas import (
     InterventionReply,
     VelocityCommand,
 )
+from schemas.limits import MAX_CONTACTS
 from services import topics
 from services.bus import Responder
 from services.core.scene import load_scene
@@ -94,7 +95,9 @@ class SimNode(Node):
         self.deadline = float("inf")
         self.last_command_wall = 0.0
         self.in_contact: set[tuple[str, str]] = set()
-        self.detail.update(steps=0, tick_timeouts=0, clamped_commands=0, contacts=0)
+        self.detail.update(
+            steps=0, tick_timeouts=0, clamped_commands=0, contacts=0, foreign_commands=0
+        )
         self._resume(scene_name=self.world.scene.name)
         self.wall_start = time.monotonic()
         self.step_at_start = self.world.step_index
@@ -207,7 +210,10 @@ class SimNode(Node):
                 ContactReport(
                     step=w.step_index,
                     stamp=w.time,
-                    contacts=[Contact(a=c.a, b=c.b, distance=c.distance) for c in report.contacts],
+                    contacts=[  # the deepest, if ever more than a report may carry
+                        Contact(a=c.a, b=c.b, distance=c.distance)
+                        for c in sorted(report.contacts, key=lambda c: c.distance)[:MAX_CONTACTS]
+                    ],
                     min_distance=min(report.min_distance, 1e3),
                 )
             )
@@ -247,6 +253,10 @@ class SimNode(Node):
 
     # --- inputs --------------------------------------------------------------------------
     def on_command(self, cmd: VelocityCommand) -> None:
+        if cmd.epoch != self.world.epoch:
+            # a controller still answering the world before this simulator's restart
+            self.detail["foreign_commands"] += 1
+            return
         if self.lockstep:
             if cmd.tick != self.awaiting:
                 return  # a late answer to a tick that timed out: the world has moved on

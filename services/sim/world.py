@@ -7,6 +7,7 @@ pedestrians, and reports clamping and contacts.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,7 +19,7 @@ from services.core.scene import CollisionShape, Scene, SceneObject
 from services.core.se3 import se3_to_pose_lists
 from services.sim.attachments import Attachment, door_angle_for, settle_height
 from services.sim.contacts import ContactChecker, ContactPair
-from services.sim.kinematics import CommandLimits, clamp_command, integrate_base
+from services.sim.kinematics import CommandLimits, clamp_command, integrate_base, ramp_towards
 from services.sim.pedestrians import Pedestrian
 
 __all__ = ["Refused", "StepReport", "World"]
@@ -57,7 +58,7 @@ class World:
         self.scene = scene
         self.robot = robot or load_robot(scene.robot.urdf, scene.robot.spheres)
         self.limits = limits or CommandLimits()
-        self.place_limits = CommandLimits(place_linear_limit, self.limits.angular, self.limits.arm)
+        self.place_limits = dataclasses.replace(self.limits, linear=place_linear_limit)
         self.check_contacts = check_contacts
         self.contacts = ContactChecker(self.robot)
         self.time = 0.0
@@ -65,8 +66,10 @@ class World:
         self.epoch = 0  # the simulator's run within a stack: a resume from a checkpoint adds 1
         self.base = scene.robot.base.copy()
         self.arm = scene.robot.arm.copy()
-        self.base_cmd = np.zeros(3)
+        self.base_cmd = np.zeros(3)  # the command held, as received
         self.arm_cmd = np.zeros(6)
+        self.base_velocity = np.zeros(3)  # what the drives do: the command, ramped and clamped
+        self.arm_velocity = np.zeros(6)
         self.poses: dict[str, pin.SE3] = {n: o.pose.copy() for n, o in scene.objects.items()}
         self.joints: dict[str, dict[str, float]] = {
             n: dict(o.joints) for n, o in scene.objects.items()
@@ -117,16 +120,23 @@ class World:
         self.base_cmd, self.arm_cmd = base_cmd, arm_cmd
 
     def step(self, dt: float) -> StepReport:
+        """Advance ``dt`` s: the drives ramp towards the held command (clamped to Table I) at
+        most at their acceleration bounds, then the robot moves at the ramped velocity."""
         report = StepReport()
         limits = self.place_limits if self.attachment is not None else self.limits
-        base_v, arm_v, report.clamped = clamp_command(self.base_cmd, self.arm_cmd, limits)
+        base_target, arm_target, report.clamped = clamp_command(self.base_cmd, self.arm_cmd, limits)
+        now = np.concatenate([self.base_velocity, self.arm_velocity])
+        v = ramp_towards(now, np.concatenate([base_target, arm_target]), limits.acceleration() * dt)
+        base_v, arm_v = v[:3], v[3:]
         self.base = integrate_base(self.base, base_v, dt)
         arm = self.arm + arm_v * dt
         lo, hi = self.robot.lower[3:], self.robot.upper[3:]
         at_limit = (arm < lo) | (arm > hi)
         report.clamped += [f"q{i + 1}_position" for i in np.flatnonzero(at_limit)]
         self.arm = np.clip(arm, lo, hi)
-        self.base_cmd, self.arm_cmd = base_v, np.where(at_limit, 0.0, arm_v)
+        # a command is clamped (and reported) once; a joint at its hard stop stops dead
+        self.base_cmd, self.arm_cmd = base_target, np.where(at_limit, 0.0, arm_target)
+        self.base_velocity, self.arm_velocity = base_v, np.where(at_limit, 0.0, arm_v)
         if self.attachment is not None:
             report.events += self._follow()
         for ped in self.pedestrians.values():
@@ -244,8 +254,8 @@ class World:
         robot = RobotState(
             base=self.base.tolist(),
             arm=self.arm.tolist(),
-            base_velocity=self.base_cmd.tolist(),
-            arm_velocity=self.arm_cmd.tolist(),
+            base_velocity=self.base_velocity.tolist(),
+            arm_velocity=self.arm_velocity.tolist(),
             holding=self.attachment.label if self.attachment else None,
         )
         return GroundTruth(

@@ -28,6 +28,7 @@ from schemas import (
     TaskPlan,
     Trajectory,
 )
+from schemas.limits import MAX_PLANS_KEPT
 from services.task_planner.domain import VkcDomain
 from services.task_planner.fast_downward import FastDownward
 
@@ -81,6 +82,11 @@ class Executive:
         self.options = options or ExecutiveOptions()
         self.changed_at = 0.0  # simulation time of the last gripper change we made
 
+    def new_epoch(self, stamp: float) -> None:
+        """The simulator restarted and resumed at ``stamp``: a gripper change we made after
+        that checkpoint is not in its world, and the facts after it must be measured anew."""
+        self.changed_at = min(self.changed_at, stamp)
+
     def _settled(self) -> float:
         """A time after which perception and the validator have seen our last change."""
         return max(self.ports.now(), self.changed_at + SETTLE)
@@ -97,7 +103,7 @@ class Executive:
             )
             return None
         actions = [Action(name=n, args=list(a)) for n, a in result.actions]
-        version = len(status.plans) + 1
+        version = status.plans[-1].version + 1 if status.plans else 1
         return TaskPlan(
             goal_id=status.id,
             version=version,
@@ -110,6 +116,7 @@ class Executive:
 
     def _adopt(self, status: GoalStatus, plan: TaskPlan, kind: str) -> None:
         status.plans.append(plan)
+        del status.plans[:-MAX_PLANS_KEPT]  # a goal replanned without end keeps its latest
         self.ports.publish_plan(plan)
         self.ports.emit(
             kind,

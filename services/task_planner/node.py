@@ -10,6 +10,7 @@ import uuid
 from collections import deque
 
 from schemas import GoalAccepted, GoalList, GoalQuery, GoalRequest, GoalState, GoalStatus, TaskPlan
+from schemas.limits import MAX_GOALS_LISTED
 from services import topics
 from services.bus import BusError, Responder
 from services.core.scene import load_scene
@@ -45,6 +46,7 @@ class TaskPlannerNode(Node):
         self.ports.on_progress = self._on_progress
         self.ports.on_clock = lambda stamp: setattr(self, "sim_time", stamp)
         self.executive = Executive(self.domain, self.planner, self.ports)
+        self.ports.on_epoch = self.executive.new_epoch
         self.queryable(topics.GOAL_SUBMIT, GoalRequest, self.on_submit, on_loop=False)
         self.queryable(topics.GOAL_QUERY, GoalQuery, self.on_query, on_loop=False)
         self.current: GoalStatus | None = None
@@ -98,7 +100,8 @@ class TaskPlannerNode(Node):
     def on_query(self, query: GoalQuery, responder: Responder) -> None:
         with self.lock:
             if query.id is None:
-                responder.reply(GoalList(goals=[g.model_copy() for g in self.goals.values()]))
+                newest = sorted(self.goals.values(), key=lambda g: g.created)[-MAX_GOALS_LISTED:]
+                responder.reply(GoalList(goals=[g.model_copy() for g in newest]))
                 return
             goal = self.goals.get(query.id)
         if goal is None:

@@ -71,6 +71,8 @@ class BusPorts:
         self.controller_restarts = 0
         self.on_progress: Callable[[str, float], None] | None = None
         self.on_clock: Callable[[float], None] | None = None
+        # the simulator resumed from a checkpoint: its clock may have gone back a little
+        self.on_epoch: Callable[[float], None] | None = None
         bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
         bus.subscribe(bus.key(topics.MPC_RESULT), ActionResult, self._on_result)
         bus.subscribe(bus.key(topics.MPC_PROGRESS), ActionProgress, self._on_progress)
@@ -79,8 +81,14 @@ class BusPorts:
     # --- latches -------------------------------------------------------------------------
     def _on_tracked(self, state: TrackedState) -> None:
         with self.lock:
+            held = self.tracked
+            if held is not None and state.epoch < held.epoch:
+                return  # measured before the simulator's restart, delivered after it
+            new_epoch = held is not None and state.epoch > held.epoch
             self.tracked = state
             self.lock.notify_all()
+        if new_epoch and self.on_epoch is not None:
+            self.on_epoch(state.stamp)
         if self.on_clock is not None:
             self.on_clock(state.stamp)
 
@@ -106,9 +114,18 @@ class BusPorts:
         return self.tracked.stamp if self.tracked is not None else 0.0
 
     def world(self, min_stamp: float = 0.0) -> GroundTruth:
-        """The latest tracked world, from a measurement at or after ``min_stamp``."""
+        """The latest tracked world, from a measurement at or after ``min_stamp``.
+
+        Stamps compare only within an epoch: a state of a later epoch than the one current at
+        the call is after ``min_stamp`` whatever its stamp (the resumed clock starts from the
+        last checkpoint, which may be a little before it)."""
         with self.lock:
-            fresh = lambda: self.tracked is not None and self.tracked.stamp >= min_stamp  # noqa: E731
+            epoch = self.tracked.epoch if self.tracked is not None else 0
+
+            def fresh() -> bool:
+                state = self.tracked
+                return state is not None and (state.epoch > epoch or state.stamp >= min_stamp)
+
             if not self.lock.wait_for(fresh, timeout=30):
                 raise BusError(f"no tracked state from perception at or after {min_stamp:.2f} s")
             return world_from_tracked(self.tracked)

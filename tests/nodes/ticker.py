@@ -46,7 +46,9 @@ class TickerNode(Node):
         vy = 0.3 * math.sin(2.0 * x - y)
         wz = 0.4 * math.sin(t.stamp + y)
         arm = [0.3 * math.sin(q + t.stamp) for q in t.robot.arm]
-        self.pub.put(VelocityCommand(tick=step, stamp=t.stamp, base=[vx, vy, wz], arm=arm))
+        self.pub.put(
+            VelocityCommand(tick=step, epoch=t.epoch, stamp=t.stamp, base=[vx, vy, wz], arm=arm)
+        )
 
 
 if __name__ == "__main__":
