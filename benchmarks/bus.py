@@ -19,16 +19,17 @@ from schemas import Pose
 from services.bus import Bus, BusError, Router
 from services.launcher import free_endpoint
 from services.settings import BusSettings
+from tests.nodes.echo import echo_service
 
 SAMPLES = int(os.environ.get("SMMP_BENCH_BUS_SAMPLES", "2000"))
-ECHO_KEY = "smmp/test/answerer/echo"
+ECHO = echo_service("answerer")
 
 
 def _wait_answering(bus: Bus, timeout: float = 60.0) -> None:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         try:
-            bus.query(ECHO_KEY, Pose(position=[0.0, 0.0, 0.0]), Pose, timeout=0.5)
+            bus.query(ECHO, Pose(position=[0.0, 0.0, 0.0]), timeout=0.5)
             return
         except BusError:
             time.sleep(0.1)
@@ -50,11 +51,11 @@ def run() -> list[Result]:
     try:
         _wait_answering(bus)
         for i in range(100):  # warm the route
-            bus.query(ECHO_KEY, Pose(position=[float(i), 0.0, 0.0]), Pose)
+            bus.query(ECHO, Pose(position=[float(i), 0.0, 0.0]))
         times = []
         for i in range(SAMPLES):
             start = time.perf_counter()
-            reply = bus.query(ECHO_KEY, Pose(position=[float(i), 1.0, 0.0]), Pose)
+            reply = bus.query(ECHO, Pose(position=[float(i), 1.0, 0.0]))
             times.append(time.perf_counter() - start)
             if reply.position != [2.0 * i, 2.0, 0.0]:
                 raise RuntimeError(f"wrong echo {reply.position} for {i}")

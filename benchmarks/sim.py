@@ -11,7 +11,8 @@ import numpy as np
 
 from benchmarks import REPO_ROOT
 from benchmarks.common import Result
-from schemas import AddPedestrian, ClockTick, InterventionCommand, InterventionReply
+from schemas import AddPedestrian, InterventionCommand
+from services import topics
 from services.bus import Bus, Router
 from services.core.scene import load_scene
 from services.launcher import free_endpoint
@@ -42,9 +43,7 @@ def _node_rate(seconds: float = 8.0) -> float:
     bus = Bus(BusSettings(connect=[endpoint]), "bench")
     try:
         ticks: list[tuple[float, int]] = []
-        bus.subscribe(
-            "smmp/world/sim/clock", ClockTick, lambda t: ticks.append((time.monotonic(), t.step))
-        )
+        bus.subscribe(topics.CLOCK, lambda t: ticks.append((time.monotonic(), t.step)))
         for module in ("services.sim", "tests.nodes.ticker"):
             procs.append(
                 subprocess.Popen(
@@ -56,16 +55,15 @@ def _node_rate(seconds: float = 8.0) -> float:
                 )
             )
         deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and not bus.alive("smmp/health/sim"):
+        while time.monotonic() < deadline and not bus.alive("sim"):
             time.sleep(0.1)
         bus.query(
-            "smmp/world/sim/intervene",
+            topics.INTERVENE,
             InterventionCommand(
                 intervention=AddPedestrian(
                     kind="add_pedestrian", id="p", position=[3.0, 1.5], velocity=[-0.2, 0.0]
                 )
             ),
-            InterventionReply,
         )
         while time.monotonic() < deadline and (not ticks or ticks[-1][1] < 200):
             time.sleep(0.05)

@@ -16,16 +16,13 @@ from benchmarks import REPO_ROOT
 from benchmarks.common import Result, percentiles
 from schemas import (
     FactSet,
-    FactsQuery,
-    GoalAccepted,
     GoalRequest,
     GoalStatus,
     MotionPlanError,
     MotionPlanReply,
-    MotionPlanRequest,
     TaskPlan,
-    TrackedState,
 )
+from services import topics
 from services.bus import Bus, Router
 from services.core.scene import load_scene
 from services.launcher import free_endpoint
@@ -120,8 +117,8 @@ def _replan_latency(samples: int = 40) -> list[Result]:
                 )
             )
 
-        bus.queryable("smmp/world/state_validator/snapshot", FactsQuery, snapshot)
-        bus.queryable("smmp/robot/motion_planner/plan", MotionPlanRequest, refuse)
+        bus.queryable(topics.FACTS_SNAPSHOT, snapshot)
+        bus.queryable(topics.MOTION_PLAN, refuse)
 
         def on_plan(plan: TaskPlan) -> None:
             if plan.goal_id not in first_plan:
@@ -132,15 +129,15 @@ def _replan_latency(samples: int = 40) -> list[Result]:
             if status.status.value in ("succeeded", "failed"):
                 done.set()
 
-        bus.subscribe("smmp/robot/task_planner/plan", TaskPlan, on_plan)
-        bus.subscribe("smmp/robot/task_planner/goal_status", GoalStatus, on_status)
+        bus.subscribe(topics.TASK_PLAN, on_plan)
+        bus.subscribe(topics.GOAL_STATUS, on_status)
         deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and not bus.alive("smmp/health/task_planner"):
+        while time.monotonic() < deadline and not bus.alive("task_planner"):
             time.sleep(0.1)
         # what perception would say: the robot and the objects where the scene puts them
         world = World(load_scene("household"), check_contacts=False)
         tracked = Tracker().update(world.ground_truth())
-        publisher = bus.publisher("smmp/world/perception/tracked", TrackedState)
+        publisher = bus.publisher(topics.TRACKED)
         t0 = time.monotonic()
 
         def perceive() -> None:  # at 50 Hz, with the clock advancing as perception's would
@@ -152,10 +149,7 @@ def _replan_latency(samples: int = 40) -> list[Result]:
         for k in range(samples):
             done.clear()
             reply = bus.query(
-                "smmp/robot/task_planner/goals/submit",
-                GoalRequest(facts=["(holding tea_can)"], id=f"b{k}"),
-                GoalAccepted,
-                timeout=10,
+                topics.GOAL_SUBMIT, GoalRequest(facts=["(holding tea_can)"], id=f"b{k}"), timeout=10
             )
             assert reply.accepted
             done.wait(30)

@@ -21,6 +21,7 @@ from pydantic import ValidationError
 
 from schemas import Message
 from services.settings import BusSettings
+from services.topics import Service, Topic, alive
 
 __all__ = [
     "Bus",
@@ -199,21 +200,24 @@ class Bus:
         return "/".join([self.root, *parts])
 
     # --- publish / subscribe -------------------------------------------------------------
-    def publisher(
-        self, key: str, model: type[M], express: bool = False, lossless: bool = False
-    ) -> Publisher[M]:
-        """``lossless``: never dropped when a queue on the way is full (the put waits), for
-        commands, results and the lockstep handshake. Otherwise zenoh may drop a sample
-        under congestion, which suits streams whose newest sample supersedes the last (a
-        slow subscriber once lost an ExecuteAction that way, behind 200 Hz tracked states).
-        """
-        pub = Publisher(self, key, model, express, lossless)
+    def publisher(self, topic: Topic[M], lockstep: bool = False) -> Publisher[M]:
+        """A publisher of ``topic``, delivered as the topic table says: a lossless sample is
+        never dropped when a queue on the way is full (the put waits), for commands, results
+        and the lockstep handshake (``lockstep``: the clock of the run). Otherwise zenoh may
+        drop a sample under congestion, which suits streams whose newest sample supersedes
+        the last (a slow subscriber once lost an ExecuteAction that way, behind 200 Hz
+        tracked states)."""
+        pub = Publisher(
+            self, self.key(topic.key), topic.model, topic.express, topic.lossless(lockstep)
+        )
         self._entities.append(pub._pub)
         return pub
 
-    def subscribe(
-        self, key: str, model: type[M], callback: Callable[[M], None]
-    ) -> zenoh.Subscriber:
+    def subscribe(self, topic: Topic[M], callback: Callable[[M], None]) -> zenoh.Subscriber:
+        """``callback(message)`` on the bus's thread for each valid sample of ``topic`` (its
+        key may hold a ``*``); an invalid one is counted and dropped."""
+        model = topic.model
+
         def on_sample(sample: zenoh.Sample) -> None:
             self.stats.received += 1
             try:
@@ -227,7 +231,7 @@ class Bus:
                 self.stats.callback_errors += 1
                 log.exception("subscriber callback on %s failed", sample.key_expr)
 
-        sub = self.session.declare_subscriber(key, on_sample)
+        sub = self.session.declare_subscriber(self.key(topic.key), on_sample)
         self._entities.append(sub)
         return sub
 
@@ -253,12 +257,10 @@ class Bus:
 
     # --- queries -------------------------------------------------------------------------
     def queryable(
-        self,
-        key: str,
-        request_model: type[M],
-        handler: Callable[[M, Responder], None],
+        self, service: Service[M, Any], handler: Callable[[M, Responder], None]
     ) -> zenoh.Queryable:
         """``handler(request, responder)`` answers through the responder, now or later."""
+        key, request_model = self.key(service.key), service.request
 
         def on_query(query: zenoh.Query) -> None:
             responder = Responder(query, key)
@@ -281,8 +283,11 @@ class Bus:
         self._entities.append(qbl)
         return qbl
 
-    def query(self, key: str, request: Message, reply_model: type[R], timeout: float = 5.0) -> R:
+    def query(self, service: Service[Any, R], request: Message, timeout: float = 5.0) -> R:
         """Send ``request`` and return the first valid reply; raise on timeout or error."""
+        if not isinstance(request, service.request):
+            raise TypeError(f"{service.key} takes {service.request.__name__}, not {request}")
+        key, reply_model = self.key(service.key), service.reply
         replies = self.session.get(
             key,
             payload=request.to_json_bytes(),
@@ -304,34 +309,38 @@ class Bus:
         raise BusTimeout(key, timeout)
 
     # --- liveliness ----------------------------------------------------------------------
-    def health_key(self, service: str) -> str:
-        return self.key("health", service)
-
-    def declare_token(self, key: str) -> zenoh.LivelinessToken:
-        token = self.session.liveliness().declare_token(key)
+    def declare_token(self, service: str) -> zenoh.LivelinessToken:
+        """``service``'s liveliness token: up while this session lives."""
+        token = self.session.liveliness().declare_token(self.key(alive(service)))
         self._entities.append(token)
         return token
 
-    def alive(self, key_expr: str, timeout: float = 1.0) -> list[str]:
-        """Keys of the liveliness tokens now up under ``key_expr``."""
+    def alive(self, service: str = "*", timeout: float = 1.0) -> list[str]:
+        """Names of the services (matching ``service``, ``*`` for all) whose token is up."""
+        prefix = self.key(alive(""))
         found = []
-        for reply in self.session.liveliness().get(key_expr, timeout=timeout):
+        for reply in self.session.liveliness().get(self.key(alive(service)), timeout=timeout):
             if reply.ok is not None:
-                found.append(str(reply.ok.key_expr))
+                found.append(str(reply.ok.key_expr).removeprefix(prefix))
         return sorted(found)
 
     def watch_liveliness(
-        self, key_expr: str, callback: Callable[[str, bool], None]
+        self, service: str, callback: Callable[[str, bool], None]
     ) -> zenoh.Subscriber:
-        """``callback(key, alive)`` when a token appears (True) or vanishes (False)."""
+        """``callback(name, alive)`` when a matching service's token appears (True) or
+        vanishes (False); the tokens already up are reported at once."""
+        prefix = self.key(alive(""))
 
         def on_sample(sample: zenoh.Sample) -> None:
             try:
-                callback(str(sample.key_expr), sample.kind == zenoh.SampleKind.PUT)
+                name = str(sample.key_expr).removeprefix(prefix)
+                callback(name, sample.kind == zenoh.SampleKind.PUT)
             except Exception:
                 log.exception("liveliness callback failed")
 
-        sub = self.session.liveliness().declare_subscriber(key_expr, on_sample, history=True)
+        sub = self.session.liveliness().declare_subscriber(
+            self.key(alive(service)), on_sample, history=True
+        )
         self._entities.append(sub)
         return sub
 

@@ -21,7 +21,7 @@ __all__ = ["check", "main"]
 
 def check(bus: Bus, service: str, timeout: float) -> str | None:
     """None when ``service`` is healthy, else why not."""
-    if not bus.alive(bus.key(topics.ALIVE, service), timeout=timeout):
+    if not bus.alive(service, timeout=timeout):
         return "no liveliness token"
     report: list[Health] = []
     arrived = threading.Event()
@@ -30,7 +30,7 @@ def check(bus: Bus, service: str, timeout: float) -> str | None:
         report.append(health)
         arrived.set()
 
-    subscriber = bus.subscribe(bus.key(f"{topics.STATUS}/{service}"), Health, on_health)
+    subscriber = bus.subscribe(topics.health(service), on_health)
     try:
         if not arrived.wait(timeout):
             return f"no health report from its loop within {timeout:.1f} s"

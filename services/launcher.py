@@ -47,16 +47,7 @@ __all__ = ["SERVICES", "Launcher", "StackRunning", "free_endpoint"]
 
 log = logging.getLogger("smmp.launcher")
 
-SERVICES = (
-    "sim",
-    "perception",
-    "state_validator",
-    "task_planner",
-    "motion_planner",
-    "mpc",
-    "gateway",
-    "recorder",
-)
+SERVICES = topics.SERVICE_NAMES
 
 
 JOIN_TIMEOUT = 30.0  # s to wait for a router on another host (it may be starting too)
@@ -186,8 +177,8 @@ class Launcher:
             bus = _join(settings, JOIN_TIMEOUT)
             log.info("joined the zenoh router at %s", self.endpoint)
         self.bus = bus
-        bus.subscribe(bus.key(topics.STATUS, "*"), Health, self._on_health)
-        self._events = bus.publisher(bus.key(topics.EVENTS), Event, lossless=True)
+        bus.subscribe(topics.health("*"), self._on_health)
+        self._events = bus.publisher(topics.EVENTS)
         for child in self.children.values():
             self._spawn(child)
 
@@ -252,9 +243,7 @@ class Launcher:
     def alive(self) -> list[str]:
         """Names of the services whose liveliness token is up."""
         assert self.bus is not None
-        prefix = f"{self.root}/{topics.ALIVE}/"
-        keys = self.bus.alive(f"{prefix}*", timeout=1.0)
-        return sorted(k[len(prefix) :] for k in keys)
+        return self.bus.alive(timeout=1.0)
 
     def wait_healthy(self, timeout: float = 60.0, names: list[str] | None = None) -> list[str]:
         """Block until every (named) service's token is up; return those still missing."""

@@ -1,9 +1,16 @@
 """The service base: a node is a loop over typed events (after dora-rs).
 
-Bus callbacks only enqueue; the node's own thread runs every handler, so a service core never
-sees two messages at once. A node gets, for free: ``python -m services.<name> --help``,
-settings from the environment and flags, logging, a liveliness token, periodic health
-reports, and a graceful stop on SIGTERM or Ctrl-C.
+**The concurrency rule.** A handler runs on the node's own loop thread, one at a time, unless
+it is declared with :func:`on_bus_thread`: then it runs on zenoh's callback thread, at the
+same time as the loop, and must guard what it shares with a lock. Only latches (store the
+newest value, wake a waiter) and queryables that hand their work to a thread of their own and
+answer later are declared so. The declaration is on the handler, where its thread safety is
+decided; :meth:`Node.subscribe` and :meth:`Node.queryable` read it, so no call site can
+choose differently.
+
+A node gets, for free: ``python -m services.<name> --help``, settings from the environment
+and flags, logging, a liveliness token, periodic health reports, and a graceful stop on
+SIGTERM or Ctrl-C.
 """
 
 from __future__ import annotations
@@ -25,11 +32,25 @@ from schemas.events import EventKind
 from services import topics
 from services.bus import Bus, Publisher, Responder
 from services.settings import BusSettings, ServiceSettings
+from services.topics import Service, Topic
 
-__all__ = ["Node", "run_node"]
+__all__ = ["Node", "on_bus_thread", "run_node", "runs_on_bus_thread"]
 
 M = TypeVar("M", bound=Message)
+H = TypeVar("H", bound=Callable[..., Any])
 log = logging.getLogger("smmp.node")
+
+
+def on_bus_thread(handler: H) -> H:
+    """Declare that ``handler`` runs on the bus's callback thread, concurrently with the
+    node's loop (see the module's concurrency rule)."""
+    handler.__smmp_bus_thread__ = True  # type: ignore[attr-defined]
+    return handler
+
+
+def runs_on_bus_thread(handler: Callable[..., Any]) -> bool:
+    """Whether ``handler`` (a function or a bound method) was declared :func:`on_bus_thread`."""
+    return bool(getattr(getattr(handler, "__func__", handler), "__smmp_bus_thread__", False))
 
 
 @dataclass(order=True)
@@ -77,46 +98,37 @@ class Node:
         """Release what setup took (the bus is closed after this)."""
 
     # --- wiring (call from setup) --------------------------------------------------------
-    def key(self, topic: str) -> str:
+    def key(self, relative: str) -> str:
         assert self.bus is not None
-        return self.bus.key(topic)
+        return self.bus.key(relative)
 
-    def publisher(
-        self, topic: str, model: type[M], express: bool = False, lossless: bool = False
-    ) -> Publisher[M]:
-        """See ``Bus.publisher``; ``lossless`` for what must arrive."""
+    def publisher(self, topic: Topic[M]) -> Publisher[M]:
+        """A publisher of ``topic``, delivered as the topic table says for this run's clock."""
         assert self.bus is not None
-        return self.bus.publisher(self.key(topic), model, express=express, lossless=lossless)
+        return self.bus.publisher(topic, lockstep=self.lockstep)
 
     @property
     def lockstep(self) -> bool:
         """In lockstep a lost tick, state or command stalls the loop: its streams are lossless."""
         return self.settings.clock == "lockstep"
 
-    def subscribe(self, topic: str, model: type[M], handler: Callable[[M], None]) -> None:
-        """``handler`` runs on the node's loop thread."""
+    def subscribe(self, topic: Topic[M], handler: Callable[[M], None]) -> None:
+        """``handler(message)`` for each sample of ``topic``, on the loop thread unless it is
+        declared :func:`on_bus_thread`."""
         assert self.bus is not None
-        self.bus.subscribe(self.key(topic), model, lambda m: self._events.put((handler, (m,))))
-
-    def subscribe_now(self, topic: str, model: type[M], handler: Callable[[M], None]) -> None:
-        """``handler`` runs on the bus thread: for latches that only store the latest value."""
-        assert self.bus is not None
-        self.bus.subscribe(self.key(topic), model, handler)
-
-    def queryable(
-        self,
-        topic: str,
-        model: type[M],
-        handler: Callable[[M, Responder], None],
-        on_loop: bool = True,
-    ) -> None:
-        assert self.bus is not None
-        if on_loop:
-            self.bus.queryable(
-                self.key(topic), model, lambda r, resp: self._events.put((handler, (r, resp)))
-            )
+        if runs_on_bus_thread(handler):
+            self.bus.subscribe(topic, handler)
         else:
-            self.bus.queryable(self.key(topic), model, handler)
+            self.bus.subscribe(topic, lambda m: self._events.put((handler, (m,))))
+
+    def queryable(self, service: Service[M, Any], handler: Callable[[M, Responder], None]) -> None:
+        """``handler(request, responder)``, on the loop thread unless declared
+        :func:`on_bus_thread`; it may answer later, from any thread."""
+        assert self.bus is not None
+        if runs_on_bus_thread(handler):
+            self.bus.queryable(service, handler)
+        else:
+            self.bus.queryable(service, lambda r, resp: self._events.put((handler, (r, resp))))
 
     def every(self, period: float, handler: Callable[[], None]) -> None:
         self._timers.append(_Timer(time.monotonic() + period, period, handler))
@@ -163,11 +175,11 @@ class Node:
     def run(self) -> None:
         self.bus = Bus(self.bus_settings, self.name)
         try:
-            self._event_pub = self.publisher(topics.EVENTS, Event, lossless=True)
-            health_pub = self.publisher(f"{topics.STATUS}/{self.name}", Health)
+            self._event_pub = self.publisher(topics.EVENTS)
+            health_pub = self.publisher(topics.health(self.name))
             self.every(self.settings.health_period, lambda: health_pub.put(self.health()))
             self.setup()
-            self.bus.declare_token(self.bus.key(topics.ALIVE, self.name))
+            self.bus.declare_token(self.name)
             self.status = "ok"
             health_pub.put(self.health())
             self.log.info("%s up (pid %d)", self.name, os.getpid())

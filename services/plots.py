@@ -13,25 +13,27 @@ import matplotlib.pyplot as plt
 import numpy as np
 from mcap.reader import make_reader
 
+from services import topics
+
 __all__ = ["write_run_plots"]
 
+PLOTTED = (topics.GROUND_TRUTH, topics.MPC_COMMAND, topics.EVENTS)
 
-def _read(path: Path) -> dict[str, list[dict]]:
-    wanted = {"smmp/world/sim/ground_truth", "smmp/robot/mpc/command", "smmp/events"}
-    out: dict[str, list[dict]] = {k: [] for k in wanted}
+
+def _read(path: Path, root: str) -> dict[str, list[dict]]:
+    """The recorded messages of the three topics the plots draw, each by its table key."""
+    wanted = {f"{root}/{t.key}": t.key for t in PLOTTED}
+    out: dict[str, list[dict]] = {t.key: [] for t in PLOTTED}
     with path.open("rb") as f:
         for _schema, channel, message in make_reader(f).iter_messages(topics=list(wanted)):
-            out[channel.topic].append(json.loads(message.data))
+            out[wanted[channel.topic]].append(json.loads(message.data))
     return out
 
 
-def write_run_plots(mcap: Path, outdir: Path) -> list[Path]:
-    data = _read(mcap)
-    truths, commands, events = (
-        data["smmp/world/sim/ground_truth"],
-        data["smmp/robot/mpc/command"],
-        data["smmp/events"],
-    )
+def write_run_plots(mcap: Path, outdir: Path, root: str = "smmp") -> list[Path]:
+    """The run's plots from ``mcap`` (recorded under the bus root ``root``) into ``outdir``."""
+    data = _read(mcap, root)
+    truths, commands, events = (data[t.key] for t in PLOTTED)
     written = []
     if truths:
         fig, ax = plt.subplots(figsize=(7, 6))

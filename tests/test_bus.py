@@ -13,16 +13,25 @@ import time
 import pytest
 
 from schemas import Health, Pose
+from services import topics
 from services.bus import Bus, BusTimeout, RemoteError
 from services.settings import BusSettings
+from services.topics import Delivery, Service, Topic
 from tests import REPO_ROOT
 from tests.conftest import wait_for
+
+POSE = Topic("test/pose", Pose, Delivery.LATEST)
+HEALTH_ON_POSE_KEY = Topic("test/h", Health, Delivery.LATEST)
+
+
+def _service(name: str) -> Service[Pose, Pose]:
+    return Service(f"test/{name}", Pose, Pose)
 
 
 def test_typed_publish_subscribe_in_process(client):
     got: list[Pose] = []
-    client.subscribe("smmp/test/pose", Pose, got.append)
-    pub = client.publisher("smmp/test/pose", Pose)
+    client.subscribe(POSE, got.append)
+    pub = client.publisher(POSE)
     time.sleep(0.2)
     pub.put(Pose(position=[1.0, 2.0, 3.0]))
     wait_for(lambda: got, 5, "the pose")
@@ -33,11 +42,11 @@ def test_typed_publish_subscribe_in_process(client):
 
 def test_invalid_payload_is_counted_and_never_reaches_the_callback(client):
     got: list[Pose] = []
-    client.subscribe("smmp/test/pose", Pose, got.append)
+    client.subscribe(POSE, got.append)
     time.sleep(0.2)
     client.session.put("smmp/test/pose", b'{"position": [1, 2], "orientation": [0, 0, 0, 1]}')
     client.session.put("smmp/test/pose", b"not json at all")
-    client.publisher("smmp/test/pose", Pose).put(Pose(position=[0.0, 0.0, 1.0]))
+    client.publisher(POSE).put(Pose(position=[0.0, 0.0, 1.0]))
     wait_for(lambda: got, 5, "the valid pose")
     wait_for(lambda: client.stats.invalid >= 2, 5, "two invalid payloads counted")
     assert [p.position for p in got] == [[0.0, 0.0, 1.0]]
@@ -46,9 +55,9 @@ def test_invalid_payload_is_counted_and_never_reaches_the_callback(client):
 
 def test_a_payload_claiming_another_schema_is_invalid(client):
     got: list[Pose] = []
-    client.subscribe("smmp/test/h", Pose, got.append)
+    client.subscribe(Topic("test/h", Pose, Delivery.LATEST), got.append)
     time.sleep(0.2)
-    client.publisher("smmp/test/h", Health).put(Health(service="x", status="ok", pid=1, uptime=0))
+    client.publisher(HEALTH_ON_POSE_KEY).put(Health(service="x", status="ok", pid=1, uptime=0))
     wait_for(lambda: client.stats.invalid >= 1, 5, "schema mismatch counted")
     assert not got
     assert "smmp.events.Health/1" in client.stats.last_invalid
@@ -60,15 +69,18 @@ def test_query_reply_error_and_timeout(client):
             raise ValueError("negative x")
         responder.reply(Pose(position=[2 * v for v in req.position]))
 
-    client.queryable("smmp/test/double", Pose, double)
+    client.queryable(_service("double"), double)
     time.sleep(0.2)
-    assert client.query("smmp/test/double", Pose(position=[1, 2, 3]), Pose).position == [2, 4, 6]
+    assert client.query(_service("double"), Pose(position=[1, 2, 3])).position == [2, 4, 6]
     with pytest.raises(RemoteError, match="negative x"):
-        client.query("smmp/test/double", Pose(position=[-1, 2, 3]), Pose)
-    with pytest.raises(RemoteError, match="invalid"):
-        client.query("smmp/test/double", Health(service="x", status="ok", pid=1, uptime=0), Pose)
+        client.query(_service("double"), Pose(position=[-1, 2, 3]))
+    health = Health(service="x", status="ok", pid=1, uptime=0)
+    with pytest.raises(TypeError):  # the wrong request is refused before it is sent
+        client.query(_service("double"), health)
+    with pytest.raises(RemoteError, match="invalid"):  # and by the queryable, if sent anyway
+        client.query(Service("test/double", Health, Pose), health)
     with pytest.raises(BusTimeout):
-        client.query("smmp/test/nobody", Pose(position=[1, 2, 3]), Pose, timeout=0.3)
+        client.query(_service("nobody"), Pose(position=[1, 2, 3]), timeout=0.3)
 
 
 def test_deferred_reply_does_not_block_other_queries(client):
@@ -78,19 +90,19 @@ def test_deferred_reply_does_not_block_other_queries(client):
     def fast(req: Pose, responder) -> None:
         responder.reply(req)
 
-    client.queryable("smmp/test/slow", Pose, slow)
-    client.queryable("smmp/test/fast", Pose, fast)
+    client.queryable(_service("slow"), slow)
+    client.queryable(_service("fast"), fast)
     time.sleep(0.2)
     result: dict[str, float] = {}
 
     def ask_slow() -> None:
-        client.query("smmp/test/slow", Pose(position=[1, 1, 1]), Pose, timeout=3)
+        client.query(_service("slow"), Pose(position=[1, 1, 1]), timeout=3)
         result["slow"] = time.monotonic()
 
     t = threading.Thread(target=ask_slow)
     t.start()
     time.sleep(0.1)
-    client.query("smmp/test/fast", Pose(position=[1, 1, 1]), Pose, timeout=3)
+    client.query(_service("fast"), Pose(position=[1, 1, 1]), timeout=3)
     result["fast"] = time.monotonic()
     t.join()
     assert result["fast"] < result["slow"]
@@ -98,8 +110,8 @@ def test_deferred_reply_does_not_block_other_queries(client):
 
 def test_close_never_hangs_even_when_the_router_is_gone(router):
     bus = Bus(BusSettings(mode="client", connect=router.listen, close_timeout=2.0), "t")
-    bus.subscribe("smmp/x", Pose, lambda m: None)
-    bus.declare_token("smmp/health/t")
+    bus.subscribe(POSE, lambda m: None)
+    bus.declare_token("t")
     router.close()
     start = time.monotonic()
     bus.close()
@@ -109,9 +121,9 @@ def test_close_never_hangs_even_when_the_router_is_gone(router):
 @pytest.mark.service
 def test_two_service_processes_talk_both_ways_and_liveliness_follows_them(router, client, spawn):
     health: dict[str, Health] = {}
-    client.subscribe("smmp/status/*", Health, lambda h: health.__setitem__(h.service, h))
+    client.subscribe(topics.health("*"), lambda h: health.__setitem__(h.service, h))
     alive: dict[str, bool] = {}
-    client.watch_liveliness("smmp/health/*", lambda k, up: alive.__setitem__(k, up))
+    client.watch_liveliness("*", lambda name, up: alive.__setitem__(name, up))
 
     a = spawn("tests.nodes.echo", "--name", "a", "--peer", "b")
     spawn("tests.nodes.echo", "--name", "b", "--peer", "a")
@@ -125,8 +137,8 @@ def test_two_service_processes_talk_both_ways_and_liveliness_follows_them(router
         )
 
     wait_for(both_talked, 30, "both nodes to receive messages and query answers")
-    assert alive.get("smmp/health/a") and alive.get("smmp/health/b")
-    assert client.alive("smmp/health/*") == ["smmp/health/a", "smmp/health/b"]
+    assert alive.get("a") and alive.get("b")
+    assert client.alive("*") == ["a", "b"]
 
     # a bad payload aimed at b is counted by b, which keeps going
     client.session.put("smmp/test/a/pose", b'{"position": "nowhere"}')
@@ -135,14 +147,14 @@ def test_two_service_processes_talk_both_ways_and_liveliness_follows_them(router
     wait_for(lambda: health["b"].detail["peer_messages"] > seen, 10, "b to keep receiving")
 
     os.kill(a.pid, signal.SIGKILL)
-    wait_for(lambda: alive.get("smmp/health/a") is False, 10, "a's token to vanish")
-    assert alive["smmp/health/b"] is True
+    wait_for(lambda: alive.get("a") is False, 10, "a's token to vanish")
+    assert alive["b"] is True
 
 
 @pytest.mark.service
 def test_sigterm_stops_a_service_gracefully(router, client, spawn):
     proc = spawn("tests.nodes.echo", "--name", "a", "--peer", "b")
-    wait_for(lambda: client.alive("smmp/health/a"), 30, "a's token")
+    wait_for(lambda: client.alive("a"), 30, "a's token")
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=10) == 0
 
@@ -170,7 +182,7 @@ def test_zenoh_cli_shows_the_json_of_a_published_message(router, client):
         text=True,
     )
     try:
-        pub = client.publisher("smmp/world/test/pose", Pose)
+        pub = client.publisher(Topic("world/test/pose", Pose, Delivery.LATEST))
         lines: list[str] = []
         reader = threading.Thread(
             target=lambda: lines.extend(iter(proc.stdout.readline, "")), daemon=True
@@ -190,8 +202,10 @@ def test_zenoh_cli_shows_the_json_of_a_published_message(router, client):
         proc.wait(timeout=10)
 
 
-def test_lossless_publishers_block_instead_of_dropping(client):
+def test_publishers_are_delivered_as_the_topic_table_says(client):
     # read back from zenoh's publisher; a burst to a slow subscriber on loopback did not
     # provoke a drop here (20000 samples), so the setting itself is what is checked
-    assert client.publisher("smmp/test/cmd", Pose, lossless=True).lossless
-    assert not client.publisher("smmp/test/stream", Pose).lossless
+    assert client.publisher(topics.MPC_RESULT).lossless
+    assert not client.publisher(topics.MPC_STATS).lossless
+    assert client.publisher(topics.MPC_COMMAND, lockstep=True).lossless
+    assert not client.publisher(topics.MPC_COMMAND, lockstep=False).lossless

@@ -50,10 +50,10 @@ class ScriptedPlanner:
 
     def __init__(self, bus) -> None:
         self.bus, self.goals, self.looks = bus, {}, {}
-        self.status_pub = bus.publisher(bus.key(topics.GOAL_STATUS), GoalStatus)
-        bus.queryable(bus.key(topics.GOAL_SUBMIT), GoalRequest, self.submit)
-        bus.queryable(bus.key(topics.GOAL_QUERY), GoalQuery, self.get)
-        bus.queryable(bus.key(topics.INTERVENE), InterventionCommand, self.intervene)
+        self.status_pub = bus.publisher(topics.GOAL_STATUS)
+        bus.queryable(topics.GOAL_SUBMIT, self.submit)
+        bus.queryable(topics.GOAL_QUERY, self.get)
+        bus.queryable(topics.INTERVENE, self.intervene)
 
     def submit(self, req: GoalRequest, responder) -> None:
         goal_id = f"g{len(self.goals) + 1}"
@@ -168,7 +168,7 @@ def _collect(api: Client, n: int, last_event_id: str | None = None) -> list:
 
 def test_events_carry_ids_and_a_reconnect_with_last_event_id_misses_nothing(gateway, client):
     url, bridge, _ = gateway
-    pub = client.publisher(client.key(topics.EVENTS), Event)
+    pub = client.publisher(topics.EVENTS)
     first = Client(url)
     got, connected, reader = _collect(first, 3)
     assert connected.wait(10)
@@ -244,7 +244,7 @@ def test_smmp_intervene_state_and_health(gateway):
 
 def test_smmp_watch_shows_the_events(gateway, client):
     url, bridge, _ = gateway
-    pub = client.publisher(client.key(topics.EVENTS), Event)
+    pub = client.publisher(topics.EVENTS)
 
     def publish_when_connected() -> None:
         wait_for(lambda: bridge.listeners, 10, "watch to connect")

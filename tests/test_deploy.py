@@ -61,10 +61,10 @@ def test_the_healthcheck_sees_a_wedged_loop_behind_a_live_token(spawn, client):
     from services.healthcheck import check
 
     node = spawn("tests.nodes.wedged", "--after", "4")
-    wait_for(lambda: client.alive("smmp/health/wedged"), 30, "the node's token")
+    wait_for(lambda: client.alive("wedged"), 30, "the node's token")
     assert check(client, "wedged", timeout=3.0) is None  # up, and its loop reports
     time.sleep(5.0)  # past --after: the loop hangs in a handler
-    assert client.alive("smmp/health/wedged"), "the token outlives the loop"
+    assert client.alive("wedged"), "the token outlives the loop"
     problem = check(client, "wedged", timeout=3.0)
     assert problem is not None and "no health report" in problem
     assert check(client, "nobody", timeout=1.0) == "no liveliness token"

@@ -24,6 +24,7 @@ from schemas import (
     InterventionReply,
     MoveObject,
 )
+from services import topics
 from services.core.scene import load_scene
 from services.gateway.app import create_app
 from services.gateway.bridge import GatewayBridge
@@ -59,10 +60,10 @@ def doubles(client):
         else:
             responder.reply(InterventionReply(accepted=True, reason="done"))
 
-    client.queryable("smmp/robot/task_planner/goals/submit", GoalRequest, submit)
-    client.queryable("smmp/robot/task_planner/goals/get", GoalQuery, get)
-    client.queryable("smmp/world/sim/intervene", InterventionCommand, intervene)
-    client.declare_token("smmp/health/task_planner")
+    client.queryable(topics.GOAL_SUBMIT, submit)
+    client.queryable(topics.GOAL_QUERY, get)
+    client.queryable(topics.INTERVENE, intervene)
+    client.declare_token("task_planner")
     time.sleep(0.2)
     return goals
 
@@ -148,7 +149,7 @@ def test_mutating_endpoints_need_a_token_off_loopback(client, doubles):
 
 def test_state_health_and_events(api, doubles):
     http, bus = api
-    bus.publisher("smmp/world/state_validator/facts", FactSet).put(
+    bus.publisher(topics.FACTS).put(
         FactSet(stamp=1.0, version=1, facts=["(closed cabinet)", "(handempty)"])
     )
     wait_for(lambda: http.get("/v1/state").json()["facts"], 5, "the facts")
@@ -167,7 +168,7 @@ def test_state_health_and_events(api, doubles):
 
     reader = threading.Thread(target=read, daemon=True)
     reader.start()
-    pub = bus.publisher("smmp/events", Event)
+    pub = bus.publisher(topics.EVENTS)
     wait_for(
         lambda: (
             pub.put(Event(kind="plan", source="t", message="plan v1", wall_time=time.time())),
@@ -202,7 +203,7 @@ def test_schemathesis_finds_no_5xx(router, client, spawn, tmp_path):
 
     for module in ("services.sim", "services.task_planner"):
         spawn(module, "--clock", "realtime", "--data-dir", str(tmp_path))
-    wait_for(lambda: len(client.alive("smmp/health/*")) == 2, 60, "the sim and the planner")
+    wait_for(lambda: len(client.alive()) == 2, 60, "the sim and the planner")
     bridge = GatewayBridge(client, load_scene("household"))
     # schemathesis's ASGI transport sends Host: testserver
     app = create_app(bridge, GatewaySettings(allowed_hosts=["testserver"]))

@@ -96,7 +96,7 @@ def test_a_crash_loop_is_marked_failed_shown_by_healthz_and_told_as_an_event(tmp
     events: list[Event] = []
     launcher.start()
     try:
-        launcher.router.bus.subscribe(launcher.router.bus.key(topics.EVENTS), Event, events.append)
+        launcher.router.bus.subscribe(topics.EVENTS, events.append)
         assert launcher.wait_healthy(60, names=["gateway"]) == []
         wait_for(lambda: (launcher.poll(), launcher.children["sim"].failed)[1], 60, "failed")
         child = launcher.children["sim"]
@@ -207,6 +207,6 @@ def test_with_credentials_only_the_stacks_services_reach_the_bus(tmp_path):
             connect=[launcher.endpoint], user="smmp", password="a-long-random-secret"
         )
         with Bus(settings, "operator") as bus:
-            assert bus.alive(bus.key(topics.ALIVE, "perception"))
+            assert bus.alive("perception")
     finally:
         launcher.shutdown()

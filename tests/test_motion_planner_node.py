@@ -8,6 +8,7 @@ import time
 import pytest
 
 from schemas import MotionPlanReply, MotionPlanRequest
+from services import topics
 from services.core.scene import load_scene
 from services.motion_planner.scenarios import make_case
 from tests.conftest import wait_for
@@ -16,12 +17,12 @@ from tests.conftest import wait_for
 @pytest.mark.service
 def test_plans_over_the_bus_and_a_long_plan_does_not_block_others(router, client, spawn):
     spawn("services.motion_planner", "--scene", "household")
-    wait_for(lambda: client.alive("smmp/health/motion_planner"), 60, "the motion planner")
+    wait_for(lambda: client.alive("motion_planner"), 60, "the motion planner")
     case = make_case(load_scene("household"), "open-door", 0)
     replies: dict[str, tuple[float, MotionPlanReply]] = {}
 
     def ask(request: MotionPlanRequest) -> None:
-        reply = client.query("smmp/robot/motion_planner/plan", request, MotionPlanReply, timeout=60)
+        reply = client.query(topics.MOTION_PLAN, request, timeout=60)
         replies[request.request_id] = (time.monotonic(), reply)
 
     long = threading.Thread(
@@ -45,11 +46,10 @@ def test_plans_over_the_bus_and_a_long_plan_does_not_block_others(router, client
 
     free = make_case(load_scene("household"), "pick-handle", 0)
     late = client.query(
-        "smmp/robot/motion_planner/plan",
+        topics.MOTION_PLAN,
         MotionPlanRequest(
             request_id="t", action="pick", object="cabinet", world=free.world, timeout=0.001
         ),
-        MotionPlanReply,
         timeout=30,
     )
     assert not late.ok and late.error.kind == "timed_out"

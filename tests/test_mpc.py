@@ -9,7 +9,7 @@ import pytest
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.barrier import Barrier
-from services.mpc.controller import Controller
+from services.mpc.controller import Controller, PlanReplay, TickOutput
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
 from services.mpc.scenarios import run_scenario, setup
@@ -99,7 +99,7 @@ def test_no_path_jumps_the_command_by_more_than_a_ticks_acceleration(controller)
     # a late solve replaying a plan that starts at full speed, from standing still
     controller.last_command = np.zeros(9)
     controller.last_plan.inputs[1:] = np.array([0.8, 0.8] + [0.5] * 7)
-    late = controller.late()
+    late = controller.replay().next()
     np.testing.assert_allclose(np.concatenate([late.base, late.arm]), step)
     # an action that ends (or is cancelled) at speed brakes; it does not stop dead
     controller.last_command = np.array([0.5, -0.3, 0.4] + [0.3] * 6)
@@ -124,13 +124,84 @@ def test_a_late_solve_replays_the_previous_plan_then_brakes(controller):
     controller.start("b", trajectory)
     state = Tracker().update(world.ground_truth())
     controller.tick(state, state.stamp)
-    planned = controller.last_plan.inputs[1].copy()
-    late = controller.late()
-    assert late.fallback and np.allclose(np.concatenate([late.base, late.arm]), planned)
+    planned = controller.last_plan.inputs[1:3].copy()
+    before = (controller.last_command.copy(), controller.last_plan.inputs.copy())
+    replay = controller.replay()
+    for k in range(2):  # one planned input per late tick
+        late = replay.next()
+        assert late.fallback and np.allclose(np.concatenate([late.base, late.arm]), planned[k])
+    # the replay is a copy: the controller is untouched by it
+    assert np.array_equal(controller.last_command, before[0])
+    assert np.array_equal(controller.last_plan.inputs, before[1])
     controller.last_plan = None
-    braking = controller.late()
-    assert braking.mode == "brake"
+    assert controller.replay().next().mode == "brake"
     controller.cancel()
+
+
+def _replay(controller) -> PlanReplay:
+    step = MpcOptions().acceleration_limits() * MpcOptions().dt
+    return PlanReplay(None, controller.last_command.copy(), MpcOptions().limits(0.5), step)
+
+
+def test_the_realtime_node_never_calls_the_controller_during_a_solve():
+    """The race: on a late solve the timer used to call ``late()``, and a new ExecuteAction
+    ``start()``, on the loop thread while the worker was still inside ``tick``."""
+    import threading
+    import time
+    from concurrent.futures import ThreadPoolExecutor
+
+    from schemas import ExecuteAction, TrackedState
+    from services.mpc.node import MpcNode
+    from services.settings import ServiceSettings
+    from tests.samples import ROBOT, TRAJECTORY
+
+    class SlowController:
+        """Records any call that overlaps another (the real one shares its plan state)."""
+
+        def __init__(self) -> None:
+            self.inside, self.overlaps, self.calls = threading.Lock(), [], []
+            self.opts = MpcOptions()
+
+        def _enter(self, name: str) -> None:
+            if not self.inside.acquire(blocking=False):
+                self.overlaps.append(name)
+                self.inside.acquire()
+            self.calls.append(name)
+
+        def tick(self, state, now):
+            self._enter("tick")
+            try:
+                time.sleep(0.12)  # longer than the 45 ms deadline
+                return TickOutput(np.zeros(3), np.zeros(6), "hold")
+            finally:
+                self.inside.release()
+
+        def __getattr__(self, name):
+            def call(*args):
+                self._enter(name)
+                self.inside.release()
+                return None
+
+            return call
+
+    node = MpcNode(settings=ServiceSettings(clock="realtime"))
+    node.controller = controller = SlowController()
+    controller.last_command = np.zeros(9)
+    controller.replay = lambda: _replay(controller)
+    tracked = TrackedState(step=0, stamp=0.0, robot=ROBOT, objects=[])
+    node.deadline, node.tracked, node.action_id = 0.045, tracked, None
+    node.pool = ThreadPoolExecutor(max_workers=1)
+    node.running, node.replay, node.last_sent = None, _replay(controller), np.zeros(9)
+    node._publish, node.ticks = (lambda *args: None), 0
+    node.detail.update(missed_deadlines=0)
+    for k in range(6):
+        node.on_timer()
+        node.on_execute(ExecuteAction(action_id=f"a{k}", trajectory=TRAJECTORY))
+        time.sleep(0.05)
+    node.pool.shutdown(wait=True)
+    assert node.detail["missed_deadlines"] >= 3
+    assert "start" in controller.calls and "tick" in controller.calls
+    assert not controller.overlaps, controller.overlaps
 
 
 def test_idle_controller_holds_still(controller):

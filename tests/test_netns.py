@@ -30,7 +30,7 @@ import numpy as np
 import pytest
 from pydantic import SecretStr
 
-from schemas import ActionProgress, GoalAccepted, GoalQuery, GoalRequest, GoalStatus, GroundTruth
+from schemas import ActionProgress, GoalQuery, GoalRequest, GoalStatus, GroundTruth
 from services import topics
 from services.bus import Bus, BusError
 from services.demo import GOAL
@@ -177,9 +177,8 @@ def stack(tmp_path_factory) -> Iterator[tuple[Hosts, Bus, Path]]:
         )
         client = wait_for(lambda: _try_session(hosts.router_endpoint("t")), 60, "the router")
         names = {"sim", "perception", "state_validator", "task_planner", "motion_planner", "mpc"}
-        prefix = f"smmp/{topics.ALIVE}/"
         wait_for(
-            lambda: names <= {k[len(prefix) :] for k in client.alive(prefix + "*", timeout=1.0)},
+            lambda: names <= set(client.alive(timeout=1.0)),
             150,
             "the six services on their two hosts",
         )
@@ -203,18 +202,16 @@ def test_a_session_without_the_credentials_cannot_join_so_cannot_command(stack):
         with pytest.raises(BusError):  # refused at connect, across the link
             _session(hosts.router_endpoint("t"), user, password)
     # the stack's own credentials get in from the same place
-    assert client.alive(client.key(topics.ALIVE, "sim"), timeout=2.0)
+    assert client.alive("sim", timeout=2.0)
 
 
 def test_a_5_s_link_cut_mid_action_brakes_the_robot_and_the_goal_still_succeeds(stack):
     hosts, client, base = stack
     truths: list[GroundTruth] = []
     progress: list[ActionProgress] = []
-    client.subscribe(client.key(topics.GROUND_TRUTH), GroundTruth, truths.append)
-    client.subscribe(client.key(topics.MPC_PROGRESS), ActionProgress, progress.append)
-    accepted = client.query(
-        client.key(topics.GOAL_SUBMIT), GoalRequest(facts=GOAL), GoalAccepted, timeout=30
-    )
+    client.subscribe(topics.GROUND_TRUTH, truths.append)
+    client.subscribe(topics.MPC_PROGRESS, progress.append)
+    accepted = client.query(topics.GOAL_SUBMIT, GoalRequest(facts=GOAL), timeout=30)
     assert accepted.accepted, accepted.reason
 
     def speed(truth: GroundTruth) -> float:
@@ -241,9 +238,7 @@ def test_a_5_s_link_cut_mid_action_brakes_the_robot_and_the_goal_still_succeeds(
     assert max(speed(t) for t in during) < 1e-9, "the robot kept moving without its controller"
 
     def done() -> GoalStatus | None:
-        status = client.query(
-            client.key(topics.GOAL_QUERY), GoalQuery(id=accepted.id), GoalStatus, timeout=10
-        )
+        status = client.query(topics.GOAL_QUERY, GoalQuery(id=accepted.id), timeout=10)
         return status if status.status in ("succeeded", "failed", "cancelled") else None
 
     final = wait_for(done, 600, "the goal to end")

@@ -9,7 +9,8 @@ import time
 import pytest
 from mcap.reader import make_reader
 
-from schemas import Event, GroundTruth
+from schemas import Event
+from services import topics
 from services.core.scene import load_scene
 from services.sim.world import World
 from tests.conftest import wait_for
@@ -19,9 +20,9 @@ from tests.conftest import wait_for
 def test_recording_has_every_channel_its_schemas_and_counts(router, client, spawn, tmp_path):
     out = tmp_path / "run.mcap"
     proc = spawn("services.recorder", "--output", str(out), "--high-rate", "20")
-    wait_for(lambda: client.alive("smmp/health/recorder"), 60, "the recorder")
-    truth_pub = client.publisher("smmp/world/sim/ground_truth", GroundTruth)
-    event_pub = client.publisher("smmp/events", Event)
+    wait_for(lambda: client.alive("recorder"), 60, "the recorder")
+    truth_pub = client.publisher(topics.GROUND_TRUTH)
+    event_pub = client.publisher(topics.EVENTS)
     time.sleep(0.5)
     world = World(load_scene("household"), check_contacts=False)
     for _ in range(100):  # 0.5 s at 200 Hz
@@ -41,12 +42,12 @@ def test_recording_has_every_channel_its_schemas_and_counts(router, client, spaw
             counts[channel.topic] = counts.get(channel.topic, 0) + 1
             schemas[channel.topic] = (schema.name, schema.encoding)
             json.loads(message.data)
-    assert counts["smmp/events"] >= 7  # the recorder's own events come on top
-    assert schemas["smmp/events"] == ("smmp.events.Event", "jsonschema")
+    assert counts[client.key(topics.EVENTS.key)] >= 7  # the recorder's own events come on top
+    assert schemas[client.key(topics.EVENTS.key)] == ("smmp.events.Event", "jsonschema")
     # 0.5 s of 200 Hz ground truth, kept at 20 Hz
-    assert 9 <= counts["smmp/world/sim/ground_truth"] <= 11
-    assert schemas["smmp/world/sim/ground_truth"] == ("smmp.world.GroundTruth", "jsonschema")
-    assert counts["foxglove/tf"] == counts["smmp/world/sim/ground_truth"]
+    assert 9 <= counts[client.key(topics.GROUND_TRUTH.key)] <= 11
+    assert schemas[client.key(topics.GROUND_TRUTH.key)] == ("smmp.world.GroundTruth", "jsonschema")
+    assert counts["foxglove/tf"] == counts[client.key(topics.GROUND_TRUTH.key)]
     assert schemas["foxglove/tf"] == ("foxglove.FrameTransforms", "jsonschema")
     assert schemas["foxglove/scene"] == ("foxglove.SceneUpdate", "jsonschema")
     with out.open("rb") as f:

@@ -8,14 +8,13 @@ import pytest
 
 from schemas import (
     AddPedestrian,
-    AttachReply,
     AttachRequest,
     ClockTick,
     GroundTruth,
     InterventionCommand,
-    InterventionReply,
     MoveObject,
 )
+from services import topics
 from tests.conftest import wait_for
 
 STEPS = 1500
@@ -24,20 +23,18 @@ STEPS = 1500
 def _run_lockstep(client, spawn) -> dict[int, str]:
     truths: dict[int, str] = {}
     client.subscribe(
-        "smmp/world/sim/ground_truth",
-        GroundTruth,
+        topics.GROUND_TRUTH,
         lambda t: truths.__setitem__(t.step, t.model_dump_json()),
     )
     sim = spawn("services.sim", "--clock", "lockstep")
-    wait_for(lambda: client.alive("smmp/health/sim"), 30, "the sim")
+    wait_for(lambda: client.alive("sim"), 30, "the sim")
     reply = client.query(
-        "smmp/world/sim/intervene",
+        topics.INTERVENE,
         InterventionCommand(
             intervention=AddPedestrian(
                 kind="add_pedestrian", id="p1", position=[3.0, 1.0], velocity=[-0.2, -0.1]
             )
         ),
-        InterventionReply,
     )
     assert reply.accepted, reply.reason
     time.sleep(0.5)
@@ -68,23 +65,20 @@ def test_lockstep_is_deterministic(router, client, spawn):
 @pytest.mark.service
 def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, spawn):
     ticks: list[ClockTick] = []
-    client.subscribe("smmp/world/sim/clock", ClockTick, ticks.append)
+    client.subscribe(topics.CLOCK, ticks.append)
     spawn("services.sim", "--clock", "realtime")
     wait_for(lambda: len(ticks) > 10, 30, "clock ticks")
     t0, s0 = time.monotonic(), ticks[-1].stamp
     time.sleep(2.0)
     rate = (ticks[-1].stamp - s0) / (time.monotonic() - t0)
     assert 0.8 < rate < 1.2, f"sim time ran at {rate:.2f}x the wall clock"
-    reply = client.query(
-        "smmp/world/sim/attach", AttachRequest(op="attach", object="tea_can"), AttachReply
-    )
+    reply = client.query(topics.ATTACH, AttachRequest(op="attach", object="tea_can"))
     assert not reply.ok and "from tea_can/tea_can" in reply.reason
     reply = client.query(
-        "smmp/world/sim/intervene",
+        topics.INTERVENE,
         InterventionCommand(
             intervention=MoveObject(kind="move_object", object="sofa", position=[0, 0, 0])
         ),
-        InterventionReply,
     )
     assert not reply.accepted and "unknown object 'sofa'" in reply.reason
 
@@ -92,10 +86,10 @@ def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, sp
 @pytest.mark.service
 def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(client, spawn):
     truths: list[GroundTruth] = []
-    client.subscribe("smmp/world/sim/ground_truth", GroundTruth, truths.append)
+    client.subscribe(topics.GROUND_TRUTH, truths.append)
     spawn("services.sim", "--clock", "realtime")
     wait_for(lambda: truths, 30, "ground truth")
-    command = "smmp/robot/mpc/command"
+    command = client.key(topics.MPC_COMMAND.key)
     encoding = "application/json;smmp.control.VelocityCommand/1"
     for arm in ("[NaN, 0, 0, 0, 0, 0]", "[Infinity, 0, 0, 0, 0, 0]", "[1e308, 0, 0, 0, 0, 0]"):
         body = f'{{"tick": 0, "stamp": 0.0, "base": [0.1, 0, 0], "arm": {arm}}}'
@@ -114,11 +108,11 @@ def test_only_the_current_epochs_controller_moves_the_robot(client, spawn):
     from schemas import VelocityCommand
 
     truths: list[GroundTruth] = []
-    client.subscribe("smmp/world/sim/ground_truth", GroundTruth, truths.append)
+    client.subscribe(topics.GROUND_TRUTH, truths.append)
     spawn("services.sim", "--clock", "realtime")
     wait_for(lambda: truths, 30, "ground truth")
     start = truths[-1].robot.base[0]
-    publisher = client.publisher("smmp/robot/mpc/command", VelocityCommand)
+    publisher = client.publisher(topics.MPC_COMMAND)
 
     def drive(epoch: int) -> None:
         for _ in range(10):

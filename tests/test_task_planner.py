@@ -216,16 +216,13 @@ class _Bus:
     def __init__(self) -> None:
         self.handlers: dict[str, object] = {}
 
-    def key(self, *parts: str) -> str:
-        return "/".join(parts)
-
-    def publisher(self, key, model, **_kw):
+    def publisher(self, topic, **_kw):
         return None
 
-    def subscribe(self, key, model, handler, **_kw) -> None:
-        self.handlers[key] = handler
+    def subscribe(self, topic, handler) -> None:
+        self.handlers[topic.key] = handler
 
-    def watch_liveliness(self, key, handler) -> None:
+    def watch_liveliness(self, service, handler) -> None:
         pass
 
 
@@ -241,7 +238,7 @@ def test_the_ports_order_tracked_states_by_epoch_before_stamp():
     ports = BusPorts(bus, lambda *a, **k: None, lambda s: None, None, None)
     resumed: list[float] = []
     ports.on_epoch = resumed.append
-    deliver = bus.handlers[bus.key(topics.TRACKED)]
+    deliver = bus.handlers[topics.TRACKED.key]
 
     def state(epoch: int, stamp: float) -> TrackedState:
         return TrackedState(step=0, epoch=epoch, stamp=stamp, robot=ROBOT, objects=[])

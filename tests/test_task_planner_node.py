@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from schemas import GoalAccepted, GoalQuery, GoalRequest, GoalState, GoalStatus
+from schemas import GoalQuery, GoalRequest, GoalState, GoalStatus
+from services import topics
 from services.bus import RemoteError
 from services.core.robot_model import ROBOTS_DIR
 from tests.conftest import wait_for
@@ -21,29 +22,28 @@ from tests.conftest import wait_for
 def test_refuses_unknown_names_and_keeps_goals_across_a_restart(router, client, spawn, tmp_path):
     env_dir = ["--data-dir", str(tmp_path)]
     proc = spawn("services.task_planner", *env_dir)
-    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the task planner")
-    submit = "smmp/robot/task_planner/goals/submit"
-    refused = client.query(submit, GoalRequest(facts=["(on teapot desk)"]), GoalAccepted)
+    wait_for(lambda: client.alive("task_planner"), 60, "the task planner")
+    submit = topics.GOAL_SUBMIT
+    refused = client.query(submit, GoalRequest(facts=["(on teapot desk)"]))
     assert not refused.accepted and "unknown object 'teapot'" in refused.reason
-    refused = client.query(submit, GoalRequest(facts=["(floating tea_can)"]), GoalAccepted)
+    refused = client.query(submit, GoalRequest(facts=["(floating tea_can)"]))
     assert not refused.accepted and "unknown predicate 'floating'" in refused.reason
     accepted = client.query(
         submit,
         GoalRequest(facts=["(on tea_can tea_table)", "(closed cabinet)"], id="fig6"),
-        GoalAccepted,
     )
     assert accepted.accepted and accepted.status is GoalState.queued
     # no validator runs, so the goal waits for facts; the planner process dies
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait(10)
-    wait_for(lambda: not client.alive("smmp/health/task_planner"), 20, "the token to vanish")
+    wait_for(lambda: not client.alive("task_planner"), 20, "the token to vanish")
     spawn("services.task_planner", *env_dir)
-    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the restarted planner")
-    status = client.query("smmp/robot/task_planner/goals/get", GoalQuery(id="fig6"), GoalStatus)
+    wait_for(lambda: client.alive("task_planner"), 60, "the restarted planner")
+    status = client.query(topics.GOAL_QUERY, GoalQuery(id="fig6"))
     assert status.facts == ["(on tea_can tea_table)", "(closed cabinet)"]
     assert status.status in (GoalState.queued, GoalState.planning)
     with pytest.raises(RemoteError, match="unknown goal 'nope'"):
-        client.query("smmp/robot/task_planner/goals/get", GoalQuery(id="nope"), GoalStatus)
+        client.query(topics.GOAL_QUERY, GoalQuery(id="nope"))
 
 
 @pytest.mark.service
@@ -54,11 +54,10 @@ def test_a_scene_given_by_path_keys_the_goal_store_by_the_scenes_name(client, sp
     data = tmp_path / "data"
     proc = spawn("services.task_planner", "--scene", str(scene_file), "--data-dir", str(data))
     # it used to call mkdir on the scene file's own path, and crash in a loop
-    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the task planner")
+    wait_for(lambda: client.alive("task_planner"), 60, "the task planner")
     accepted = client.query(
-        "smmp/robot/task_planner/goals/submit",
+        topics.GOAL_SUBMIT,
         GoalRequest(facts=["(closed cabinet)"], id="g"),
-        GoalAccepted,
     )
     assert accepted.accepted and proc.poll() is None
     wait_for(lambda: (data / "goals" / "household" / "g.json").exists(), 10, "the goal file")
@@ -91,27 +90,23 @@ def test_a_full_disk_is_a_clear_error_and_a_failed_goal_never_a_dead_thread(
     client, spawn, tiny_disk
 ):
     proc = spawn("services.task_planner", "--data-dir", str(tiny_disk))
-    wait_for(lambda: client.alive("smmp/health/task_planner"), 60, "the task planner")
-    submit, get = "smmp/robot/task_planner/goals/submit", "smmp/robot/task_planner/goals/get"
-    assert client.query(
-        submit, GoalRequest(facts=["(open cabinet)"], id="a"), GoalAccepted
-    ).accepted
+    wait_for(lambda: client.alive("task_planner"), 60, "the task planner")
+    submit, get = topics.GOAL_SUBMIT, topics.GOAL_QUERY
+    assert client.query(submit, GoalRequest(facts=["(open cabinet)"], id="a")).accepted
     _fill(tiny_disk)
     with pytest.raises(RemoteError, match="No space left"):
-        client.query(submit, GoalRequest(facts=["(open cabinet)"], id="b"), GoalAccepted)
+        client.query(submit, GoalRequest(facts=["(open cabinet)"], id="b"))
     with pytest.raises(RemoteError, match="unknown goal 'b'"):  # no ghost
-        client.query(get, GoalQuery(id="b"), GoalStatus)
+        client.query(get, GoalQuery(id="b"))
 
     def failed() -> GoalStatus | None:
-        goal = client.query(get, GoalQuery(id="a"), GoalStatus)
+        goal = client.query(get, GoalQuery(id="a"))
         return goal if goal.status is GoalState.failed else None
 
     # the executive's next save of goal a fails: the goal fails, with the reason
     assert "No space left" in wait_for(failed, 60, "goal a to fail").reason
     (tiny_disk / "filler").unlink()
-    assert client.query(
-        submit, GoalRequest(facts=["(open cabinet)"], id="c"), GoalAccepted
-    ).accepted
-    started = lambda: client.query(get, GoalQuery(id="c"), GoalStatus).status is GoalState.planning  # noqa: E731
+    assert client.query(submit, GoalRequest(facts=["(open cabinet)"], id="c")).accepted
+    started = lambda: client.query(get, GoalQuery(id="c")).status is GoalState.planning  # noqa: E731
     wait_for(started, 30, "the executive to take goal c: its thread lives")
     assert proc.poll() is None

@@ -8,7 +8,7 @@ import secrets
 import threading
 from collections import deque
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 from schemas import (
     Event,
@@ -20,16 +20,19 @@ from schemas import (
     GoalStatusEvent,
     InterventionCommand,
     InterventionReply,
+    Message,
     TrackedState,
 )
 from schemas.interventions import Intervention
 from services import topics
 from services.bus import Bus, BusError, BusTimeout, RemoteError
 from services.core.scene import Scene
-from services.launcher import SERVICES
 from services.task_planner.domain import VkcDomain
+from services.topics import Service
 
 __all__ = ["GatewayBridge", "ServiceUnavailable", "StreamItem"]
+
+R = TypeVar("R", bound=Message)
 
 
 class ServiceUnavailable(RuntimeError):
@@ -62,10 +65,10 @@ class GatewayBridge:
         self.run_token = secrets.token_hex(4)
         self._sequence = 0
         self.history: deque[tuple[int, StreamItem]] = deque(maxlen=history)
-        bus.subscribe(bus.key(topics.EVENTS), Event, self._on_event)
-        bus.subscribe(bus.key(topics.FACTS), FactSet, self._on_facts)
-        bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
-        bus.subscribe(bus.key(topics.GOAL_STATUS), GoalStatus, self._on_status)
+        bus.subscribe(topics.EVENTS, self._on_event)
+        bus.subscribe(topics.FACTS, self._on_facts)
+        bus.subscribe(topics.TRACKED, self._on_tracked)
+        bus.subscribe(topics.GOAL_STATUS, self._on_status)
 
     # --- latches and fan-out -------------------------------------------------------------
     def _on_facts(self, facts: FactSet) -> None:
@@ -121,18 +124,18 @@ class GatewayBridge:
             self.listeners = [(lp, q) for lp, q in self.listeners if q is not queue]
 
     # --- queries -------------------------------------------------------------------------
-    def _query(self, topic: str, request, model):
+    def _query(self, service: Service[Any, R], request: Message) -> R:
         try:
-            return self.bus.query(self.bus.key(topic), request, model, timeout=self.query_timeout)
+            return self.bus.query(service, request, timeout=self.query_timeout)
         except BusTimeout as exc:
             raise ServiceUnavailable(str(exc)) from None
 
     def submit_goal(self, facts: list[str]) -> GoalAccepted:
-        return self._query(topics.GOAL_SUBMIT, GoalRequest(facts=facts), GoalAccepted)
+        return self._query(topics.GOAL_SUBMIT, GoalRequest(facts=facts))
 
     def goal(self, goal_id: str) -> GoalStatus | None:
         try:
-            return self._query(topics.GOAL_QUERY, GoalQuery(id=goal_id), GoalStatus)
+            return self._query(topics.GOAL_QUERY, GoalQuery(id=goal_id))
         except RemoteError as exc:
             if "unknown goal" in exc.message:
                 return None
@@ -140,12 +143,11 @@ class GatewayBridge:
 
     def intervene(self, intervention: Intervention) -> InterventionReply:
         cmd = InterventionCommand(intervention=intervention, source="rest")
-        return self._query(topics.INTERVENE, cmd, InterventionReply)
+        return self._query(topics.INTERVENE, cmd)
 
     def health(self) -> dict[str, bool]:
         try:
-            prefix = self.bus.key(topics.ALIVE) + "/"
-            up = {k[len(prefix) :] for k in self.bus.alive(prefix + "*", timeout=1.0)}
+            up = set(self.bus.alive(timeout=1.0))
         except BusError:
             up = set()
-        return {name: name in up for name in SERVICES}
+        return {name: name in up for name in topics.SERVICE_NAMES}

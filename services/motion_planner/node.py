@@ -16,7 +16,7 @@ from services import topics
 from services.bus import Responder
 from services.core.scene import load_scene
 from services.motion_planner.planner import MotionPlanner, PlanFailure
-from services.node import Node
+from services.node import Node, on_bus_thread
 
 __all__ = ["MotionPlannerNode"]
 
@@ -35,8 +35,9 @@ class MotionPlannerNode(Node):
             max_workers=getattr(self.options, "workers", 2), thread_name_prefix="plan"
         )
         self.detail.update(requests=0, planned=0, failed=0, last_planning_time=None)
-        self.queryable(topics.MOTION_PLAN, MotionPlanRequest, self.on_request, on_loop=False)
+        self.queryable(topics.MOTION_PLAN, self.on_request)
 
+    @on_bus_thread  # hands the plan to the pool; planning must not block the loop or the bus
     def on_request(self, request: MotionPlanRequest, responder: Responder) -> None:
         self.detail["requests"] += 1
         self.pool.submit(self._plan, request, responder, time.monotonic())

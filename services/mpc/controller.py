@@ -36,7 +36,7 @@ from services.mpc.references import (
 )
 from services.mpc.solver import HorizonSolver, SolveResult
 
-__all__ = ["Controller", "TickOutput"]
+__all__ = ["Controller", "PlanReplay", "TickOutput"]
 
 SETTLE_TIME = 15.0  # s after the reference ends to reach the goal before giving up
 GOAL_POSITION = 0.008  # m of TCP error at which an action is done
@@ -61,6 +61,29 @@ class TickOutput:
     position_error: float | None = None
     orientation_error: float | None = None
     prediction: np.ndarray | None = None
+
+
+@dataclass
+class PlanReplay:
+    """The commands for ticks whose solve is late: the last plan's next inputs, one per tick,
+    within the velocity limits and one tick's acceleration of the last command; braking once
+    the plan runs out, or at once without one."""
+
+    inputs: np.ndarray | None  # (n, 9) the plan's inputs from the tick it was solved for
+    last: np.ndarray  # the last command sent (9)
+    limits: np.ndarray  # velocity limits (9)
+    step: np.ndarray  # the largest change per tick (9): acceleration x dt
+
+    def next(self) -> TickOutput:
+        if self.inputs is not None and len(self.inputs) > 1:
+            self.inputs = self.inputs[1:]
+            u, mode = np.clip(self.inputs[0], -self.limits, self.limits), "track"
+        else:
+            self.inputs = None
+            u, mode = np.zeros(9), "brake"
+        u = np.clip(u, self.last - self.step, self.last + self.step)
+        self.last = u
+        return TickOutput(u[:3].copy(), u[3:].copy(), mode, fallback=mode == "track")
 
 
 @dataclass
@@ -114,6 +137,11 @@ class Controller:
 
     def cancel(self) -> None:
         self.action = None
+
+    def commanded(self, u: np.ndarray) -> None:
+        """The command the robot was last given, when it was not this controller's own answer
+        (a late tick's replay): the next solve's smoothness and acceleration count from it."""
+        self.last_command = np.asarray(u, dtype=float).copy()
 
     # --- the tick ------------------------------------------------------------------------
     def _brake(self, mode: str) -> TickOutput:
@@ -242,21 +270,21 @@ class Controller:
             best = min(best, float(d.min()))
         return None if not np.isfinite(best) else best
 
-    def late(self) -> TickOutput:
-        """The command when this tick's solve is late: the previous plan's next input while
-        the plan was clear, else braking. Every command stays within the limits."""
-        prev = self.last_plan
-        if self.action is not None and prev is not None and prev.ok and len(prev.inputs) > 1:
-            prev.inputs = prev.inputs[1:]
-            u = np.zeros(9)
-            u[: prev.inputs.shape[1]] = prev.inputs[0]
-            if prev.inputs.shape[1] == 3:  # lead-follower: the arm holds still
-                u[3:] = 0.0
-            lim = self.opts.limits(self.action.linear)
-            u = self._within_acceleration(np.clip(u, -lim, lim))
-            self.last_command = u
-            return TickOutput(u[:3], u[3:], "track", fallback=True)
-        return self._brake("brake")
+    def replay(self) -> PlanReplay:
+        """What to command while a solve is late, as a copy: replaying it never touches this
+        controller, so it may run while a tick is being solved on another thread."""
+        prev, act = self.last_plan, self.action
+        inputs = None
+        if act is not None and prev is not None and prev.ok and len(prev.inputs) > 1:
+            inputs = np.zeros((len(prev.inputs), 9))  # lead-follower: the arm holds still
+            inputs[:, : prev.inputs.shape[1]] = prev.inputs
+        linear = act.linear if act is not None else self.opts.linear_place
+        return PlanReplay(
+            inputs,
+            self.last_command.copy(),
+            self.opts.limits(linear),
+            self.opts.acceleration_limits() * self.opts.dt,
+        )
 
     def _fallback(self, solver: HorizonSolver, out: TickOutput) -> np.ndarray | None:
         """The next input of the previous plan, shifted, while that plan is clear."""

@@ -5,6 +5,12 @@ Lockstep: each control tick of the sim is answered once the tracked state of tha
 arrived (the solve may take what it takes: simulated time waits). Realtime: a 20 Hz timer;
 the solve runs on a worker and the tick waits at most ``deadline`` for it; a late solve
 gets the previous plan's next input (or braking) and is dropped.
+
+Concurrency: in realtime every call into the controller (a tick, starting or cancelling an
+action, the command actually sent) runs on its one worker thread, in order, so none runs
+while a solve is under way; what a late tick sends comes from a :class:`PlanReplay`, a copy
+taken when the last solve ended, which the loop thread owns alone. In lockstep the loop is
+the controller's only caller.
 """
 
 from __future__ import annotations
@@ -13,7 +19,8 @@ import argparse
 import threading
 import time
 from collections import deque
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from typing import Any
 
@@ -32,8 +39,8 @@ from schemas import (
 from services import topics
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
-from services.mpc.controller import Controller, TickOutput
-from services.node import Node
+from services.mpc.controller import Controller, PlanReplay, TickOutput
+from services.node import Node, on_bus_thread
 
 __all__ = ["MpcNode"]
 
@@ -82,21 +89,22 @@ class MpcNode(Node):
         self.tracked: TrackedState | None = None
         self.pending_tick: ClockTick | None = None
         self.action_id: str | None = None
-        self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="solve")
-        self.running = None
-        self.cmd_pub = self.publisher(
-            topics.MPC_COMMAND, VelocityCommand, express=True, lossless=self.lockstep
-        )
-        self.pred_pub = self.publisher(topics.MPC_PREDICTION, MpcPrediction)
-        self.stats_pub = self.publisher(topics.MPC_STATS, SolveStats)
-        self.progress_pub = self.publisher(topics.MPC_PROGRESS, ActionProgress)
-        self.result_pub = self.publisher(topics.MPC_RESULT, ActionResult, lossless=True)
-        self.subscribe(topics.EXECUTE, ExecuteAction, self.on_execute)
-        self.subscribe_now(topics.TRACKED, TrackedState, self.on_tracked)
+        # realtime: the controller's one thread (see the module's concurrency rule)
+        self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="controller")
+        self.running: Future[tuple[TickOutput, PlanReplay]] | None = None
+        self.replay: PlanReplay = self.controller.replay()
+        self.last_sent = np.zeros(9)
+        self.cmd_pub = self.publisher(topics.MPC_COMMAND)
+        self.pred_pub = self.publisher(topics.MPC_PREDICTION)
+        self.stats_pub = self.publisher(topics.MPC_STATS)
+        self.progress_pub = self.publisher(topics.MPC_PROGRESS)
+        self.result_pub = self.publisher(topics.MPC_RESULT)
+        self.subscribe(topics.EXECUTE, self.on_execute)
+        self.subscribe(topics.TRACKED, self.on_tracked)
         self.detail.update(ticks=0, missed_deadlines=0, fallbacks=0, safe_stops=0)
         self.ticks = 0
         if self.settings.clock == "lockstep":
-            self.subscribe(topics.CLOCK, ClockTick, self.on_clock)
+            self.subscribe(topics.CLOCK, self.on_clock)
         else:
             self.every(self.controller.opts.dt, self.on_timer)
 
@@ -104,7 +112,7 @@ class MpcNode(Node):
     def on_execute(self, msg: ExecuteAction) -> None:
         if msg.cancel:
             if self.action_id == msg.action_id:
-                self.controller.cancel()
+                self._control(self.controller.cancel)
                 self.action_id = None
             return
         # action ids are unique: one seen before is a replay, which must not restart from t = 0
@@ -112,7 +120,7 @@ class MpcNode(Node):
             self.log.warning("ignored a repeated ExecuteAction %s", msg.action_id)
             return
         self.started_ids.append(msg.action_id)
-        self.controller.start(msg.action_id, msg.trajectory)
+        self._control(self.controller.start, msg.action_id, msg.trajectory)
         self.action_id = msg.action_id
         self.log.info(
             "tracking %s (%s %s, %.1f s)",
@@ -121,6 +129,15 @@ class MpcNode(Node):
             msg.trajectory.object,
             msg.trajectory.times[-1],
         )
+
+    @on_bus_thread  # a latch; it wakes a pending lockstep tick through the loop
+    def _control(self, call: Callable[..., object], *args: object) -> None:
+        """A call into the controller: in realtime queued on its worker, after any solve under
+        way; in lockstep at once (the loop is the controller's only caller)."""
+        if self.lockstep:
+            call(*args)
+        else:
+            self.pool.submit(call, *args)
 
     def on_tracked(self, state: TrackedState) -> None:
         with self.lock:
@@ -165,16 +182,29 @@ class MpcNode(Node):
             now = float("inf")  # no fresh tracked state: the controller stops safely
         if self.running is not None and not self.running.done():
             self.detail["missed_deadlines"] += 1
-            self._publish(self.ticks, epoch, now, self.controller.late(), None)
+            self._send(epoch, now, self.replay.next(), None)
             return
         start = time.perf_counter()
-        self.running = self.pool.submit(self.controller.tick, state, now)
+        self.running = self.pool.submit(self._solve, state, now, self.last_sent)
         try:
-            out = self.running.result(timeout=self.deadline)
+            out, self.replay = self.running.result(timeout=self.deadline)
         except FutureTimeout:
             self.detail["missed_deadlines"] += 1
-            out = self.controller.late()
-        self._publish(self.ticks, epoch, now, out, time.perf_counter() - start)
+            out = self.replay.next()
+        self._send(epoch, now, out, time.perf_counter() - start)
+
+    def _solve(
+        self, state: TrackedState | None, now: float, sent: np.ndarray
+    ) -> tuple[TickOutput, PlanReplay]:
+        """Realtime, on the controller's worker: a tick from the command actually sent, and
+        the replay for the ticks until the next solve ends."""
+        self.controller.commanded(sent)
+        out = self.controller.tick(state, now)
+        return out, self.controller.replay()
+
+    def _send(self, epoch: int, now: float, out: TickOutput, elapsed: float | None) -> None:
+        self.last_sent = np.concatenate([out.base, out.arm])
+        self._publish(self.ticks, epoch, now, out, elapsed)
 
     def _wall_of(self, state: TrackedState) -> float:
         # the wall time a tracked state arrived; tracked at 200 Hz, so "now" is close enough

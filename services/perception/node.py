@@ -43,10 +43,8 @@ class PerceptionNode(Node):
                 seed=getattr(o, "seed", d.seed),
             )
         )
-        self.pub = self.publisher(
-            topics.TRACKED, TrackedState, express=True, lossless=self.lockstep
-        )
-        self.subscribe(topics.GROUND_TRUTH, GroundTruth, self.on_truth)
+        self.pub = self.publisher(topics.TRACKED)
+        self.subscribe(topics.GROUND_TRUTH, self.on_truth)
         self.last_truth_wall = time.monotonic()
         self.last_state: TrackedState | None = None
         self.detail.update(published=0)

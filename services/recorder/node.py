@@ -50,8 +50,8 @@ class RecorderNode(Node):
         self.period = 1.0 / getattr(self.options, "high_rate", 20.0)
         self.robot = load_robot(self.scene.robot.urdf, self.scene.robot.spheres)
         self.last_kept: dict[str, float] = {}
-        self.high = {self.key(t) for t in HIGH_RATE}
-        self.truth_key = self.key(topics.GROUND_TRUTH)
+        self.high = {self.key(t.key) for t in HIGH_RATE}
+        self.truth_key = self.key(topics.GROUND_TRUTH.key)
         self.bus.subscribe_raw(self.key("**"), self.on_message)
         self.detail.update(path=str(out), messages=0)
         self.log.info("recording to %s", out)

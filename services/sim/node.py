@@ -19,7 +19,6 @@ from schemas import (
     ClockTick,
     Contact,
     ContactReport,
-    GroundTruth,
     InterventionCommand,
     InterventionReply,
     VelocityCommand,
@@ -81,16 +80,14 @@ class SimNode(Node):
             self.world.base = np.array(opts.base, float)
         if getattr(opts, "arm", None):
             self.world.arm = np.array(opts.arm, float)
-        self.truth_pub = self.publisher(topics.GROUND_TRUTH, GroundTruth, lossless=self.lockstep)
-        self.clock_pub = self.publisher(topics.CLOCK, ClockTick, lossless=self.lockstep)
-        self.contact_pub = self.publisher(topics.CONTACTS, ContactReport, lossless=True)
-        self.subscribe(topics.MPC_COMMAND, VelocityCommand, self.on_command)
-        self.queryable(topics.ATTACH, AttachRequest, self.on_attach)
-        self.queryable(topics.INTERVENE, InterventionCommand, self.on_intervention)
+        self.truth_pub = self.publisher(topics.GROUND_TRUTH)
+        self.clock_pub = self.publisher(topics.CLOCK)
+        self.contact_pub = self.publisher(topics.CONTACTS)
+        self.subscribe(topics.MPC_COMMAND, self.on_command)
+        self.queryable(topics.ATTACH, self.on_attach)
+        self.queryable(topics.INTERVENE, self.on_intervention)
         self.controller_alive = False
-        self.bus.watch_liveliness(
-            self.bus.key(topics.ALIVE, "mpc"), lambda _k, up: self.call_soon(self._controller, up)
-        )
+        self.bus.watch_liveliness("mpc", lambda _name, up: self.call_soon(self._controller, up))
         self.awaiting: int | None = 0 if self.lockstep else None
         self.deadline = float("inf")
         self.last_command_wall = 0.0

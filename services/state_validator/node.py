@@ -10,7 +10,7 @@ from schemas import FactSet, FactsQuery, TrackedState
 from services import topics
 from services.bus import Responder
 from services.core.scene import load_scene
-from services.node import Node
+from services.node import Node, on_bus_thread
 from services.state_validator.rules import FactRules
 
 __all__ = ["StateValidatorNode"]
@@ -24,12 +24,12 @@ class StateValidatorNode(Node):
 
     def setup(self) -> None:
         self.rules = FactRules(load_scene(self.settings.scene))
-        self.pub = self.publisher(topics.FACTS, FactSet, lossless=True)
+        self.pub = self.publisher(topics.FACTS)
         self.stamp = 0.0
         self.lock = threading.Lock()
         self.pending: list[tuple[float, float, Responder]] = []
-        self.subscribe_now(topics.TRACKED, TrackedState, self.on_tracked)
-        self.queryable(topics.FACTS_SNAPSHOT, FactsQuery, self.on_snapshot, on_loop=False)
+        self.subscribe(topics.TRACKED, self.on_tracked)
+        self.queryable(topics.FACTS_SNAPSHOT, self.on_snapshot)
         self.every(1.0, self.republish)
         self.every(0.1, self.expire)
         self.detail.update(version=0)
@@ -42,8 +42,8 @@ class StateValidatorNode(Node):
             stale_objects=self.rules.stale,
         )
 
+    @on_bus_thread  # 200 Hz of frames must not queue behind anything; under self.lock
     def on_tracked(self, state: TrackedState) -> None:
-        # runs on the bus thread: 200 Hz of frames must not queue behind anything
         with self.lock:
             self.stamp = self.sim_time = state.stamp
             changed = self.rules.update(state)
@@ -57,6 +57,7 @@ class StateValidatorNode(Node):
         for responder in ready:
             responder.reply(snapshot)
 
+    @on_bus_thread  # answers at once or parks the responder, under self.lock
     def on_snapshot(self, query: FactsQuery, responder: Responder) -> None:
         with self.lock:
             if self.rules.version > 0 and self.stamp >= query.min_stamp and self.rules.settled:

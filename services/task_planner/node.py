@@ -9,12 +9,12 @@ import time
 import uuid
 from collections import deque
 
-from schemas import GoalAccepted, GoalList, GoalQuery, GoalRequest, GoalState, GoalStatus, TaskPlan
+from schemas import GoalAccepted, GoalList, GoalQuery, GoalRequest, GoalState, GoalStatus
 from schemas.limits import MAX_GOALS_LISTED
 from services import topics
 from services.bus import BusError, Responder
 from services.core.scene import load_scene
-from services.node import Node
+from services.node import Node, on_bus_thread
 from services.task_planner.domain import GoalError, VkcDomain
 from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
@@ -40,15 +40,15 @@ class TaskPlannerNode(Node):
         self.goals: dict[str, GoalStatus] = {g.id: g for g in self.store.load_all()}
         self.queue: deque[str] = deque(g.id for g in self.goals.values() if g.status in ACTIVE)
         self.wake = threading.Event()
-        status_pub = self.publisher(topics.GOAL_STATUS, GoalStatus, lossless=True)
-        plan_pub = self.publisher(topics.TASK_PLAN, TaskPlan, lossless=True)
+        status_pub = self.publisher(topics.GOAL_STATUS)
+        plan_pub = self.publisher(topics.TASK_PLAN)
         self.ports = BusPorts(self.bus, self.emit, self._remember, status_pub, plan_pub)
         self.ports.on_progress = self._on_progress
         self.ports.on_clock = lambda stamp: setattr(self, "sim_time", stamp)
         self.executive = Executive(self.domain, self.planner, self.ports)
         self.ports.on_epoch = self.executive.new_epoch
-        self.queryable(topics.GOAL_SUBMIT, GoalRequest, self.on_submit, on_loop=False)
-        self.queryable(topics.GOAL_QUERY, GoalQuery, self.on_query, on_loop=False)
+        self.queryable(topics.GOAL_SUBMIT, self.on_submit)
+        self.queryable(topics.GOAL_QUERY, self.on_query)
         self.current: GoalStatus | None = None
         self.last_progress_pub = 0.0
         self.detail.update(goals=len(self.goals), resumed=len(self.queue))
@@ -58,6 +58,7 @@ class TaskPlannerNode(Node):
         self.worker.start()
 
     # --- queries -------------------------------------------------------------------------
+    @on_bus_thread  # under self.lock; answered while the executive's thread plans
     def on_submit(self, request: GoalRequest, responder: Responder) -> None:
         try:
             facts = self.domain.check_goal(request.facts)
@@ -97,6 +98,7 @@ class TaskPlannerNode(Node):
         self.wake.set()
         responder.reply(GoalAccepted(id=goal_id, status=GoalState.queued))
 
+    @on_bus_thread  # under self.lock
     def on_query(self, query: GoalQuery, responder: Responder) -> None:
         with self.lock:
             if query.id is None:

@@ -62,7 +62,7 @@ class BusPorts:
         self._emit = emit
         self._on_status = on_status
         self.status_pub, self.plan_pub = status_pub, plan_pub
-        self.execute_pub = bus.publisher(bus.key(topics.EXECUTE), ExecuteAction, lossless=True)
+        self.execute_pub = bus.publisher(topics.EXECUTE)
         self.lock = threading.Condition()
         self.tracked: TrackedState | None = None
         self.results: dict[str, ActionResult] = {}
@@ -73,10 +73,10 @@ class BusPorts:
         self.on_clock: Callable[[float], None] | None = None
         # the simulator resumed from a checkpoint: its clock may have gone back a little
         self.on_epoch: Callable[[float], None] | None = None
-        bus.subscribe(bus.key(topics.TRACKED), TrackedState, self._on_tracked)
-        bus.subscribe(bus.key(topics.MPC_RESULT), ActionResult, self._on_result)
-        bus.subscribe(bus.key(topics.MPC_PROGRESS), ActionProgress, self._on_progress)
-        bus.watch_liveliness(bus.key(topics.ALIVE, "mpc"), self._on_controller)
+        bus.subscribe(topics.TRACKED, self._on_tracked)
+        bus.subscribe(topics.MPC_RESULT, self._on_result)
+        bus.subscribe(topics.MPC_PROGRESS, self._on_progress)
+        bus.watch_liveliness("mpc", self._on_controller)
 
     # --- latches -------------------------------------------------------------------------
     def _on_tracked(self, state: TrackedState) -> None:
@@ -135,10 +135,7 @@ class BusPorts:
         for _ in range(5):
             try:
                 return self.bus.query(
-                    self.bus.key(topics.FACTS_SNAPSHOT),
-                    FactsQuery(min_stamp=min_stamp),
-                    FactSet,
-                    timeout=10,
+                    topics.FACTS_SNAPSHOT, FactsQuery(min_stamp=min_stamp), timeout=10
                 )
             except BusError as exc:
                 last = exc
@@ -149,12 +146,7 @@ class BusPorts:
         last = ""
         for _ in range(3):  # the planner may be restarting: ask again
             try:
-                return self.bus.query(
-                    self.bus.key(topics.MOTION_PLAN),
-                    request,
-                    MotionPlanReply,
-                    timeout=request.timeout + 15,
-                )
+                return self.bus.query(topics.MOTION_PLAN, request, timeout=request.timeout + 15)
             except BusError as exc:
                 last = str(exc)
                 time.sleep(2.0)
@@ -195,7 +187,7 @@ class BusPorts:
 
     def gripper(self, request: AttachRequest) -> AttachReply:
         try:
-            return self.bus.query(self.bus.key(topics.ATTACH), request, AttachReply, timeout=10)
+            return self.bus.query(topics.ATTACH, request, timeout=10)
         except BusError as exc:
             return AttachReply(ok=False, reason=f"no answer from the gripper: {exc}")
 

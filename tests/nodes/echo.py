@@ -12,7 +12,16 @@ import sys
 
 from schemas import Pose
 from services.bus import BusError, Responder
-from services.node import Node, run_node
+from services.node import Node, on_bus_thread, run_node
+from services.topics import Delivery, Service, Topic
+
+
+def pose_topic(name: str) -> Topic[Pose]:
+    return Topic(f"test/{name}/pose", Pose, Delivery.LATEST)
+
+
+def echo_service(name: str) -> Service[Pose, Pose]:
+    return Service(f"test/{name}/echo", Pose, Pose, doc="the pose doubled")
 
 
 class EchoNode(Node):
@@ -28,15 +37,16 @@ class EchoNode(Node):
         self.peer = self.options.peer
         self.seq = 0
         self.detail.update(peer_messages=0, peer_last=None, queries_ok=0, queries_answered=0)
-        self.pub = self.publisher(f"test/{self.name}/pose", Pose)
-        self.subscribe(f"test/{self.peer}/pose", Pose, self.on_peer_pose)
-        self.queryable(f"test/{self.name}/echo", Pose, self.on_echo, on_loop=False)
+        self.pub = self.publisher(pose_topic(self.name))
+        self.subscribe(pose_topic(self.peer), self.on_peer_pose)
+        self.queryable(echo_service(self.name), self.on_echo)
         self.every(0.1, self.tick)
 
     def on_peer_pose(self, pose: Pose) -> None:
         self.detail["peer_messages"] += 1
         self.detail["peer_last"] = pose.position[0]
 
+    @on_bus_thread
     def on_echo(self, request: Pose, responder: Responder) -> None:
         self.detail["queries_answered"] += 1
         responder.reply(Pose(position=[2 * v for v in request.position]))
@@ -46,10 +56,7 @@ class EchoNode(Node):
         self.pub.put(Pose(position=[float(self.seq), 0.0, 0.0]))
         try:
             reply = self.bus.query(
-                self.key(f"test/{self.peer}/echo"),
-                Pose(position=[float(self.seq), 1.0, 0.0]),
-                Pose,
-                timeout=0.5,
+                echo_service(self.peer), Pose(position=[float(self.seq), 1.0, 0.0]), timeout=0.5
             )
             if reply.position == [2.0 * self.seq, 2.0, 0.0]:
                 self.detail["queries_ok"] += 1

@@ -17,9 +17,9 @@ class TickerNode(Node):
     def setup(self) -> None:
         self.truth: dict[int, GroundTruth] = {}
         self.pending: int | None = None
-        self.pub = self.publisher(topics.MPC_COMMAND, VelocityCommand)
-        self.subscribe(topics.GROUND_TRUTH, GroundTruth, self.on_truth)
-        self.subscribe(topics.CLOCK, ClockTick, self.on_tick)
+        self.pub = self.publisher(topics.MPC_COMMAND)
+        self.subscribe(topics.GROUND_TRUTH, self.on_truth)
+        self.subscribe(topics.CLOCK, self.on_tick)
 
     def on_truth(self, truth: GroundTruth) -> None:
         self.truth[truth.step] = truth
