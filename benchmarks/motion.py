@@ -11,8 +11,8 @@ import numpy as np
 from benchmarks.common import Result, percentiles
 from services.core.scene import load_scene
 from services.motion_planner.planner import MotionPlanner, PlanFailure, PlannerOptions
-from services.motion_planner.scenarios import ACTIONS, make_case
 from services.motion_planner.sco import ScoOptions
+from tests.harness.action_cases import ACTIONS, make_case
 
 SEEDS = int(os.environ.get("SMMP_BENCH_MOTION_SEEDS", "50"))
 SOLVER_SEEDS = int(os.environ.get("SMMP_BENCH_SOLVER_SEEDS", "10"))

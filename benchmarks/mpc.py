@@ -11,8 +11,8 @@ from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.controller import Controller
 from services.mpc.ocp import Ocp
-from services.mpc.scenarios import run_scenario
 from services.mpc.solver import HorizonSolver
+from tests.harness.fig5 import run_scenario
 
 GAP_EVERY = 20  # ticks between cost-gap samples
 

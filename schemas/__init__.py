@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from schemas.base import Message, schema_id
+from schemas.base import Message
 from schemas.control import (
     ActionProgress,
     ActionResult,
@@ -168,5 +168,4 @@ __all__ = [
     "Trajectory",
     "VelocityCommand",
     "parse_fact",
-    "schema_id",
 ]

@@ -13,7 +13,7 @@ from pydantic import BaseModel, ConfigDict
 
 from schemas.limits import MAX_STRING
 
-__all__ = ["Message", "schema_id"]
+__all__ = ["Message"]
 
 
 class Message(BaseModel):
@@ -47,7 +47,3 @@ class Message(BaseModel):
         schema["x-schema-name"] = cls.schema_name
         schema["x-schema-version"] = cls.schema_version
         return schema
-
-
-def schema_id(model: type[Message]) -> str:
-    return model.schema_id()

@@ -18,15 +18,13 @@ from services.assets import pddl_dir, robots_dir
 from services.core.scene import load_scene
 from services.motion_planner import qp
 from services.motion_planner.planner import MotionPlanner
-from services.motion_planner.scenarios import make_case
+from services.sim.world import World
 
 
 def plan_pick(scene) -> float:
-    case = make_case(scene, "pick-handle", seed=0)
+    world = World(scene).ground_truth()  # the robot where the scene starts it
     start = time.perf_counter()
-    MotionPlanner(scene).plan(
-        case.action, case.object, case.target, case.world, deadline=time.monotonic() + 60
-    )
+    MotionPlanner(scene).plan("pick", "cabinet", None, world, deadline=time.monotonic() + 60)
     return time.perf_counter() - start
 
 

@@ -14,9 +14,9 @@ import pytest
 from schemas import Event
 from services.core.scene import load_scene
 from services.demo import GOAL, fig6_triggers
+from services.demo.story import Story, Trigger
 from services.launcher import SERVICES, Launcher, free_endpoint
 from services.sim.node import CHECKPOINT_PERIOD
-from services.story import Story, Trigger
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
 

@@ -17,7 +17,7 @@ from services.core.se3 import pose_to_se3
 from services.motion_planner.grasps import handle_grasps, side_grasps
 from services.motion_planner.initial_path import seed_violation
 from services.motion_planner.planner import MotionPlanner, PlanFailure, PlannerOptions
-from services.motion_planner.scenarios import ACTIONS, make_case
+from tests.harness.action_cases import ACTIONS, make_case
 
 GRIPPER = {"gripper_link", "finger_left", "finger_right", "wrist_3_link"}
 

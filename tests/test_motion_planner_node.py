@@ -10,8 +10,8 @@ import pytest
 from schemas import MotionPlanReply, MotionPlanRequest
 from services import topics
 from services.core.scene import load_scene
-from services.motion_planner.scenarios import make_case
 from tests.conftest import wait_for
+from tests.harness.action_cases import make_case
 
 
 @pytest.mark.service

@@ -12,8 +12,8 @@ from services.mpc.barrier import Barrier
 from services.mpc.controller import Controller, PlanReplay, TickOutput
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
-from services.mpc.scenarios import run_scenario, setup
 from services.perception.tracker import Tracker
+from tests.harness.fig5 import run_scenario, setup
 
 
 @pytest.fixture(scope="module")

@@ -18,14 +18,20 @@ import yaml
 from services.assets import robots_dir
 
 __all__ = [
+    "ARM_DOF",
     "ARM_JOINTS",
+    "BASE_DOF",
     "BASE_JOINTS",
     "ROBOTS_DIR",
+    "ROBOT_DOF",
     "RobotModel",
     "Sphere",
-    "VelocityLimits",
     "load_robot",
 ]
+
+BASE_DOF = 3  # the virtual planar base: x, y, theta
+ARM_DOF = 6  # the UR5e's joints
+ROBOT_DOF = BASE_DOF + ARM_DOF  # z = [q_B, q_M]; an object's joints follow in a VKC state
 
 ROBOTS_DIR = robots_dir()
 BASE_JOINTS = ("base_x", "base_y", "base_theta")
@@ -50,23 +56,6 @@ class Sphere:
     center: tuple[float, float, float]
     radius: float
     frame_id: int
-
-
-@dataclass(frozen=True)
-class VelocityLimits:
-    """Table I: base linear speed (m/s, base frame), base and arm angular speed (rad/s)."""
-
-    linear: float = 0.8
-    angular: float = 0.5
-    arm: float = 0.5
-
-    def vector(self) -> np.ndarray:
-        """Per-coordinate limits of u = [vx, vy, wz, qdot_1..6]."""
-        return np.array([self.linear, self.linear, self.angular] + [self.arm] * 6)
-
-
-PICK_LIMITS = VelocityLimits(linear=0.8)
-PLACE_LIMITS = VelocityLimits(linear=0.5)
 
 
 def _planar_base() -> tuple[pin.Model, int]:

@@ -20,6 +20,12 @@ from schemas.limits import MAX_JOINTS, MAX_OBJECTS
 from services.core.robot_model import ROBOTS_DIR
 from services.core.se3 import planar_se3, rpy_se3
 
+_REVOLUTE_AXES = {
+    "RX": np.array([1.0, 0.0, 0.0]),
+    "RY": np.array([0.0, 1.0, 0.0]),
+    "RZ": np.array([0.0, 0.0, 1.0]),
+}
+
 __all__ = [
     "Articulation",
     "CollisionShape",
@@ -112,6 +118,17 @@ class SceneObject:
     def joint_names(self) -> list[str]:
         return list(self.model.names)[1:]
 
+    def hinge_axis(self, joint: str) -> np.ndarray:
+        """The axis of revolute ``joint`` in its own frame (a unit vector)."""
+        jmodel = self.model.joints[self.model.getJointId(joint)]
+        short = jmodel.shortname()
+        for suffix, axis in _REVOLUTE_AXES.items():
+            if short.endswith(suffix):
+                return axis.copy()
+        if hasattr(jmodel, "axis"):
+            return np.asarray(jmodel.axis, dtype=float)
+        raise ValueError(f"{self.name}.{joint}: only revolute joints can be doors ({short})")
+
     def joint_limits(self, joint: str) -> tuple[float, float]:
         jid = self.model.getJointId(joint)
         idx = self.model.joints[jid].idx_q
@@ -199,14 +216,6 @@ class Scene:
     @property
     def articulated(self) -> list[str]:
         return [n for n, o in self.objects.items() if o.articulated]
-
-    @property
-    def supports(self) -> list[str]:
-        return [n for n, o in self.objects.items() if o.support]
-
-    @property
-    def containers(self) -> list[str]:
-        return [n for n, o in self.objects.items() if o.container]
 
     @property
     def room_center(self) -> np.ndarray:

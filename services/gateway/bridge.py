@@ -27,7 +27,6 @@ from schemas.interventions import Intervention
 from services import topics
 from services.bus import Bus, BusError, BusTimeout, RemoteError
 from services.core.scene import Scene
-from services.task_planner.domain import VkcDomain
 from services.topics import Service
 
 __all__ = ["GatewayBridge", "ServiceUnavailable", "StreamItem"]
@@ -56,7 +55,6 @@ class GatewayBridge:
         ``history``: how many events a client that reconnects with ``Last-Event-ID`` can
         catch up on."""
         self.bus, self.scene, self.query_timeout = bus, scene, query_timeout
-        self.domain = VkcDomain(scene)
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
         self.tracked: TrackedState | None = None

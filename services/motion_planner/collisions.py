@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from services.core.collision import DistanceResult, bounding_radius, coal_distance, to_coal
+from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
 from services.motion_planner.vkc import Vkc
 
@@ -159,7 +160,7 @@ class CollisionModel:
         model = v.model
         lever = np.full(model.nv, ROTATION_LEVER)
         lever[:2] = 1.0
-        lever[9:] = OBJECT_LEVER
+        lever[ROBOT_DOF:] = OBJECT_LEVER
         support = np.zeros((len(v.geom.geometryObjects), model.nv))
         for g, obj in enumerate(v.geom.geometryObjects):
             for j in model.supports[obj.parentJoint]:

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.motion_planner.base_path import plan_base_path
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goals import FrameGoal, GoalSet
@@ -66,7 +67,7 @@ def initial_trajectory(
         return None
     path = plan_base_path(collisions.scene, bounds, keys0[-1][:2], found.x_pre[:2])
     length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
-    joint_span = float(np.abs(found.x_pre[2:9] - keys0[-1][2:9]).max())
+    joint_span = float(np.abs(found.x_pre[2:ROBOT_DOF] - keys0[-1][2:ROBOT_DOF]).max())
     n_transit = int(
         np.clip(
             np.ceil(max(length / options.transit_spacing, joint_span / options.joint_spacing)),
@@ -98,12 +99,16 @@ def _tucked(
 ) -> np.ndarray:
     start, end = keys0[-1].copy(), x_pre.copy()
     tuck_start, tuck_end = start.copy(), end.copy()
-    tuck_start[3:9] = TUCK
-    tuck_end[3:9] = TUCK
+    tuck_start[BASE_DOF:ROBOT_DOF] = TUCK
+    tuck_end[BASE_DOF:ROBOT_DOF] = TUCK
     spacing = options.joint_spacing
 
     def n_arm(a: np.ndarray, b: np.ndarray) -> int:
-        return int(np.clip(np.ceil(np.abs(b[3:9] - a[3:9]).max() / spacing), 2, 8))
+        return int(
+            np.clip(
+                np.ceil(np.abs(b[BASE_DOF:ROBOT_DOF] - a[BASE_DOF:ROBOT_DOF]).max() / spacing), 2, 8
+            )
+        )
 
     n_transit = int(
         np.clip(

@@ -19,9 +19,10 @@ import pinocchio as pin
 
 from schemas import GroundTruth, Trajectory
 from services.core.ik import IkOptions, solve_ik
-from services.core.robot_model import ARM_JOINTS, BASE_JOINTS, RobotModel, load_robot
+from services.core.robot_model import ARM_JOINTS, BASE_JOINTS, ROBOT_DOF, RobotModel, load_robot
 from services.core.scene import CollisionShape, Scene
 from services.core.se3 import pose_to_se3
+from services.core.table1 import TABLE_I
 from services.motion_planner.collisions import CollisionModel, CollisionOptions
 from services.motion_planner.dense_check import first_contact
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
@@ -52,8 +53,8 @@ class PlanFailure(Exception):
 class PlannerOptions:
     sco: ScoOptions = field(default_factory=ScoOptions)
     collision: CollisionOptions = field(default_factory=CollisionOptions)
-    pick_speed: float = 0.8  # m/s, Table I
-    place_speed: float = 0.5  # m/s, Table I
+    pick_speed: float = TABLE_I.linear_pick  # m/s
+    place_speed: float = TABLE_I.linear_place  # m/s
     max_candidates: int = 5
     seed: SeedOptions = field(default_factory=SeedOptions)
     door_step: float = 0.06  # rad of door per waypoint
@@ -451,7 +452,7 @@ class MotionPlanner:
 
     def _trajectory(self, job: _Job, vkc: Vkc, timed: TimedPath) -> Trajectory:
         names = list(BASE_JOINTS + ARM_JOINTS)
-        if vkc.nq > 9:
+        if vkc.nq > ROBOT_DOF:
             names.append(f"{job.name}/{vkc.object_joint}")
         return Trajectory(
             joint_names=names,
@@ -463,6 +464,6 @@ class MotionPlanner:
             object=job.name,
             link=job.link,
             target=job.target,
-            articulated=vkc.nq > 9,
+            articulated=vkc.nq > ROBOT_DOF,
             base_speed_limit=job.speed,
         )

@@ -11,10 +11,11 @@ step is kept when the true merit improves by a fair share of what the model prom
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
+from services.core.robot_model import ROBOT_DOF
 from services.motion_planner.collisions import CollisionModel, DistanceRow
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal, residual_and_jacobian
 from services.motion_planner.qp import QpProblem, make_solver
@@ -67,7 +68,6 @@ class ScoResult:
     equality_residual: float
     qp_time: float = 0.0
     linearize_time: float = 0.0
-    history: list[float] = field(default_factory=list)
 
 
 class _Problem:
@@ -79,12 +79,12 @@ class _Problem:
         self.n = n
         w = np.full(n, opts.arm_weight)
         w[:2], w[2] = opts.base_weight, opts.heading_weight
-        if n > 9:
-            w[9:] = opts.object_weight
+        if n > ROBOT_DOF:
+            w[ROBOT_DOF:] = opts.object_weight
         self.step_limit = np.full(n, opts.step_limit_joint)
         self.step_limit[:2] = opts.step_limit_base
-        if n > 9:
-            self.step_limit[9:] = np.inf
+        if n > ROBOT_DOF:
+            self.step_limit[ROBOT_DOF:] = np.inf
         # cost = X_full' Q X_full with X_full = [x_0; ...; x_{T-1}] flattened
         D1 = np.diff(np.eye(T), axis=0)
         D2 = np.diff(np.eye(T), n=2, axis=0)
@@ -285,7 +285,7 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     # robot joints stay a hair inside their limits, so that the timed spline through the
     # waypoints does too (a door may reach its stops: closing it means reaching one)
     inset = np.zeros(n)
-    inset[:9] = LIMIT_MARGIN
+    inset[:ROBOT_DOF] = LIMIT_MARGIN
     lower = np.tile(p.vkc.lower + inset, T - 1) - flat - P
     upper = np.tile(p.vkc.upper - inset, T - 1) - flat - P
     bounded = np.flatnonzero((lower > -2 * trust) | (upper < 2 * trust))
@@ -407,7 +407,6 @@ def optimize(
                     X, merit, viol, eq = Xn, new_merit, new_viol, new_eq
                     trust = min(trust * 1.5, opts.trust_max)
                     improved = True
-                    result.history.append(merit)
                     if actual < opts.relative_tolerance * abs(merit):
                         trust = opts.trust_min / 2  # small gain: converged at this mu
                     break

@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from services.core.ik import IkOptions, solve_ik
+from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goals import FrameGoal
 from services.motion_planner.vkc import Vkc
@@ -74,7 +75,7 @@ def base_placements(
     p = target.translation[:2]
     out = []
     x = x_start.copy()
-    x[3:9] = ARM_SEEDS[0]
+    x[BASE_DOF:ROBOT_DOF] = ARM_SEEDS[0]
     for _ in range(samples):
         angle = back + rng.uniform(-cone, cone)
         radius = rng.uniform(*reach)
@@ -131,7 +132,7 @@ def find_goal(
         q0 = x_start.copy()
         q0[:3] = base
         q0[2] = _nearest_angle(base[2], x_start[2])
-        q0[3:9] = arm
+        q0[BASE_DOF:ROBOT_DOF] = arm
         for i, v in fixed.items():
             q0[i] = v
         res = solve_ik(

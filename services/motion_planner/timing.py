@@ -16,6 +16,9 @@ import toppra.constraint as constraint
 from scipy.interpolate import PchipInterpolator
 from toppra.interpolator import AbstractGeometricPath
 
+from services.core.robot_model import ROBOT_DOF
+from services.core.table1 import TABLE_I
+
 __all__ = ["TimedPath", "TimingLimits", "time_parameterize"]
 
 ta.setup_logging("WARNING")
@@ -23,8 +26,8 @@ ta.setup_logging("WARNING")
 
 @dataclass(frozen=True)
 class TimingLimits:
-    base_speed: float = 0.8  # m/s in the base frame (0.8 pick, 0.5 place)
-    angular: float = 0.5  # rad/s, heading and arm joints
+    base_speed: float = TABLE_I.linear_pick  # m/s in the base frame (the place's is lower)
+    angular: float = TABLE_I.angular  # rad/s, heading and arm joints
     object_speed: float = 0.3  # rad/s, the articulated joint: leaves the arm headroom to correct
     base_acceleration: float = 0.5  # m/s^2
     angular_acceleration: float = 0.8  # rad/s^2
@@ -33,7 +36,7 @@ class TimingLimits:
     def velocity(self, n: int) -> np.ndarray:
         v = np.full(n, self.angular)
         v[:2] = self.base_speed / np.sqrt(2)
-        v[9:] = self.object_speed
+        v[ROBOT_DOF:] = self.object_speed
         return v * self.safety
 
     def acceleration(self, n: int) -> np.ndarray:

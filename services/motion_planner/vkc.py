@@ -19,7 +19,6 @@ import pinocchio as pin
 
 from services.core.robot_model import RobotModel
 from services.core.scene import SceneObject
-from services.sim.attachments import hinge_axis
 
 __all__ = ["Vkc", "VkcKind", "build_vkc"]
 
@@ -180,7 +179,7 @@ def build_vkc(
     handle_frame = _add_body_frame(model, f"{obj.name}/{spec.handle}", wrist, handle_in_wrist)
     door_frame = _add_body_frame(model, f"{obj.name}/{door_link}", wrist, door_in_wrist)
     # the inverted hinge: same axis, opposite sense, so its value is the door's q_O
-    axis = hinge_axis(obj, spec.joint)
+    axis = obj.hinge_axis(spec.joint)
     inverted = model.addJoint(
         wrist, pin.JointModelRevoluteUnaligned(-axis), door_in_wrist, f"{obj.name}/{spec.joint}"
     )

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Barrier", "barrier_value"]
+__all__ = ["Barrier"]
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,3 @@ class Barrier:
         m = ca.fmax(a, la)
         log_sum = m + ca.log(ca.exp(a - m) + ca.exp(la - m))
         return ca.exp(-0.5 * log_sum)
-
-
-def barrier_value(barrier: Barrier, x: float) -> float:
-    return float(barrier(x))

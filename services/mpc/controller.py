@@ -21,7 +21,7 @@ import pinocchio as pin
 
 from schemas import TrackedState, Trajectory
 from services.core.ik import IkOptions, solve_ik
-from services.core.robot_model import RobotModel
+from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 from services.mpc.kinematics import sphere_function
@@ -80,7 +80,7 @@ class PlanReplay:
             u, mode = np.clip(self.inputs[0], -self.limits, self.limits), "track"
         else:
             self.inputs = None
-            u, mode = np.zeros(9), "brake"
+            u, mode = np.zeros(ROBOT_DOF), "brake"
         u = np.clip(u, self.last - self.step, self.last + self.step)
         self.last = u
         return TickOutput(u[:3].copy(), u[3:].copy(), mode, fallback=mode == "track")
@@ -111,7 +111,7 @@ class Controller:
         self.whole = HorizonSolver(Ocp(robot, self.opts), method)
         self.base = HorizonSolver(Ocp(robot, self.opts, base_only=True), method)
         self.action: _Action | None = None
-        self.last_command = np.zeros(9)
+        self.last_command = np.zeros(ROBOT_DOF)
         self.last_plan: SolveResult | None = None
         self.last_plan_solver: HorizonSolver | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
@@ -146,7 +146,7 @@ class Controller:
     # --- the tick ------------------------------------------------------------------------
     def _brake(self, mode: str) -> TickOutput:
         """Towards zero at the acceleration limits (a stop within one tick would be a jolt)."""
-        v = self._within_acceleration(np.zeros(9))
+        v = self._within_acceleration(np.zeros(ROBOT_DOF))
         self.last_command = v
         return TickOutput(v[:3].copy(), v[3:].copy(), mode)
 
@@ -182,7 +182,7 @@ class Controller:
         # or while the arm cannot keep up with it (a lagging grip would slip off a handle)
         rate = 0.3 if lag > LAG_DISTANCE else 1.0
         act.t_ref += o.dt * min(rate, act.extra.pop("arm_headroom", 1.0))
-        out.tracking_error = float(np.linalg.norm(z - z_ref[0, :9]))
+        out.tracking_error = float(np.linalg.norm(z - z_ref[0, :ROBOT_DOF]))
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
         self._check_end(out, z, now)
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
@@ -258,7 +258,7 @@ class Controller:
             xy = np.stack(centres, axis=2)  # (T, 2, n)
             radii = np.array([s.radius for s in self.robot.spheres if s.link == "base_link"])
         else:
-            pts = np.array(self._spheres(states[:, :9].T))  # (3, T*n)
+            pts = np.array(self._spheres(states[:, :ROBOT_DOF].T))  # (3, T*n)
             n = len(self.robot.spheres)
             xy = pts[:2].reshape(2, len(times), n).transpose(1, 0, 2)
             radii = self.robot.sphere_radii
@@ -276,7 +276,7 @@ class Controller:
         prev, act = self.last_plan, self.action
         inputs = None
         if act is not None and prev is not None and prev.ok and len(prev.inputs) > 1:
-            inputs = np.zeros((len(prev.inputs), 9))  # lead-follower: the arm holds still
+            inputs = np.zeros((len(prev.inputs), ROBOT_DOF))  # lead-follower: the arm holds still
             inputs[:, : prev.inputs.shape[1]] = prev.inputs
         linear = act.linear if act is not None else self.opts.linear_place
         return PlanReplay(
@@ -313,7 +313,7 @@ class Controller:
 
     def _solve_whole(self, state, z, z_ref, times) -> TickOutput:
         xi0 = np.concatenate([z, self.last_command])
-        P = self._parameters(state, z, z_ref, times, 9, None)
+        P = self._parameters(state, z, z_ref, times, ROBOT_DOF, None)
         res = self.whole.solve(xi0, P)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
         out.min_distance = self._min_distance(res.states, state, times, base_only=False)
@@ -355,7 +355,7 @@ class Controller:
         pose = pose_to_se3(track.pose.position, track.pose.orientation)
         door, in_link, half = self._door_box(name)
         rows = []
-        for q in z_ref[:, 9]:
+        for q in z_ref[:, ROBOT_DOF]:
             box = obj.link_pose(door, pose, {obj.articulated.joint: float(q)}) * in_link
             yaw = np.arctan2(box.rotation[1, 0], box.rotation[0, 0])
             rows.append([box.translation[0], box.translation[1], yaw, half[0], half[1]])
@@ -363,7 +363,7 @@ class Controller:
 
     def _solve_articulated(self, state, z, z_ref, times) -> TickOutput:
         o = self.opts
-        tcp_xy = np.array([self.robot.tcp_pose(x).translation[:2] for x in z_ref[:, :9]])
+        tcp_xy = np.array([self.robot.tcp_pose(x).translation[:2] for x in z_ref[:, :ROBOT_DOF]])
         d_ref = np.linalg.norm(z_ref[:, :2] - tcp_xy, axis=1)
         attachment = np.column_stack([tcp_xy, d_ref - ATTACH_BAND, d_ref + ATTACH_BAND])
         xi0 = np.concatenate([z[:3], self.last_command[:3]])
@@ -380,10 +380,10 @@ class Controller:
         u_base = np.clip(u[:3], -lim[:3], lim[:3])
         # Alg. 1: the arm follows by IK at the predicted base pose, along the planned TCP
         base_next = res.states[1, :3] if res.ok else z[:3]
-        target = self.robot.tcp_pose(z_ref[1, :9])
+        target = self.robot.tcp_pose(z_ref[1, :ROBOT_DOF])
         # seeded at the planned arm posture the IK stays on the plan's branch, however the
         # base moved (a warm start from the current arm can drift across branches)
-        q0 = np.concatenate([base_next, z_ref[1, 3:9]])
+        q0 = np.concatenate([base_next, z_ref[1, BASE_DOF:ROBOT_DOF]])
         active = np.array([0, 0, 0, 1, 1, 1, 1, 1, 1], bool)
         ik = solve_ik(
             self.robot.model,

@@ -8,7 +8,7 @@ import casadi as ca
 import numpy as np
 from adam.casadi import KinDynComputations
 
-from services.core.robot_model import ARM_JOINTS, RobotModel
+from services.core.robot_model import ARM_JOINTS, BASE_DOF, ROBOT_DOF, RobotModel
 
 __all__ = ["planar_base", "sphere_function"]
 
@@ -27,7 +27,7 @@ def sphere_function(robot: RobotModel, indices: list[int] | None = None) -> ca.F
     """``spheres(z) -> (3 x n)`` world centres of the chosen collision spheres."""
     kd = KinDynComputations(robot.urdf.read_text(), list(ARM_JOINTS), root_link="base_footprint")
     chosen = list(range(len(robot.spheres))) if indices is None else indices
-    z = ca.SX.sym("z", 9)
+    z = ca.SX.sym("z", ROBOT_DOF)
     base = planar_base(z[0], z[1], z[2])
     fk_cache: dict[str, ca.Function] = {}
     cols = []
@@ -35,7 +35,7 @@ def sphere_function(robot: RobotModel, indices: list[int] | None = None) -> ca.F
         sphere = robot.spheres[i]
         if sphere.link not in fk_cache:
             fk_cache[sphere.link] = kd.forward_kinematics_fun(sphere.link)
-        T = fk_cache[sphere.link](base, z[3:9])
+        T = fk_cache[sphere.link](base, z[BASE_DOF:ROBOT_DOF])
         c = np.array(sphere.center)
         cols.append(T[:3, :3] @ c + T[:3, 3])
     return ca.Function("spheres", [z], [ca.horzcat(*cols)], ["z"], ["centres"])

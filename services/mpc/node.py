@@ -37,7 +37,7 @@ from schemas import (
     VelocityCommand,
 )
 from services import topics
-from services.core.robot_model import load_robot
+from services.core.robot_model import ROBOT_DOF, load_robot
 from services.core.scene import load_scene
 from services.mpc.controller import Controller, PlanReplay, TickOutput
 from services.node import Node, on_bus_thread
@@ -93,7 +93,7 @@ class MpcNode(Node):
         self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="controller")
         self.running: Future[tuple[TickOutput, PlanReplay]] | None = None
         self.replay: PlanReplay = self.controller.replay()
-        self.last_sent = np.zeros(9)
+        self.last_sent = np.zeros(ROBOT_DOF)
         self.cmd_pub = self.publisher(topics.MPC_COMMAND)
         self.pred_pub = self.publisher(topics.MPC_PREDICTION)
         self.stats_pub = self.publisher(topics.MPC_STATS)
@@ -255,7 +255,7 @@ class MpcNode(Node):
                     stamp=stamp,
                     action_id=action_id,
                     dt=self.controller.opts.dt,
-                    states=out.prediction[:, :9].tolist(),
+                    states=out.prediction[:, :ROBOT_DOF].tolist(),
                 )
             )
         if out.progress is not None and self.ticks % 4 == 0:

@@ -23,7 +23,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from services.core.robot_model import RobotModel
+from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
 from services.settings import ServiceSettings
@@ -69,19 +69,13 @@ class OcpLayout:
     def nw(self) -> int:
         return (self.N + 1) * self.nx + self.N * self.nu
 
-    def x_index(self, k: int) -> int:
-        return k * (self.nx + self.nu)
-
-    def u_index(self, k: int) -> int:
-        return k * (self.nx + self.nu) + self.nx
-
 
 class Ocp:
     """The symbolic problem, its compiled linearization and its solvers."""
 
     def __init__(self, robot: RobotModel, options: MpcOptions, base_only: bool = False) -> None:
         self.robot, self.opts, self.base_only = robot, options, base_only
-        nz = 3 if base_only else 9
+        nz = BASE_DOF if base_only else ROBOT_DOF
         self.layout = OcpLayout(
             nz,
             options.steps,

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from services.core.table1 import TABLE_I
 from services.mpc.barrier import Barrier
 
 __all__ = ["MpcOptions"]
@@ -16,9 +17,9 @@ class MpcOptions:
     horizon: float = 5.0  # s (Table I)
     dt: float = 0.05  # s (Table I); also the control period, 20 Hz
     max_iterations: int = 30  # Ipopt's limit (Table I); the RTI does one step per tick
-    linear_pick: float = 0.8  # m/s (Table I)
-    linear_place: float = 0.5  # m/s (Table I)
-    angular: float = 0.5  # rad/s (Table I), heading and arm joints
+    linear_pick: float = TABLE_I.linear_pick  # m/s
+    linear_place: float = TABLE_I.linear_place  # m/s
+    angular: float = TABLE_I.angular  # rad/s, heading and arm joints
     q_position: float = 10.0  # Q_z(1,2)
     q_heading: float = 15.0  # Q_z(3)
     q_arm: float = 20.0  # Q_z(4:9)
@@ -49,6 +50,7 @@ class MpcOptions:
         return round(self.horizon / self.dt)
 
     def limits(self, linear: float) -> np.ndarray:
+        """Per-coordinate input bounds [vx, vy, wz, qdot x 6] at base speed ``linear``."""
         return np.array([linear, linear] + [self.angular] * 7)
 
     def acceleration_limits(self) -> np.ndarray:

@@ -10,7 +10,7 @@ import pinocchio as pin
 
 from services.core.scene import Scene, SceneObject
 
-__all__ = ["Attachment", "door_angle_for", "hinge_axis", "settle_height"]
+__all__ = ["Attachment", "door_angle_for", "settle_height"]
 
 
 @dataclass
@@ -25,20 +25,6 @@ class Attachment:
     @property
     def label(self) -> str:
         return f"{self.object}/{self.link}"
-
-
-_AXES = {"RX": np.array([1.0, 0, 0]), "RY": np.array([0, 1.0, 0]), "RZ": np.array([0, 0, 1.0])}
-
-
-def hinge_axis(obj: SceneObject, joint: str) -> np.ndarray:
-    jmodel = obj.model.joints[obj.model.getJointId(joint)]
-    short = jmodel.shortname()
-    for key, axis in _AXES.items():
-        if short.endswith(key):
-            return axis
-    if hasattr(jmodel, "axis"):
-        return np.asarray(jmodel.axis, dtype=float)
-    raise ValueError(f"{obj.name}.{joint}: only revolute joints can be doors ({short})")
 
 
 def door_angle_for(
@@ -57,7 +43,7 @@ def door_angle_for(
     hinge = obj.pose * model.jointPlacements[jid]
     h = model.frames[model.getFrameId(handle)].placement.translation
     p = hinge.actInv(np.asarray(target, dtype=float))
-    axis = hinge_axis(obj, joint)
+    axis = obj.hinge_axis(joint)
     u = np.cross(axis, [1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.cross(axis, [0, 1.0, 0])
     u /= np.linalg.norm(u)
     v = np.cross(axis, u)

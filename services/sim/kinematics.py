@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from services.core.table1 import TABLE_I
+
 __all__ = ["CommandLimits", "clamp_command", "integrate_base", "ramp_towards"]
 
 
@@ -23,9 +25,9 @@ class CommandLimits:
     controller is reached within half a control period, and anything else that asks for a
     jump (a cold start, another publisher, a stop) is ramped as a real base and arm would."""
 
-    linear: float = 0.8
-    angular: float = 0.5
-    arm: float = 0.5
+    linear: float = TABLE_I.linear_pick
+    angular: float = TABLE_I.angular
+    arm: float = TABLE_I.angular
     linear_acceleration: float = 2.0
     angular_acceleration: float = 3.0
     arm_acceleration: float = 4.0

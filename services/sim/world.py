@@ -17,6 +17,7 @@ from schemas import GroundTruth, ObjectState, PedestrianState, Pose, RobotState
 from services.core.robot_model import RobotModel, load_robot
 from services.core.scene import CollisionShape, Scene, SceneObject
 from services.core.se3 import se3_to_pose_lists
+from services.core.table1 import TABLE_I
 from services.sim.attachments import Attachment, door_angle_for, settle_height
 from services.sim.contacts import ContactChecker, ContactPair
 from services.sim.kinematics import CommandLimits, clamp_command, integrate_base, ramp_towards
@@ -52,7 +53,7 @@ class World:
         scene: Scene,
         robot: RobotModel | None = None,
         limits: CommandLimits | None = None,
-        place_linear_limit: float = 0.5,
+        place_linear_limit: float = TABLE_I.linear_place,
         check_contacts: bool = True,
     ) -> None:
         self.scene = scene

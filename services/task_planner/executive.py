@@ -120,8 +120,8 @@ class Executive:
         self.ports.publish_plan(plan)
         self.ports.emit(
             kind,
-            f"plan v{plan.version} ({plan.reason}): " + ", ".join(str(a) for a in plan.actions)
-            or "nothing to do",
+            f"plan v{plan.version} ({plan.reason}): "
+            + (", ".join(str(a) for a in plan.actions) or "nothing to do"),
             status.id,
             version=plan.version,
             actions=[str(a) for a in plan.actions],
@@ -217,7 +217,8 @@ class Executive:
         name = action.args[0]
         target = action.args[1] if len(action.args) > 1 else None
         target = POSE_TARGETS.get(target, target) if target else None
-        action_id = f"{status.id}/{len(status.plans)}/{status.action_index}/{uuid.uuid4().hex[:6]}"
+        version = status.plans[-1].version if status.plans else 0  # the history is trimmed
+        action_id = f"{status.id}/{version}/{status.action_index}/{uuid.uuid4().hex[:6]}"
         self.ports.emit(
             "action_start", f"{action}", status.id, action=str(action), action_id=action_id
         )

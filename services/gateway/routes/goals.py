@@ -7,9 +7,9 @@ from pydantic import Field
 
 from schemas import GoalAccepted, GoalView, PlanView, parse_fact
 from schemas.base import Message
+from services.core.goals import GoalError, check_goal
 from services.gateway.bridge import GatewayBridge
 from services.gateway.deps import bridge
-from services.task_planner.domain import GoalError
 
 router = APIRouter(prefix="/v1/goals", tags=["goals"])
 
@@ -34,7 +34,7 @@ def submit_goal(body: GoalBody, b: GatewayBridge = Depends(bridge)) -> GoalAccep
     try:
         for fact in body.facts:
             parse_fact(fact)
-        facts = b.domain.check_goal(body.facts)
+        facts = check_goal(b.scene, body.facts)
     except (GoalError, ValueError) as err:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(err)) from None
     accepted = b.submit_goal(facts)

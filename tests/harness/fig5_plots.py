@@ -1,4 +1,4 @@
-"""``python -m services.mpc.plots OUTDIR``: the plots of Fig. 5c-f for both scenarios, as PNG:
+"""``python -m tests.harness.fig5_plots OUTDIR``: the plots of Fig. 5c-f for both scenarios, as PNG:
 the trajectory and the velocity commands over time, and each sphere's distance to the
 pedestrian (with the MPC, and for plain tracking)."""
 
@@ -17,7 +17,7 @@ import numpy as np
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.controller import Controller
-from services.mpc.scenarios import Run, run_scenario
+from tests.harness.fig5 import Run, run_scenario
 
 LABELS = ["vx", "vy", "wz", "q1", "q2", "q3", "q4", "q5", "q6"]
 
@@ -86,7 +86,7 @@ def write_plots(outdir: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m services.mpc.plots", description=__doc__)
+    parser = argparse.ArgumentParser(prog="python -m tests.harness.fig5_plots", description=__doc__)
     parser.add_argument("outdir", type=Path)
     args = parser.parse_args(argv)
     for path in write_plots(args.outdir):

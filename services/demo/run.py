@@ -12,8 +12,8 @@ import shutil
 import time
 from pathlib import Path
 
+from services.demo.story import Story, Trigger
 from services.launcher import SERVICES, Launcher, free_endpoint
-from services.story import Story, Trigger
 
 GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
 DESK = [1.8, 2.2, 0.8]
@@ -79,7 +79,7 @@ def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
         if story is not None:
             story.close()
         launcher.shutdown()
-    from services.plots import write_run_plots
+    from services.demo.plots import write_run_plots
 
     plots = write_run_plots(mcap, output)
     print(
