@@ -60,6 +60,10 @@ class CollisionOptions:
 
 @dataclass(frozen=True)
 class DistanceRow:
+    """One signed distance of the collision model at a configuration: ``distance`` (m, negative in
+    penetration), its gradient d/dx (per unit of each coordinate), the pair's margin (m) and a
+    label naming the pair."""
+
     distance: float
     gradient: np.ndarray  # d distance / d x
     margin: float

@@ -29,11 +29,14 @@ class FrameGoal:
 
     @property
     def rows(self) -> int:
+        """Residual rows of the term: 3 of position (m) and 3, 2 or 0 of orientation (rad)."""
         return 3 + {"full": 3, "upright": 2, "none": 0}[self.orientation]
 
 
 @dataclass(frozen=True)
 class JointGoal:
+    """A coordinate of the chain's state at a value: ``index`` into x, ``value`` (m or rad)."""
+
     index: int  # index into x
     value: float
 

@@ -26,6 +26,8 @@ TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over
 
 @dataclass(frozen=True)
 class SeedOptions:
+    """How finely the initial path is sampled, and when the tucked-arm seed is tried."""
+
     transit_spacing: float = 0.15  # m of base path per waypoint
     joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
     max_transit: int = 26  # waypoints of the transit segment at most
@@ -34,6 +36,8 @@ class SeedOptions:
 
 @dataclass(frozen=True)
 class Seed:
+    """An initial path for the SCO: T x nq waypoints, and its summed violation (m)."""
+
     waypoints: np.ndarray  # T x nq
     violation: float  # m, summed over the waypoints after the start (``seed_violation``)
 

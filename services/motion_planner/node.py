@@ -22,14 +22,18 @@ __all__ = ["MotionPlannerNode"]
 
 
 class MotionPlannerNode(Node):
+    """The motion planner's node: answers MotionPlanRequests on a pool of workers."""
+
     name = "motion_planner"
     description = "VKC whole-body trajectory optimization, time-parameterized with toppra."
 
     @classmethod
     def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        """``--workers``: plans solved at once."""
         parser.add_argument("--workers", type=int, default=2, help="plans solved at once")
 
     def setup(self) -> None:
+        """The planner for the scene, its worker pool, and the queryable."""
         self.planner = MotionPlanner(load_scene(self.settings.scene))
         self.pool = ThreadPoolExecutor(
             max_workers=getattr(self.options, "workers", 2), thread_name_prefix="plan"
@@ -39,6 +43,8 @@ class MotionPlannerNode(Node):
 
     @on_bus_thread  # hands the plan to the pool; planning must not block the loop or the bus
     def on_request(self, request: MotionPlanRequest, responder: Responder) -> None:
+        """Hand the request to a worker; the reply (a trajectory or a typed error) follows from
+        there."""
         self.detail["requests"] += 1
         self.pool.submit(self._plan, request, responder, time.monotonic())
 
@@ -88,4 +94,5 @@ class MotionPlannerNode(Node):
         responder.reply(reply)
 
     def teardown(self) -> None:
+        """Stop the workers; a plan under way is abandoned."""
         self.pool.shutdown(wait=False, cancel_futures=True)

@@ -51,6 +51,11 @@ class PlanFailure(Exception):
 
 @dataclass(frozen=True)
 class PlannerOptions:
+    """The motion planner's settings: the SCO's and the collision model's, Table I's base speeds
+    (m/s), candidates per plan, the seed path's sampling, the door's step (rad per waypoint), the
+    retreat before transit (m), the dense check's step (m or rad) and the trajectory's sample
+    period (s)."""
+
     sco: ScoOptions = field(default_factory=ScoOptions)
     collision: CollisionOptions = field(default_factory=CollisionOptions)
     pick_speed: float = TABLE_I.linear_pick  # m/s
@@ -80,6 +85,10 @@ class _Job:
 
 @dataclass
 class PlanOutcome:
+    """A plan and what made it: the timed trajectory (message and arrays), the SCO's waypoints and
+    result, the chain and collision model it was planned on, the candidates tried and the wall
+    time (s)."""
+
     trajectory: Trajectory
     timed: TimedPath
     waypoints: np.ndarray
@@ -106,6 +115,9 @@ def _snapshot(world: GroundTruth) -> _Snapshot:
 
 
 class MotionPlanner:
+    """Whole-body plans on the VKC for ``pick`` and ``place`` (Sec. II-B): candidates of goal
+    configurations, SCO from an initial path, time parameterization, dense collision check."""
+
     def __init__(
         self, scene: Scene, robot: RobotModel | None = None, options: PlannerOptions | None = None
     ) -> None:
@@ -138,6 +150,14 @@ class MotionPlanner:
         deadline: float | None = None,
         seed: int = 0,
     ) -> PlanOutcome:
+        """Plan ``action`` (``pick`` or ``place``) of object ``name`` (to ``target`` for a place: a
+        support, a container, or ``open``/``closed`` for an articulated object) from the tracked
+        ``world``.
+
+        ``deadline`` is a ``time.monotonic()`` by which to give up; ``seed`` fixes the random
+        candidate order. Returns the :class:`PlanOutcome` of the first candidate whose trajectory
+        passes the dense check; raises :class:`PlanFailure` with its kind (unknown object,
+        invalid request, infeasible, timed out) otherwise."""
         start = time.monotonic()
         if name not in self.scene.objects:
             raise PlanFailure(

@@ -19,6 +19,8 @@ __all__ = ["QpProblem", "QpResult", "QpSolver", "make_solver"]
 
 @dataclass
 class QpProblem:
+    """min 1/2 z'Hz + g'z s.t. Az = b, l <= Cz <= u, lb <= z <= ub."""
+
     H: np.ndarray
     g: np.ndarray
     A: np.ndarray
@@ -31,11 +33,14 @@ class QpProblem:
 
     @property
     def n(self) -> int:
+        """Number of variables."""
         return self.g.size
 
 
 @dataclass
 class QpResult:
+    """A QP's solution ``z``, whether the solver converged, its status and iterations."""
+
     z: np.ndarray
     ok: bool
     status: str
@@ -43,12 +48,17 @@ class QpResult:
 
 
 class QpSolver(Protocol):
+    """A QP solver: ``solve(problem, z0)`` with an optional warm start."""
+
     name: str
 
-    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult: ...
+    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        """Solve ``problem``, warm-started at ``z0`` if given."""
 
 
 class ProxsuiteDense:
+    """Dense proxsuite (ProxQP), the default: the SCO's QPs are small and dense."""
+
     name = "proxsuite-dense"
 
     def __init__(self, eps_abs: float = 1e-6, max_iter: int = 60, max_iter_in: int = 30) -> None:
@@ -58,6 +68,7 @@ class ProxsuiteDense:
         self.eps_abs, self.max_iter, self.max_iter_in = eps_abs, max_iter, max_iter_in
 
     def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        """Solve ``p`` with ProxQP, warm-started at ``z0`` if given."""
         proxqp = self._proxsuite.proxqp
         qp = proxqp.dense.QP(p.n, p.b.size, p.l.size, True)
         qp.settings.eps_abs = self.eps_abs
@@ -95,6 +106,8 @@ class ProxsuiteDense:
 
 
 class Osqp:
+    """OSQP, the fallback where ProxQP does not converge."""
+
     name = "osqp"
 
     def __init__(self, eps: float = 1e-6, max_iter: int = 4000) -> None:
@@ -105,6 +118,8 @@ class Osqp:
         self.eps, self.max_iter = eps, max_iter
 
     def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        """Solve ``p`` with OSQP, the three constraint blocks stacked as one, warm-started at
+        ``z0``."""
         n = p.n
         P = sp.triu(sp.csc_matrix(p.H), format="csc")
         rows = [sp.csc_matrix(p.A), sp.csc_matrix(p.C), sp.eye(n, format="csc")]
@@ -148,6 +163,7 @@ class WithFallback:
         self.fallbacks = 0
 
     def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        """The first solver's answer while it converges; the second's otherwise."""
         if self.fallbacks < self.give_up:
             result = self.first.solve(problem, z0)
             if result.ok:
@@ -157,6 +173,7 @@ class WithFallback:
 
 
 def make_solver(name: str) -> QpSolver:
+    """The solver named ``name``: ``proxsuite`` (with OSQP as its fallback) or ``osqp``."""
     if name == "proxsuite":
         return WithFallback(ProxsuiteDense(), Osqp())
     if name == "proxsuite-only":

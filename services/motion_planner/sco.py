@@ -30,6 +30,11 @@ MAX_SLACKS = 150  # violated rows given a slack at most; the rest wait for the n
 
 @dataclass(frozen=True)
 class ScoOptions:
+    """Settings of the sequential convex optimization: cost weights per coordinate (per m^2 or rad^2
+    of step), step limits per waypoint (m, rad), the trust region (in units of x), the penalty's
+    schedule, tolerances (m, and relative for the merit), the QP solver, and the continuous
+    check's sampling (m between samples, samples per segment)."""
+
     base_weight: float = 1.0  # per m^2 of base step
     heading_weight: float = 0.3  # per rad^2
     arm_weight: float = 0.1  # per rad^2
@@ -58,6 +63,10 @@ class ScoOptions:
 
 @dataclass
 class ScoResult:
+    """What the SCO ended with: the waypoints ``X`` (T x nq), success and status, iterations and QP
+    solves, the final merit, constraint violation (m) and equality residual (m, rad), and the
+    time (s) spent in QPs and in linearization."""
+
     X: np.ndarray
     success: bool
     status: str

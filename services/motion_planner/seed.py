@@ -38,6 +38,9 @@ IK_OPTIONS = IkOptions(
 
 @dataclass
 class GoalConfig:
+    """A goal configuration and its pre-goal (nq each), the goal's clearance (m) and a label of the
+    grasp and base placement it came from."""
+
     x_goal: np.ndarray
     x_pre: np.ndarray
     clearance: float

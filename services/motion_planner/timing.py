@@ -26,6 +26,10 @@ ta.setup_logging("WARNING")
 
 @dataclass(frozen=True)
 class TimingLimits:
+    """The time parameterization's limits: Table I's speeds (m/s in the base frame, rad/s), the
+    articulated joint's speed (rad/s), accelerations (m/s^2, rad/s^2), and the fraction of each
+    limit used."""
+
     base_speed: float = TABLE_I.linear_pick  # m/s in the base frame (the place's is lower)
     angular: float = TABLE_I.angular  # rad/s, heading and arm joints
     object_speed: float = 0.3  # rad/s, the articulated joint: leaves the arm headroom to correct
@@ -34,12 +38,15 @@ class TimingLimits:
     safety: float = 0.97  # fraction of each limit used
 
     def velocity(self, n: int) -> np.ndarray:
+        """Per-coordinate speed limits of an n-coordinate path (x and y each get the base speed over
+        sqrt 2, so the planar speed stays within it)."""
         v = np.full(n, self.angular)
         v[:2] = self.base_speed / np.sqrt(2)
         v[ROBOT_DOF:] = self.object_speed
         return v * self.safety
 
     def acceleration(self, n: int) -> np.ndarray:
+        """Per-coordinate acceleration limits of an n-coordinate path."""
         a = np.full(n, self.angular_acceleration)
         a[:2] = self.base_acceleration / np.sqrt(2)
         return a * self.safety
@@ -47,6 +54,8 @@ class TimingLimits:
 
 @dataclass
 class TimedPath:
+    """A time-parameterized path: times (s); positions, velocities, accelerations per sample."""
+
     times: np.ndarray
     positions: np.ndarray
     velocities: np.ndarray
@@ -54,6 +63,7 @@ class TimedPath:
 
     @property
     def duration(self) -> float:
+        """The path's duration (s)."""
         return float(self.times[-1])
 
 
@@ -94,14 +104,17 @@ class PchipPath(AbstractGeometricPath):
 
     @property
     def dof(self) -> int:
+        """Coordinates of the path."""
         return self._q.shape[1]
 
     @property
     def path_interval(self) -> np.ndarray:
+        """The path parameter's range [s_0, s_end]."""
         return np.array([self._ss[0], self._ss[-1]])
 
     @property
     def waypoints(self):
+        """The path parameter's samples and the waypoints at them."""
         return self._ss, self._q
 
 

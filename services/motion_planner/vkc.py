@@ -26,6 +26,9 @@ WRIST_JOINT = "wrist_3_joint"
 
 
 class VkcKind(StrEnum):
+    """Which chain the VKC is: the robot alone (pick), robot and rigid object (place), or robot and
+    the inverted chain of an articulated object (place)."""
+
     robot = "robot"  # pick: the robot alone, reaching for the attachable link
     rigid = "rigid"  # place of a rigid object: the object rides on the attachment
     articulated = "articulated"  # place of an articulated object: its chain, inverted
@@ -54,21 +57,26 @@ class Vkc:
 
     @property
     def nq(self) -> int:
+        """Coordinates of the chain's state: the robot's 9 and the object's joints."""
         return self.model.nq
 
     @property
     def lower(self) -> np.ndarray:
+        """Lower position limits of the chain's coordinates (m, rad)."""
         return self.model.lowerPositionLimit
 
     @property
     def upper(self) -> np.ndarray:
+        """Upper position limits of the chain's coordinates (m, rad)."""
         return self.model.upperPositionLimit
 
     def frame_pose(self, x: np.ndarray, frame: int) -> pin.SE3:
+        """The world pose of ``frame`` at state ``x``."""
         pin.framesForwardKinematics(self.model, self.data, x)
         return self.data.oMf[frame].copy()
 
     def link_name(self, geom_id: int) -> str:
+        """The name of the link that carries collision geometry ``geom_id``."""
         obj = self.geom.geometryObjects[geom_id]
         return self.model.frames[obj.parentFrame].name
 

@@ -18,6 +18,10 @@ __all__ = ["Barrier"]
 
 @dataclass(frozen=True)
 class Barrier:
+    """The relaxed barrier of Eq. 5 (and Eq. 9): f_d(x) = 1 / (alpha_1 + exp(alpha_2 (x -
+    alpha_3))), about 1/alpha_1 inside the margin alpha_3 (m) and falling to 0 beyond it at
+    steepness alpha_2 (1/m)."""
+
     alpha1: float = 0.1  # 1/alpha1 is the cost inside the margin
     alpha2: float = 30.0  # 1/m, steepness
     alpha3: float = 0.15  # m, safety margin

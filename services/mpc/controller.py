@@ -47,6 +47,11 @@ ATTACH_BAND = 0.05  # m: Eq. 9 keeps the base within this of its planned distanc
 
 @dataclass
 class TickOutput:
+    """One tick's answer: the base command [vx, vy, wz] (m/s, rad/s, base frame) and the arm's joint
+    velocities (rad/s), the mode, and what the node publishes about it (the solve, the nearest
+    pedestrian distance (m), progress in [0, 1], the tracking error, whether the action ended and
+    how, and the predicted states)."""
+
     base: np.ndarray
     arm: np.ndarray
     mode: str  # track, hold, brake, safe_stop
@@ -75,6 +80,7 @@ class PlanReplay:
     step: np.ndarray  # the largest change per tick (9): acceleration x dt
 
     def next(self) -> TickOutput:
+        """The next late tick's command."""
         if self.inputs is not None and len(self.inputs) > 1:
             self.inputs = self.inputs[1:]
             u, mode = np.clip(self.inputs[0], -self.limits, self.limits), "track"
@@ -99,6 +105,10 @@ class _Action:
 
 
 class Controller:
+    """The MPC of Sec. III: tracks a motion planner's trajectory at 20 Hz, whole-body for a pick or
+    a rigid place, the base leading and the arm following by IK for an articulated place (Alg.
+    1)."""
+
     def __init__(
         self,
         robot: RobotModel,
@@ -118,6 +128,8 @@ class Controller:
 
     # --- actions -------------------------------------------------------------------------
     def start(self, action_id: str, trajectory: Trajectory) -> None:
+        """Track ``trajectory`` as action ``action_id``, at Table I's base speed for its action (or
+        the trajectory's own, if lower)."""
         ref = Reference(trajectory)
         linear = min(
             trajectory.base_speed_limit,
@@ -136,6 +148,7 @@ class Controller:
             solver.set_limits(self.opts.limits(linear), self.robot.lower, self.robot.upper)
 
     def cancel(self) -> None:
+        """Stop tracking; the robot brakes on the next ticks."""
         self.action = None
 
     def commanded(self, u: np.ndarray) -> None:
@@ -160,6 +173,14 @@ class Controller:
         return np.clip(u, self.last_command - step, self.last_command + step)
 
     def tick(self, state: TrackedState | None, now: float) -> TickOutput:
+        """The command for the tick at simulation time ``now`` (s) from the tracked ``state``.
+
+        A missing, stale (older than ``stale_after``) or future state brakes to a safe stop; no
+        action holds (or brakes to a stand). Otherwise one solve of the horizon: the whole-body
+        OCP, or Alg. 1 for an articulated place; the reference advances by one period (more
+        slowly while the robot lags it or the arm cannot keep up). The command is clipped to the
+        velocity limits and to one tick's acceleration of the last; the output says when the
+        action ended, and whether at its goal (8 mm, 1.5 deg)."""
         o = self.opts
         # a state from the future (beyond a tick's slack) is from another clock: stale too
         if state is None or not -o.dt <= now - state.stamp <= o.stale_after or state.robot_stale:

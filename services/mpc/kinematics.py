@@ -14,6 +14,7 @@ __all__ = ["planar_base", "sphere_function"]
 
 
 def planar_base(x: ca.SX, y: ca.SX, theta: ca.SX) -> ca.SX:
+    """The homogeneous transform of the virtual planar base at (x, y, theta), symbolic."""
     c, s = ca.cos(theta), ca.sin(theta)
     return ca.vertcat(
         ca.horzcat(c, -s, 0, x),

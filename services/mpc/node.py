@@ -55,11 +55,14 @@ def _answers(state: TrackedState, tick: ClockTick) -> bool:
 
 
 class MpcNode(Node):
+    """The MPC's node: ticks on the sim's clock (lockstep) or a 20 Hz timer (realtime)."""
+
     name = "mpc"
     description = "Reactive NMPC (Sec. III): tracking, pedestrian and wall barriers, 20 Hz."
 
     @classmethod
     def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        """``--method`` (rti or ipopt); ``--deadline``, s a realtime tick waits for its solve."""
         parser.add_argument(
             "--method",
             choices=["rti", "ipopt"],
@@ -78,6 +81,7 @@ class MpcNode(Node):
         self.started_ids: deque[str] = deque(maxlen=STARTED_IDS_KEPT)
 
     def setup(self) -> None:
+        """The controller for the scene, the publishers, and the subscriptions of the clock mode."""
         scene = load_scene(self.settings.scene)
         self.controller = Controller(
             load_robot(scene.robot.urdf, scene.robot.spheres),
@@ -110,6 +114,7 @@ class MpcNode(Node):
 
     # --- inputs --------------------------------------------------------------------------
     def on_execute(self, msg: ExecuteAction) -> None:
+        """Start (or cancel) the action; a repeated action id is ignored."""
         if msg.cancel:
             if self.action_id == msg.action_id:
                 self._control(self.controller.cancel)
@@ -140,6 +145,7 @@ class MpcNode(Node):
             self.pool.submit(call, *args)
 
     def on_tracked(self, state: TrackedState) -> None:
+        """Keep the newest tracked state; in lockstep, answer a tick that waited for it."""
         with self.lock:
             self.tracked = state
             tick = self.pending_tick
@@ -150,6 +156,7 @@ class MpcNode(Node):
             self.call_soon(self._answer, tick)
 
     def on_clock(self, tick: ClockTick) -> None:
+        """Lockstep: answer a control tick now if its tracked state is here, else on its arrival."""
         if not tick.control:
             return
         with self.lock:
@@ -282,4 +289,5 @@ class MpcNode(Node):
             self.action_id = None
 
     def teardown(self) -> None:
+        """Stop the controller's worker."""
         self.pool.shutdown(wait=False, cancel_futures=True)

@@ -38,6 +38,10 @@ def compiled_cache() -> Path:
 
 @dataclass(frozen=True)
 class OcpLayout:
+    """Sizes of the OCP: state dimension ``nz`` (9 whole-body, 3 base-only), stages ``N``, and the
+    counts of pedestrians, walls and furniture pieces modelled, with or without the attachment
+    term."""
+
     nz: int
     N: int
     n_peds: int
@@ -47,10 +51,12 @@ class OcpLayout:
 
     @property
     def nx(self) -> int:
+        """The stage state's size: z and the previous input."""
         return 2 * self.nz
 
     @property
     def nu(self) -> int:
+        """The input's size: one velocity per coordinate of z."""
         return self.nz
 
     @property
@@ -67,6 +73,7 @@ class OcpLayout:
 
     @property
     def nw(self) -> int:
+        """Decision variables over the horizon: N + 1 states and N inputs."""
         return (self.N + 1) * self.nx + self.N * self.nu
 
 
@@ -232,6 +239,7 @@ class Ocp:
         return self.qp_data  # no compiler: the same function, interpreted
 
     def qp_solver(self, data: ca.Function) -> ca.Function:
+        """HPIPM, through casadi's ``conic``, with the OCP's stage structure."""
         L = self.layout
         H = data.sparsity_out(0)
         A = data.sparsity_out(2)
@@ -253,6 +261,7 @@ class Ocp:
         return ca.conic("rti_qp", "hpipm", {"h": H, "a": A}, opts)
 
     def nlp_solver(self) -> ca.Function:
+        """Ipopt on the full NLP: the converged reference the RTI is compared against."""
         nlp = {
             "x": self.W_sym,
             "p": self.P_sym,

@@ -14,6 +14,10 @@ __all__ = ["MpcOptions"]
 
 @dataclass(frozen=True)
 class MpcOptions:
+    """The MPC's parameters: Table I's horizon (s), period (s), iterations, velocity limits and
+    weights, the barriers of Eqs. 5-9, how many pedestrians, walls and furniture pieces the OCP
+    models, acceleration limits, and the staleness after which the robot stops."""
+
     horizon: float = 5.0  # s (Table I)
     dt: float = 0.05  # s (Table I); also the control period, 20 Hz
     max_iterations: int = 30  # Ipopt's limit (Table I); the RTI does one step per tick
@@ -47,6 +51,7 @@ class MpcOptions:
 
     @property
     def steps(self) -> int:
+        """Stages of the horizon: horizon / dt."""
         return round(self.horizon / self.dt)
 
     def limits(self, linear: float) -> np.ndarray:
@@ -62,4 +67,5 @@ class MpcOptions:
         )
 
     def key(self) -> str:
+        """A text that changes with any option: part of the compiled linearization's cache key."""
         return repr(self)

@@ -33,13 +33,16 @@ class Reference:
 
     @property
     def duration(self) -> float:
+        """The trajectory's duration (s)."""
         return float(self.times[-1])
 
     def at(self, t: np.ndarray | float) -> np.ndarray:
+        """The reference state(s) at time(s) ``t`` (s), held at the ends; one row per time."""
         t = np.clip(np.atleast_1d(t), 0.0, self.duration)
         return np.stack([np.interp(t, self.times, col) for col in self.positions.T], axis=1)
 
     def velocity_at(self, t: float) -> np.ndarray:
+        """The reference velocity at time ``t`` (s); zero after the end."""
         if t >= self.duration:
             return np.zeros(self.velocities.shape[1])
         return np.array([np.interp(t, self.times, col) for col in self.velocities.T])

@@ -19,6 +19,9 @@ __all__ = ["HorizonSolver", "SolveResult"]
 
 @dataclass
 class SolveResult:
+    """One horizon solve: the first input, whether it succeeded, status, iterations, cost, time (s),
+    predicted states (N + 1, nz) and inputs (N, nu)."""
+
     u0: np.ndarray
     ok: bool
     status: str
@@ -30,6 +33,9 @@ class SolveResult:
 
 
 class HorizonSolver:
+    """Solves the OCP each tick, warm-started from the last solution shifted by a stage: by one RTI
+    step with HPIPM (a cold start iterates to convergence), or by Ipopt."""
+
     def __init__(
         self, ocp: Ocp, method: str = "rti", converge_tol: float = 1e-6, first_iterations: int = 30
     ) -> None:
@@ -52,10 +58,12 @@ class HorizonSolver:
         self.z_hi = np.full(L.nz, np.inf)
 
     def reset(self) -> None:
+        """Forget the last solution: the next solve starts cold."""
         self.W = None
         self.lam_x = self.lam_g = None
 
     def set_limits(self, u_limit: np.ndarray, z_lower: np.ndarray, z_upper: np.ndarray) -> None:
+        """Input bounds (+- ``u_limit``) and state bounds for the next solves."""
         self.u_lo, self.u_hi = -np.asarray(u_limit), np.asarray(u_limit)
         self.z_lo, self.z_hi = np.asarray(z_lower), np.asarray(z_upper)
 
@@ -93,6 +101,7 @@ class HorizonSolver:
         return W + step, ok, str(stats.get("return_status", "ok")), float(cost)
 
     def solve(self, xi0: np.ndarray, P: np.ndarray) -> SolveResult:
+        """Solve from the initial stage state ``xi0`` with the stage parameters ``P``."""
         L = self.L
         t0 = time.perf_counter()
         cold = self.W is None
@@ -135,4 +144,5 @@ class HorizonSolver:
         )
 
     def cost(self, W: np.ndarray, P: np.ndarray) -> float:
+        """The OCP's cost at decision vector ``W`` with parameters ``P``."""
         return float(self.data(W, P)[4])

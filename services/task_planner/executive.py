@@ -42,24 +42,45 @@ SETTLE = 0.05  # s of simulation time for a gripper change to reach the facts (d
 class Ports(Protocol):
     """What the executive needs from the rest of the system."""
 
-    def facts(self, min_stamp: float) -> FactSet: ...
-    def world(self, min_stamp: float = 0.0) -> GroundTruth: ...
-    def now(self) -> float: ...
-    def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply: ...
-    def execute(self, action_id: str, trajectory: Trajectory) -> ActionResult: ...
-    def gripper(self, request: AttachRequest) -> AttachReply: ...
-    def publish_status(self, status: GoalStatus) -> None: ...
-    def publish_plan(self, plan: TaskPlan) -> None: ...
-    def emit(self, kind: str, message: str, goal_id: str | None, **data: object) -> None: ...
+    def facts(self, min_stamp: float) -> FactSet:
+        """The validator's facts from a tracked state at or after ``min_stamp`` (s)."""
+
+    def world(self, min_stamp: float = 0.0) -> GroundTruth:
+        """The tracked world at or after ``min_stamp`` (s), as a planning snapshot."""
+
+    def now(self) -> float:
+        """The latest tracked state's simulation time (s)."""
+
+    def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply:
+        """A motion plan (or its typed failure) for the request."""
+
+    def execute(self, action_id: str, trajectory: Trajectory) -> ActionResult:
+        """Run the trajectory on the MPC; its result once the action ends."""
+
+    def gripper(self, request: AttachRequest) -> AttachReply:
+        """Close or open the gripper on an object."""
+
+    def publish_status(self, status: GoalStatus) -> None:
+        """Publish (and keep) a goal's status."""
+
+    def publish_plan(self, plan: TaskPlan) -> None:
+        """Publish a new version of a goal's plan."""
+
+    def emit(self, kind: str, message: str, goal_id: str | None, **data: object) -> None:
+        """An event for people watching."""
 
 
 @dataclass(frozen=True)
 class ExecutiveOptions:
+    """How often a failed action is retried, and each motion plan's budget (s)."""
+
     action_retries: int = 2  # a failed action is retried (re-planned from the new state)
     motion_timeout: float = 30.0  # s of planning budget per action
 
 
 class ActionFailed(RuntimeError):
+    """An action did not complete (planning, execution or the gripper); the message says why."""
+
     pass
 
 
@@ -71,6 +92,10 @@ def _diff(before: list[str], after: list[str]) -> str:
 
 
 class Executive:
+    """Runs a goal (Sec. II-A, II-C): plans with Fast Downward from the validator's facts, executes
+    each pick/place (motion plan, MPC, gripper), and replans after each pick/place pair when the
+    facts changed, or after a failure."""
+
     def __init__(
         self,
         domain: VkcDomain,
@@ -93,6 +118,8 @@ class Executive:
 
     # --- planning ------------------------------------------------------------------------
     def make_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> TaskPlan | None:
+        """A new version of the goal's plan from ``facts``, made for ``reason``; None (and the goal
+        failed, with the planner's reason) if no plan reaches the goal."""
         problem = self.domain.problem(facts.facts, status.facts, name=f"goal_{status.id}")
         t0 = time.perf_counter()
         result = self.planner.plan(problem)
@@ -214,6 +241,9 @@ class Executive:
         return list(plan.actions)
 
     def run_action(self, status: GoalStatus, action: Action) -> None:
+        """Run one action of the goal: plan its motion from the tracked world, execute it on the
+        MPC, and close or open the gripper at its end. Raises :class:`ActionFailed` saying which
+        step failed and why."""
         name = action.args[0]
         target = action.args[1] if len(action.args) > 1 else None
         target = POSE_TARGETS.get(target, target) if target else None

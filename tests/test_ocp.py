@@ -1,0 +1,92 @@
+"""The OCP's residuals term by term against a hand computation (Eq. 4-9): tracking and
+smoothness, pedestrians, walls, furniture, and the attachment term of the base-only OCP."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.core.robot_model import load_robot
+from services.mpc.ocp import Ocp
+from services.mpc.options import MpcOptions
+
+OPTS = MpcOptions(horizon=0.2)  # four stages: the terms are stage-wise, the horizon is moot
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return load_robot()
+
+
+def _f(barrier, x) -> np.ndarray:
+    """sqrt(f_d(x)) of Eq. 5, as printed in the barrier's docstring."""
+    return np.sqrt(
+        1.0 / (barrier.alpha1 + np.exp(barrier.alpha2 * (np.asarray(x) - barrier.alpha3)))
+    )
+
+
+def _box_distance(point, cx, cy, yaw, hx, hy) -> float:
+    """Distance to the footprint rectangle, smoothed by 1e-6 m^2 as the OCP's is (so that
+    its derivative exists on the rectangle's boundary)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    dx, dy = point[0] - cx, point[1] - cy
+    lx, ly = c * dx + s * dy, -s * dx + c * dy
+    ox, oy = max(abs(lx) - hx, 0.0), max(abs(ly) - hy, 0.0)
+    return float(np.sqrt(ox**2 + oy**2 + 1e-6))
+
+
+def test_whole_body_residuals_match_the_hand_computation(robot):
+    ocp = Ocp(robot, OPTS)
+    L, o = ocp.layout, OPTS
+    rng = np.random.default_rng(4)
+    z = np.concatenate([[1.0, 2.0, 0.4], rng.uniform(-1, 1, 6)])
+    u_prev, u = rng.uniform(-0.3, 0.3, 9), rng.uniform(-0.3, 0.3, 9)
+    z_ref = z + rng.normal(scale=0.05, size=9)
+    peds = np.array([[1.6, 2.3, 0.25], [5.0, 5.0, 0.25]][: L.n_peds])
+    walls = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, -4.0], [0.0, -1.0, -4.0]])
+    furniture = np.array(
+        [
+            [2.0, 2.5, 0.3, 0.4, 0.2, 0.7],
+            [0.0, 0.0, 0.0, 0.3, 0.3, 1.0],
+            [3.0, 1.0, -0.2, 0.5, 0.25, 0.0],
+        ]
+    )[: L.n_furniture]
+    p = np.concatenate([z_ref, peds.ravel(), walls[: L.n_walls].ravel(), furniture.ravel()])
+    assert p.size == L.np
+    r = np.array(ocp.stage(np.concatenate([z, u_prev]), u, p)).ravel()
+
+    qz = np.array([o.q_position] * 2 + [o.q_heading] + [o.q_arm] * 6)
+    qdu = np.array([o.q_du_linear] * 2 + [o.q_du_angular] * 7)
+    expected = [np.sqrt(qz) * (z - z_ref), np.sqrt(qdu) * (u - u_prev)]
+    centres, radii = robot.sphere_centers(z), robot.sphere_radii
+    for px, py, pr in peds:  # Eq. 5-7: every sphere against each pedestrian's cylinder
+        d = np.sqrt((centres[:, 0] - px) ** 2 + (centres[:, 1] - py) ** 2 + 1e-9) - radii - pr
+        expected.append(np.sqrt(o.q_pedestrian) * _f(o.pedestrian_barrier, d))
+    for nx, ny, c0 in walls[: L.n_walls]:  # Eq. 8: every sphere against each wall's plane
+        d = nx * centres[:, 0] + ny * centres[:, 1] - c0 - radii
+        expected.append(np.sqrt(o.q_planar) * _f(o.wall_barrier, d))
+    base = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
+    for cx, cy, yaw, hx, hy, root_w in furniture:  # the base's spheres against each footprint
+        d = np.array([_box_distance(centres[i], cx, cy, yaw, hx, hy) for i in base]) - radii[base]
+        expected.append(np.sqrt(o.q_planar) * root_w * _f(o.furniture_barrier, d))
+    np.testing.assert_allclose(r, np.concatenate(expected), rtol=1e-9, atol=1e-9)
+
+
+def test_the_attachment_term_keeps_the_base_within_its_band(robot):
+    ocp = Ocp(robot, OPTS, base_only=True)
+    L, o = ocp.layout, OPTS
+    z, u_prev, u = np.array([1.0, 2.0, 0.4]), np.zeros(3), np.array([0.1, 0.0, 0.05])
+    far = np.tile([50.0, 50.0, 0.25], L.n_peds)  # no pedestrian, wall or piece in reach
+    walls = np.tile([1.0, 0.0, -100.0], L.n_walls)
+    furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 1.0], L.n_furniture)
+    handle = np.array([1.6, 2.4])
+    for d_low, d_up in ((0.60, 0.80), (0.80, 0.90), (0.30, 0.50)):  # inside, too near, too far
+        p = np.concatenate([z, far, walls, furniture, [*handle, d_low, d_up]])
+        r = np.array(ocp.stage(np.concatenate([z, u_prev]), u, p)).ravel()
+        da = np.sqrt(np.sum((z[:2] - handle) ** 2) + 1e-9)
+        by_hand = np.sqrt(o.q_attachment) * _f(o.attachment_barrier, [d_up - da, da - d_low])
+        np.testing.assert_allclose(r[-2:], by_hand, rtol=1e-9)
+    # the band's cost grows as the base leaves it
+    inside = np.sqrt(o.q_attachment) * _f(o.attachment_barrier, [0.8 - da, da - 0.6])
+    outside = np.sqrt(o.q_attachment) * _f(o.attachment_barrier, [0.5 - da, da - 0.3])
+    assert np.sum(outside**2) > 10 * np.sum(inside**2)

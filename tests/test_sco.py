@@ -1,0 +1,92 @@
+"""The SCO's pieces on their own: the null-space elimination of the equality terms, the
+second-order correction, and the interior samples of the continuous collision check."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from services.core.robot_model import load_robot
+from services.motion_planner.goals import FrameGoal, GoalSet, residual_and_jacobian
+from services.motion_planner.sco import ScoOptions, _null_space, _Problem
+from services.motion_planner.vkc import build_vkc
+
+
+def test_the_null_space_parametrization_satisfies_the_linearized_terms_for_any_z():
+    rng = np.random.default_rng(3)
+    T, n = 5, 10
+    eq_r, eq_J, eq_t = [], [], []
+    for t, rows in ((2, 6), (4, 6), (4, 2)):  # two terms stacked at waypoint 4
+        eq_r.append(rng.normal(size=rows))
+        eq_J.append(rng.normal(size=(rows, n)))
+        eq_t.append(t)
+    P, B = _null_space(eq_r, eq_J, eq_t, T, n)
+    assert B.shape == ((T - 1) * n, 2 * n + (n - 6) + (n - 8))  # free directions only
+    for _ in range(5):
+        delta = P + B @ rng.normal(size=B.shape[1])
+        for r, J, t in zip(eq_r, eq_J, eq_t, strict=True):
+            np.testing.assert_allclose(J @ delta[(t - 1) * n : t * n], -r, atol=1e-9)
+    # waypoint 2's block: orthonormal columns that J maps to zero, and P its least-norm solution
+    block = B[n : 2 * n][:, np.abs(B[n : 2 * n]).sum(axis=0) > 0]
+    np.testing.assert_allclose(block.T @ block, np.eye(n - 6), atol=1e-12)
+    np.testing.assert_allclose(eq_J[0] @ block, 0.0, atol=1e-12)
+    np.testing.assert_allclose(P[n : 2 * n], -np.linalg.pinv(eq_J[0]) @ eq_r[0], atol=1e-10)
+    # a waypoint without terms is free in every direction and has no offset
+    np.testing.assert_array_equal(P[:n], 0.0)
+
+
+def _pick_problem(T: int = 6):
+    robot = load_robot()
+    vkc = build_vkc(robot)
+    x_goal = np.array([1.0, 0.5, 0.3, 0.2, -1.3, 1.9, -0.6, 1.5, 0.1])
+    target = vkc.frame_pose(x_goal, vkc.tcp_frame)
+    goals = GoalSet(final=[FrameGoal(vkc.tcp_frame, target)], pre=[], pre_index=2)
+    collisions = SimpleNamespace(sweep_weights=None, margins=None)
+    return _Problem(vkc, collisions, goals, T, ScoOptions()), vkc, x_goal, target
+
+
+def test_the_second_order_correction_pulls_a_waypoint_back_onto_its_goal():
+    problem, vkc, x_goal, _ = _pick_problem()
+    term = problem.terms[0][1]
+    X = np.tile(x_goal, (problem.T, 1))
+    X[-1] = x_goal + np.array([0.02, -0.03, 0.05, 0.04, -0.03, 0.05, 0.02, -0.04, 0.03])
+    before = np.abs(residual_and_jacobian(vkc, X[-1], term)[0]).max()
+    corrected = problem.correct(X, iterations=3)
+    after = np.abs(residual_and_jacobian(vkc, corrected[-1], term)[0]).max()
+    assert before > 1e-2 and after < 1e-6 * before  # Gauss-Newton: quadratic once close
+    np.testing.assert_array_equal(corrected[:-1], X[:-1])  # unconstrained waypoints untouched
+
+
+def test_interior_samples_go_where_a_segment_might_cut_through_a_margin():
+    problem, _, x_goal, _ = _pick_problem()
+    n = problem.n
+    weights = np.zeros((3, n))
+    weights[:, :2] = 1.0  # each pair's distance changes at most by the base's travel
+    problem.collisions = SimpleNamespace(
+        sweep_weights=weights, margins=np.full(3, 0.02), opts=SimpleNamespace(check_range=0.1)
+    )
+    X = np.tile(x_goal, (problem.T, 1))
+    X[2:, 0] += 0.2  # a 20 cm base move between waypoints 1 and 2
+    step = problem.opts.sweep_step
+    # pair 0 is 1 cm past its margin at both ends of that segment: the sweep may dip into it
+    near = {1: {0: 0.03}, 2: {0: 0.03}}
+    samples = problem.interior_samples(X, near)
+    k = min(int(np.ceil(0.2 / step)) - 1, problem.opts.max_interior)
+    assert samples == [(1, j / (k + 1)) for j in range(1, k + 1)]
+    # clear by more than the sweep: no samples; and none where nothing was near
+    assert problem.interior_samples(X, {1: {1: 0.5}, 2: {1: 0.5}}) == []
+    assert problem.interior_samples(X, {}) == []
+
+
+def test_the_cost_is_the_weighted_velocity_and_acceleration_sum():
+    problem, _, x_goal, _ = _pick_problem(T=4)
+    rng = np.random.default_rng(1)
+    X = x_goal + rng.normal(scale=0.1, size=(4, problem.n))
+    o = problem.opts
+    w = np.full(problem.n, o.arm_weight)
+    w[:2], w[2] = o.base_weight, o.heading_weight
+    by_hand = sum(w @ d**2 for d in np.diff(X, axis=0)) + o.acceleration_weight * sum(
+        w @ a**2 for a in np.diff(X, n=2, axis=0)
+    )
+    assert np.isclose(problem.cost(X), by_hand, rtol=1e-12)
