@@ -26,7 +26,7 @@ def controller(shared_controller):
     """The controller of a robot standing still, with no action and no plan."""
     shared_controller.cancel()
     shared_controller.last_command = np.zeros(9)
-    shared_controller.last_plan = shared_controller.last_plan_solver = None
+    shared_controller.plan_inputs = None
     return shared_controller
 
 
@@ -98,7 +98,7 @@ def test_no_path_jumps_the_command_by_more_than_a_ticks_acceleration(controller)
     step = ACCELERATION * MpcOptions().dt
     # a late solve replaying a plan that starts at full speed, from standing still
     controller.last_command = np.zeros(9)
-    controller.last_plan.inputs[1:] = np.array([0.8, 0.8] + [0.5] * 7)
+    controller.plan_inputs[1:] = np.array([0.8, 0.8] + [0.5] * 7)
     late = controller.replay().next()
     np.testing.assert_allclose(np.concatenate([late.base, late.arm]), step)
     # an action that ends (or is cancelled) at speed brakes; it does not stop dead
@@ -124,16 +124,16 @@ def test_a_late_solve_replays_the_previous_plan_then_brakes(controller):
     controller.start("b", trajectory)
     state = Tracker().update(world.ground_truth())
     controller.tick(state, state.stamp)
-    planned = controller.last_plan.inputs[1:3].copy()
-    before = (controller.last_command.copy(), controller.last_plan.inputs.copy())
+    planned = controller.plan_inputs[1:3].copy()
+    before = (controller.last_command.copy(), controller.plan_inputs.copy())
     replay = controller.replay()
     for k in range(2):  # one planned input per late tick
         late = replay.next()
         assert late.fallback and np.allclose(np.concatenate([late.base, late.arm]), planned[k])
     # the replay is a copy: the controller is untouched by it
     assert np.array_equal(controller.last_command, before[0])
-    assert np.array_equal(controller.last_plan.inputs, before[1])
-    controller.last_plan = None
+    assert np.array_equal(controller.plan_inputs, before[1])
+    controller.plan_inputs = None
     assert controller.replay().next().mode == "brake"
     controller.cancel()
 

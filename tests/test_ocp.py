@@ -42,7 +42,7 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     z = np.concatenate([[1.0, 2.0, 0.4], rng.uniform(-1, 1, 6)])
     u_prev, u = rng.uniform(-0.3, 0.3, 9), rng.uniform(-0.3, 0.3, 9)
     z_ref = z + rng.normal(scale=0.05, size=9)
-    peds = np.array([[1.6, 2.3, 0.25], [5.0, 5.0, 0.25]][: L.n_peds])
+    peds = np.array([[1.6, 2.3, 0.25], [5.0, 5.0, 0.25]][: o.max_pedestrians])
     walls = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, -4.0], [0.0, -1.0, -4.0]])
     furniture = np.array(
         [
@@ -50,9 +50,14 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
             [0.0, 0.0, 0.0, 0.3, 0.3, 1.0],
             [3.0, 1.0, -0.2, 0.5, 0.25, 0.0],
         ]
-    )[: L.n_furniture]
-    p = np.concatenate([z_ref, peds.ravel(), walls[: L.n_walls].ravel(), furniture.ravel()])
-    assert p.size == L.np
+    )[: o.max_furniture]
+    p = np.concatenate([z_ref, peds.ravel(), walls[: o.max_walls].ravel(), furniture.ravel()])
+    assert p.size == L.np and [name for name, _ in L.widths] == [
+        "tracking",
+        "pedestrians",
+        "walls",
+        "furniture",
+    ]
     r = np.array(ocp.stage(np.concatenate([z, u_prev]), u, p)).ravel()
 
     qz = np.array([o.q_position] * 2 + [o.q_heading] + [o.q_arm] * 6)
@@ -62,7 +67,7 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     for px, py, pr in peds:  # Eq. 5-7: every sphere against each pedestrian's cylinder
         d = np.sqrt((centres[:, 0] - px) ** 2 + (centres[:, 1] - py) ** 2 + 1e-9) - radii - pr
         expected.append(np.sqrt(o.q_pedestrian) * _f(o.pedestrian_barrier, d))
-    for nx, ny, c0 in walls[: L.n_walls]:  # Eq. 8: every sphere against each wall's plane
+    for nx, ny, c0 in walls[: o.max_walls]:  # Eq. 8: every sphere against each wall's plane
         d = nx * centres[:, 0] + ny * centres[:, 1] - c0 - radii
         expected.append(np.sqrt(o.q_planar) * _f(o.wall_barrier, d))
     base = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
@@ -74,11 +79,12 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
 
 def test_the_attachment_term_keeps_the_base_within_its_band(robot):
     ocp = Ocp(robot, OPTS, base_only=True)
-    L, o = ocp.layout, OPTS
+    o = OPTS
+    assert ocp.layout.slice("attachment") == slice(ocp.layout.np - 4, ocp.layout.np)
     z, u_prev, u = np.array([1.0, 2.0, 0.4]), np.zeros(3), np.array([0.1, 0.0, 0.05])
-    far = np.tile([50.0, 50.0, 0.25], L.n_peds)  # no pedestrian, wall or piece in reach
-    walls = np.tile([1.0, 0.0, -100.0], L.n_walls)
-    furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 1.0], L.n_furniture)
+    far = np.tile([50.0, 50.0, 0.25], o.max_pedestrians)  # no pedestrian, wall or piece in reach
+    walls = np.tile([1.0, 0.0, -100.0], o.max_walls)
+    furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 1.0], o.max_furniture)
     handle = np.array([1.6, 2.4])
     for d_low, d_up in ((0.60, 0.80), (0.80, 0.90), (0.30, 0.50)):  # inside, too near, too far
         p = np.concatenate([z, far, walls, furniture, [*handle, d_low, d_up]])

@@ -13,28 +13,22 @@ velocity limits and to one tick's acceleration from the last.
 
 from __future__ import annotations
 
-import functools
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from schemas import TrackedState, Trajectory
-from services.core.ik import IkOptions, solve_ik
-from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
+from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
+from services.mpc.follower import follow_arm
 from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp
 from services.mpc.options import MpcOptions
-from services.mpc.references import (
-    Reference,
-    furniture_boxes,
-    furniture_weights,
-    pedestrian_params,
-    wall_planes,
-)
+from services.mpc.references import Reference
 from services.mpc.solver import HorizonSolver, SolveResult
+from services.mpc.terms import StageWorld, door_footprints, predict_pedestrians
 
 __all__ = ["Controller", "PlanReplay", "TickOutput"]
 
@@ -42,7 +36,6 @@ SETTLE_TIME = 15.0  # s after the reference ends to reach the goal before giving
 GOAL_POSITION = 0.008  # m of TCP error at which an action is done
 GOAL_ANGLE = np.radians(1.5)
 LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the reference down
-ATTACH_BAND = 0.05  # m: Eq. 9 keeps the base within this of its planned distance to the handle
 
 
 @dataclass
@@ -101,7 +94,6 @@ class _Action:
     t_ref: float = 0.0
     final_tcp: pin.SE3 | None = None
     ended: float | None = None
-    extra: dict = field(default_factory=dict)
 
 
 class Controller:
@@ -122,8 +114,9 @@ class Controller:
         self.base = HorizonSolver(Ocp(robot, self.opts, base_only=True), method)
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
-        self.last_plan: SolveResult | None = None
-        self.last_plan_solver: HorizonSolver | None = None
+        # the last good plan's inputs from this tick on (n, 9): what a failed or late solve
+        # replays (an articulated place's plan moves the base only: its arm columns are 0)
+        self.plan_inputs: np.ndarray | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
 
     # --- actions -------------------------------------------------------------------------
@@ -136,8 +129,9 @@ class Controller:
             self.opts.linear_pick if trajectory.action == "pick" else self.opts.linear_place,
         )
         act = _Action(action_id, ref, trajectory.articulated, linear)
-        act.final_tcp = self.robot.tcp_pose(ref.positions[-1, :9])
+        act.final_tcp = self.robot.tcp_pose(ref.positions[-1, :ROBOT_DOF])
         self.action = act
+        self.plan_inputs = None  # the last action's plan is not this one's
         solver = self.base if act.articulated else self.whole
         solver.reset()  # a new reference: the first solve iterates to convergence
         if act.articulated:
@@ -194,15 +188,15 @@ class Controller:
         times = act.t_ref + o.dt * np.arange(o.steps + 1)
         z_ref = act.reference.at(times)
         lag = float(np.linalg.norm(z[:2] - z_ref[0, :2]))
-        out = (
-            self._solve_articulated(state, z, z_ref, times)
-            if act.articulated
-            else self._solve_whole(state, z, z_ref, times)
-        )
+        world = self._world(state, z, z_ref, times)
+        if act.articulated:
+            out, arm_headroom = self._solve_articulated(world)
+        else:
+            out, arm_headroom = self._solve_whole(world), 1.0
         # the reference advances with time: more slowly while the robot is far behind it,
         # or while the arm cannot keep up with it (a lagging grip would slip off a handle)
         rate = 0.3 if lag > LAG_DISTANCE else 1.0
-        act.t_ref += o.dt * min(rate, act.extra.pop("arm_headroom", 1.0))
+        act.t_ref += o.dt * min(rate, arm_headroom)
         out.tracking_error = float(np.linalg.norm(z - z_ref[0, :ROBOT_DOF]))
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
         self._check_end(out, z, now)
@@ -211,54 +205,27 @@ class Controller:
         self.last_command = u
         return out
 
-    def _parameters(
-        self,
-        state: TrackedState,
-        z: np.ndarray,
-        z_ref: np.ndarray,
-        times: np.ndarray,
-        nz: int,
-        attachment: np.ndarray | None,
-        moving_box: np.ndarray | None = None,
-    ) -> np.ndarray:
-        o = self.opts
-        peds = pedestrian_params(state.pedestrians, z, times - times[0], o.max_pedestrians)
-        walls = wall_planes(self.scene, z, o.max_walls)
+    def _world(
+        self, state: TrackedState, z: np.ndarray, z_ref: np.ndarray, times: np.ndarray
+    ) -> StageWorld:
+        """What this solve's stage parameters are computed from."""
         poses = {t.name: pose_to_se3(t.pose.position, t.pose.orientation) for t in state.objects}
         joints = {t.name: t.joints for t in state.objects}
-        held = state.robot.holding.split("/", 1)[0] if state.robot.holding else None
-        furniture = furniture_boxes(
-            self.scene, z, poses, joints, {held} if held else set(), o.max_furniture
-        )
-        base_spheres = [sp for sp in self.robot.spheres if sp.link == "base_link"]
-        weights = furniture_weights(furniture, z_ref[:, :3], base_spheres)
-        if moving_box is not None:  # the last slot follows the held door, stage by stage
-            door_w = np.array(
-                [
-                    furniture_weights(moving_box[k : k + 1], z_ref[k : k + 1, :3], base_spheres)[
-                        0, 0
-                    ]
-                    for k in range(len(times))
-                ]
-            )
-        rows = []
-        for k in range(len(times)):
-            ref = z_ref[k, :nz].copy()
-            boxes = np.column_stack([furniture, np.sqrt(weights[k])])
-            if moving_box is not None:
-                boxes[-1] = [*moving_box[k], np.sqrt(door_w[k])]
-            row = [ref, peds[k].ravel(), walls.ravel(), boxes.ravel()]
-            if attachment is not None:
-                row.append(attachment[k])
-            rows.append(np.concatenate(row))
-        return np.concatenate(rows)
+        held = {state.robot.holding.split("/", 1)[0]} if state.robot.holding else set()
+        return StageWorld(state, z, z_ref, times, self.scene, self.robot, poses, joints, held)
+
+    @staticmethod
+    def _stage_parameters(solver: HorizonSolver, world: StageWorld) -> np.ndarray:
+        """Every term's parameters, stage after stage, as the OCP's layout orders them."""
+        rows = np.concatenate([term.values(world) for term in solver.ocp.terms], axis=1)
+        return rows.ravel()
 
     def _min_distance(
         self, states: np.ndarray, state: TrackedState, times: np.ndarray, base_only: bool
     ) -> float | None:
         if not state.pedestrians:
             return None
-        peds = pedestrian_params(
+        peds = predict_pedestrians(
             state.pedestrians, states[0], times - times[0], self.opts.max_pedestrians
         )
         if base_only:
@@ -294,11 +261,8 @@ class Controller:
     def replay(self) -> PlanReplay:
         """What to command while a solve is late, as a copy: replaying it never touches this
         controller, so it may run while a tick is being solved on another thread."""
-        prev, act = self.last_plan, self.action
-        inputs = None
-        if act is not None and prev is not None and prev.ok and len(prev.inputs) > 1:
-            inputs = np.zeros((len(prev.inputs), ROBOT_DOF))  # lead-follower: the arm holds still
-            inputs[:, : prev.inputs.shape[1]] = prev.inputs
+        act, plan = self.action, self.plan_inputs
+        inputs = plan.copy() if act is not None and plan is not None else None
         linear = act.linear if act is not None else self.opts.linear_place
         return PlanReplay(
             inputs,
@@ -307,38 +271,30 @@ class Controller:
             self.opts.acceleration_limits() * self.opts.dt,
         )
 
-    def _fallback(self, solver: HorizonSolver, out: TickOutput) -> np.ndarray | None:
-        """The next input of the previous plan, shifted, while that plan is clear."""
-        prev = self.last_plan if self.last_plan_solver is solver else None
-        if (
-            prev is not None
-            and prev.ok
-            and len(prev.inputs) > 1
-            and (out.min_distance is None or out.min_distance > 0.0)
-        ):
-            u = prev.inputs[1]
-            prev.inputs = prev.inputs[1:]
-            out.fallback = True
-            return u
-        return None
-
-    def _input_now(
-        self, solver: HorizonSolver, res: SolveResult, out: TickOutput
-    ) -> np.ndarray | None:
-        """The solve's first input; after a failed (or non-finite) solve the previous plan's
-        next one (None: brake)."""
+    def _input_now(self, res: SolveResult, out: TickOutput) -> np.ndarray | None:
+        """The solve's first input; after a failed (or non-finite) solve, the replay of the
+        last good plan's next input while that plan is clear of the pedestrians (the one
+        fallback path, the same a late tick takes); None: brake."""
         if res.ok and np.all(np.isfinite(res.u0)):
-            self.last_plan, self.last_plan_solver = res, solver
+            self.plan_inputs = np.zeros((len(res.inputs), ROBOT_DOF))
+            self.plan_inputs[:, : res.inputs.shape[1]] = res.inputs
             return res.u0
-        return self._fallback(solver, out)
+        clear = out.min_distance is None or out.min_distance > 0.0
+        if not clear or self.plan_inputs is None or len(self.plan_inputs) < 2:
+            return None
+        replay = self.replay()
+        step = replay.next()
+        self.plan_inputs = replay.inputs
+        out.fallback = True
+        return np.concatenate([step.base, step.arm])[: res.inputs.shape[1]]
 
-    def _solve_whole(self, state, z, z_ref, times) -> TickOutput:
-        xi0 = np.concatenate([z, self.last_command])
-        P = self._parameters(state, z, z_ref, times, ROBOT_DOF, None)
-        res = self.whole.solve(xi0, P)
+    def _solve_whole(self, world: StageWorld) -> TickOutput:
+        """The whole-body OCP: base and arm jointly (a pick, a rigid object's place)."""
+        xi0 = np.concatenate([world.z, self.last_command])
+        res = self.whole.solve(xi0, self._stage_parameters(self.whole, world))
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
-        out.min_distance = self._min_distance(res.states, state, times, base_only=False)
-        u = self._input_now(self.whole, res, out)
+        out.min_distance = self._min_distance(res.states, world.state, world.times, False)
+        u = self._input_now(res, out)
         if u is None:
             return self._brake("brake")
         u = np.clip(u, -self.opts.limits(self.action.linear), self.opts.limits(self.action.linear))
@@ -346,83 +302,30 @@ class Controller:
         out.prediction = res.states
         return out
 
-    @functools.cache  # noqa: B019 - one controller per process, a handful of doors
-    def _door_box(self, name: str) -> tuple[str, pin.SE3, np.ndarray]:
-        """The door link of articulated ``name``, its box in that link, the box's half sizes."""
-        obj = self.scene.objects[name]
-        assert obj.articulated is not None
-        hinge = obj.model.getJointId(obj.articulated.joint)
-        door = next(
-            f.name
-            for f in obj.model.frames
-            if f.parentJoint == hinge and f.type == pin.FrameType.BODY
-        )
-        shape = next(
-            g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
-        )
-        in_link = obj.model.frames[shape.parentFrame].placement.inverse() * shape.placement
-        return door, in_link, np.array(shape.geometry.halfSide)
-
-    def _door_boxes(self, state: TrackedState, z_ref: np.ndarray) -> np.ndarray | None:
-        """Per stage, the held door's footprint at its planned angle: it sweeps towards the
-        robot, and a base that leaves its plan must not walk into it."""
+    def _solve_articulated(self, world: StageWorld) -> tuple[TickOutput, float]:
+        """Alg. 1: the base-only OCP leads (Eq. 9 keeps the handle in reach, the held door's
+        footprint moves with its planned angle), the arm follows by IK (``follower``).
+        Returns the output and the arm's headroom for the reference's pace."""
         act = self.action
         assert act is not None
-        name = act.reference.trajectory.object
-        obj = self.scene.objects.get(name)
-        track = next((t for t in state.objects if t.name == name), None)
-        if obj is None or obj.articulated is None or track is None:
-            return None
-        pose = pose_to_se3(track.pose.position, track.pose.orientation)
-        door, in_link, half = self._door_box(name)
-        rows = []
-        for q in z_ref[:, ROBOT_DOF]:
-            box = obj.link_pose(door, pose, {obj.articulated.joint: float(q)}) * in_link
-            yaw = np.arctan2(box.rotation[1, 0], box.rotation[0, 0])
-            rows.append([box.translation[0], box.translation[1], yaw, half[0], half[1]])
-        return np.array(rows)
-
-    def _solve_articulated(self, state, z, z_ref, times) -> TickOutput:
-        o = self.opts
-        tcp_xy = np.array([self.robot.tcp_pose(x).translation[:2] for x in z_ref[:, :ROBOT_DOF]])
-        d_ref = np.linalg.norm(z_ref[:, :2] - tcp_xy, axis=1)
-        attachment = np.column_stack([tcp_xy, d_ref - ATTACH_BAND, d_ref + ATTACH_BAND])
-        xi0 = np.concatenate([z[:3], self.last_command[:3]])
-        P = self._parameters(
-            state, z, z_ref, times, 3, attachment, moving_box=self._door_boxes(state, z_ref)
-        )
-        res = self.base.solve(xi0, P)
+        world.moving_box = door_footprints(world, act.reference.trajectory.object)
+        xi0 = np.concatenate([world.z[:3], self.last_command[:3]])
+        res = self.base.solve(xi0, self._stage_parameters(self.base, world))
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
-        out.min_distance = self._min_distance(res.states, state, times, base_only=True)
-        u = self._input_now(self.base, res, out)
+        out.min_distance = self._min_distance(res.states, world.state, world.times, True)
+        u = self._input_now(res, out)
         if u is None:
-            return self._brake("brake")
-        lim = o.limits(self.action.linear)
-        u_base = np.clip(u[:3], -lim[:3], lim[:3])
-        # Alg. 1: the arm follows by IK at the predicted base pose, along the planned TCP
-        base_next = res.states[1, :3] if res.ok else z[:3]
-        target = self.robot.tcp_pose(z_ref[1, :ROBOT_DOF])
-        # seeded at the planned arm posture the IK stays on the plan's branch, however the
-        # base moved (a warm start from the current arm can drift across branches)
-        q0 = np.concatenate([base_next, z_ref[1, BASE_DOF:ROBOT_DOF]])
-        active = np.array([0, 0, 0, 1, 1, 1, 1, 1, 1], bool)
-        ik = solve_ik(
-            self.robot.model,
-            self.robot.data,
-            self.robot.tcp_frame,
-            target,
-            q0,
-            IkOptions(max_iterations=30, damping=1e-4),
-            active,
+            return self._brake("brake"), 1.0
+        lim = self.opts.limits(act.linear)
+        base_next = res.states[1, :3] if res.ok else world.z[:3]
+        arm = follow_arm(
+            self.robot, base_next, world.z_ref[1], world.state.robot.arm, lim[3:], self.opts.dt
         )
-        arm_rate = (ik.q[3:] - np.asarray(state.robot.arm)) / o.dt
-        excess = float(np.max(np.abs(arm_rate) / lim[3:]))
-        self.action.extra["arm_headroom"] = 1.0 if excess <= 1.0 else 1.0 / excess
-        out.base, out.arm = u_base, np.clip(arm_rate, -lim[3:], lim[3:])
-        pred = np.tile(np.concatenate([z[:3], state.robot.arm]), (len(res.states), 1))
+        out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
+        pred = np.tile(np.concatenate([world.z[:3], world.state.robot.arm]), (len(res.states), 1))
         pred[:, :3] = res.states
         out.prediction = pred
-        return out
+        return out, arm.headroom
 
     def _check_end(self, out: TickOutput, z: np.ndarray, now: float) -> None:
         act = self.action

@@ -7,7 +7,9 @@ semidefinite Hessian. Dynamics: Eq. 1-2 (base-frame velocities, midpoint rule fo
 
 Solvers: Ipopt on the full NLP (the converged reference), and the real-time iteration: one
 Gauss-Newton SQP step per tick, the QP solved by HPIPM through casadi's ``conic`` with the
-OCP structure given. The linearization (residuals, Jacobians, J^T J, dynamics) is one casadi
+OCP structure given. The terms (tracking, pedestrians, walls, furniture, attachment) are in
+``services/mpc/terms``: each owns its parameters and residuals, and the layout is their
+list. The linearization (residuals, Jacobians, J^T J, dynamics) is one casadi
 function over the horizon, the stage mapped, generated as C and compiled once with gcc; the
 shared object is cached between runs.
 """
@@ -26,6 +28,7 @@ import numpy as np
 from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
+from services.mpc.terms import OcpTerm, StageSymbols, terms_for
 from services.settings import ServiceSettings
 
 __all__ = ["Ocp", "OcpLayout", "compiled_cache"]
@@ -38,16 +41,12 @@ def compiled_cache() -> Path:
 
 @dataclass(frozen=True)
 class OcpLayout:
-    """Sizes of the OCP: state dimension ``nz`` (9 whole-body, 3 base-only), stages ``N``, and the
-    counts of pedestrians, walls and furniture pieces modelled, with or without the attachment
-    term."""
+    """Sizes of the OCP: state dimension ``nz`` (9 whole-body, 3 base-only), stages ``N``, and
+    each term's stage parameter width, in the order of the stage parameter vector."""
 
     nz: int
     N: int
-    n_peds: int
-    n_walls: int
-    n_furniture: int
-    attachment: bool
+    widths: tuple[tuple[str, int], ...]  # (term name, width) per term
 
     @property
     def nx(self) -> int:
@@ -61,15 +60,17 @@ class OcpLayout:
 
     @property
     def np(self) -> int:
-        """Stage parameters: z_ref, pedestrians (x, y, r), wall planes (nx, ny, c), furniture
-        footprints (cx, cy, yaw, half x, half y, weight), attachment (hx, hy, d_low, d_up)."""
-        return (
-            self.nz
-            + 3 * self.n_peds
-            + 3 * self.n_walls
-            + 6 * self.n_furniture
-            + (4 if self.attachment else 0)
-        )
+        """Stage parameters: every term's, one after the other."""
+        return sum(width for _, width in self.widths)
+
+    def slice(self, name: str) -> slice:
+        """Where term ``name``'s parameters sit in the stage parameter vector."""
+        start = 0
+        for term, width in self.widths:
+            if term == name:
+                return slice(start, start + width)
+            start += width
+        raise KeyError(f"no term {name!r}; the terms are {[t for t, _ in self.widths]}")
 
     @property
     def nw(self) -> int:
@@ -83,14 +84,8 @@ class Ocp:
     def __init__(self, robot: RobotModel, options: MpcOptions, base_only: bool = False) -> None:
         self.robot, self.opts, self.base_only = robot, options, base_only
         nz = BASE_DOF if base_only else ROBOT_DOF
-        self.layout = OcpLayout(
-            nz,
-            options.steps,
-            options.max_pedestrians,
-            options.max_walls,
-            options.max_furniture,
-            attachment=base_only,
-        )
+        self.terms = terms_for(options, base_only)
+        self.layout = OcpLayout(nz, options.steps, tuple((t.name, t.width) for t in self.terms))
         base_idx = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
         self.base_spheres = base_idx
         self.all_spheres = base_idx if base_only else list(range(len(robot.spheres)))
@@ -109,67 +104,21 @@ class Ocp:
             cols.append(ca.vertcat(z[0] + c * lx - s * ly, z[1] + s * lx + c * ly, lz))
         return ca.horzcat(*cols)
 
-    def _weights(self) -> tuple[np.ndarray, np.ndarray]:
-        o, nz = self.opts, self.layout.nz
-        qz = np.array([o.q_position, o.q_position, o.q_heading] + [o.q_arm] * (nz - 3))
-        qdu = np.array([o.q_du_linear, o.q_du_linear] + [o.q_du_angular] * (nz - 2))
-        return qz, qdu
-
-    def _barriers(self, z: ca.SX, p: ca.SX) -> list[ca.SX]:
-        o, L = self.opts, self.layout
-        centres = self._centres(z)
-        out = []
-        off = L.nz
-        for j in range(L.n_peds):
-            px, py, pr = p[off + 3 * j], p[off + 3 * j + 1], p[off + 3 * j + 2]
-            for k, r in enumerate(self.radii):
-                d = ca.sqrt((centres[0, k] - px) ** 2 + (centres[1, k] - py) ** 2 + 1e-9)
-                out.append(np.sqrt(o.q_pedestrian) * o.pedestrian_barrier.sqrt_of(d - r - pr))
-        off += 3 * L.n_peds
-        for j in range(L.n_walls):  # Eq. 8: walls as planes, for every sphere
-            nx_, ny_, c0 = p[off + 3 * j], p[off + 3 * j + 1], p[off + 3 * j + 2]
-            for k in range(len(self.radii)):
-                d = nx_ * centres[0, k] + ny_ * centres[1, k] - c0 - self.radii[k]
-                out.append(np.sqrt(o.q_planar) * o.wall_barrier.sqrt_of(d))
-        off += 3 * L.n_walls
-        # furniture: the base spheres against each footprint rectangle. A single separating
-        # plane (Eq. 8 taken literally) would forbid the whole half-plane beside a cabinet,
-        # where the planner may well have put the base; the rectangle forbids only itself.
-        # Its weight (a parameter) fades where the reference itself runs close to the piece:
-        # there the plan's own clearance governs, and a barrier would only hold the robot
-        # off its goal.
-        base_cols = [self.all_spheres.index(i) for i in self.base_spheres]
-        for j in range(L.n_furniture):
-            # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
-            cx, cy, yaw, hx, hy, root_weight = (p[off + 6 * j + i] for i in range(6))
-            c, s = ca.cos(yaw), ca.sin(yaw)
-            for k in base_cols:
-                dx, dy = centres[0, k] - cx, centres[1, k] - cy
-                lx, ly = c * dx + s * dy, -s * dx + c * dy
-                ox = ca.fmax(ca.fabs(lx) - hx, 0)
-                oy = ca.fmax(ca.fabs(ly) - hy, 0)
-                d = ca.sqrt(ox**2 + oy**2 + 1e-6) - self.radii[k]
-                out.append(np.sqrt(o.q_planar) * root_weight * o.furniture_barrier.sqrt_of(d))
-        off += 6 * L.n_furniture
-        if L.attachment:  # Eq. 9: keep the handle within the arm's reach
-            hx, hy, d_low, d_up = p[off], p[off + 1], p[off + 2], p[off + 3]
-            da = ca.sqrt((z[0] - hx) ** 2 + (z[1] - hy) ** 2 + 1e-9)
-            out.append(np.sqrt(o.q_attachment) * o.attachment_barrier.sqrt_of(d_up - da))
-            out.append(np.sqrt(o.q_attachment) * o.attachment_barrier.sqrt_of(da - d_low))
-        return out
-
     def _build(self) -> None:
         L, o = self.layout, self.opts
-        qz, qdu = self._weights()
         xi = ca.SX.sym("xi", L.nx)
         u = ca.SX.sym("u", L.nu)
         p = ca.SX.sym("p", L.np)
         z, u_prev = xi[: L.nz], xi[L.nz :]
-        z_ref = p[: L.nz]
-        stage_r = ca.vertcat(
-            np.sqrt(qz) * (z - z_ref), np.sqrt(qdu) * (u - u_prev), *self._barriers(z, p)
-        )
-        term_r = ca.vertcat(np.sqrt(o.q_terminal) * (z - z_ref), *self._barriers(z, p))
+        centres = self._centres(z)
+        base_cols = [self.all_spheres.index(i) for i in self.base_spheres]
+
+        def symbols(term: OcpTerm, u_now: ca.SX | None, u_before: ca.SX | None) -> StageSymbols:
+            params = p[L.slice(term.name)]
+            return StageSymbols(z, u_now, u_before, centres, self.radii, base_cols, params)
+
+        stage_r = ca.vertcat(*[r for t in self.terms for r in t.stage(symbols(t, u, u_prev))])
+        term_r = ca.vertcat(*[r for t in self.terms for r in t.terminal(symbols(t, None, None))])
         theta_mid = z[2] + 0.5 * o.dt * u[2]
         c, s = ca.cos(theta_mid), ca.sin(theta_mid)
         zdot = ca.vertcat(c * u[0] - s * u[1], s * u[0] + c * u[1], u[2:])

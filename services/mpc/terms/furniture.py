@@ -1,0 +1,187 @@
+"""The furniture's footprints: the base's spheres kept off each nearby piece's rectangle.
+
+A single separating plane (Eq. 8 taken literally) would forbid the whole half-plane beside a
+cabinet, where the planner may well have put the base; the rectangle forbids only itself.
+Its weight fades where the reference itself runs close to the piece: there the plan's own
+clearance governs, and a barrier would only hold the robot off its goal. A held door's
+footprint moves with it, stage by stage, along the door's planned angle: it sweeps towards
+the robot, and a base that leaves its plan must not walk into it.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pinocchio as pin
+
+from services.core.scene import Scene, SceneObject
+from services.core.se3 import pose_to_se3
+from services.mpc.options import MpcOptions
+from services.mpc.terms.base import OcpTerm, StageSymbols, StageWorld
+from services.mpc.terms.pedestrians import FAR
+
+__all__ = ["Furniture", "box_distance", "door_footprints", "furniture_boxes", "furniture_weights"]
+
+
+def _footprint(scene: Scene, name: str, poses: dict, joints: dict) -> tuple | None:
+    obj = scene.objects[name]
+    pts = []
+    for shape in obj.shapes(poses[name], joints.get(name, {})):
+        shape.shape.computeLocalAABB()
+        lo, hi = np.array(shape.shape.aabb_local.min_), np.array(shape.shape.aabb_local.max_)
+        corners = np.array(
+            [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        )
+        pts.append(corners @ shape.placement.rotation.T + shape.placement.translation)
+    if not pts:
+        return None
+    pts = np.vstack(pts)
+    # the footprint in the object's own frame, where it is a rectangle
+    local = (pts - poses[name].translation) @ poses[name].rotation
+    return poses[name], local[:, :2].min(axis=0), local[:, :2].max(axis=0)
+
+
+def furniture_boxes(
+    scene: Scene, base: np.ndarray, poses: dict, joints: dict, skip: set[str], count: int
+) -> np.ndarray:
+    """(count, 5): cx, cy (m), yaw (rad), half x, half y (m) of the footprints nearest the
+    base (the rectangle, in the object's frame, that holds all its collision shapes)."""
+    boxes = []
+    for name, obj in scene.objects.items():
+        if obj.movable is not None or name in skip:
+            continue
+        fp = _footprint(scene, name, poses, joints)
+        if fp is None:
+            continue
+        pose, lo, hi = fp
+        yaw = float(np.arctan2(pose.rotation[1, 0], pose.rotation[0, 0]))
+        centre = pose.act(np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0]))
+        half = (hi - lo) / 2
+        dist = float(np.linalg.norm(centre[:2] - base[:2])) - float(np.linalg.norm(half))
+        boxes.append((dist, [centre[0], centre[1], yaw, half[0], half[1]]))
+    boxes.sort(key=lambda b: b[0])
+    out = np.tile(np.array([FAR, FAR, 0.0, 0.1, 0.1]), (count, 1))
+    for j, (_, box) in enumerate(boxes[:count]):
+        out[j] = box
+    return out
+
+
+def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(T, count): distance (m) from the nearest of ``points`` (T, n, 2) to each footprint."""
+    out = np.empty((points.shape[0], boxes.shape[0]))
+    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
+        c, s = np.cos(yaw), np.sin(yaw)
+        dx, dy = points[..., 0] - cx, points[..., 1] - cy
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0))
+        out[:, j] = d.min(axis=1)
+    return out
+
+
+def furniture_weights(
+    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
+) -> np.ndarray:
+    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
+    ``near`` (m) of a footprint (less their radius), 1 beyond ``full`` (m)."""
+    c, s = np.cos(base_refs[:, 2]), np.sin(base_refs[:, 2])
+    pts, radii = [], []
+    for sp in spheres:
+        pts.append(
+            np.stack(
+                [
+                    base_refs[:, 0] + c * sp.center[0] - s * sp.center[1],
+                    base_refs[:, 1] + s * sp.center[0] + c * sp.center[1],
+                ],
+                axis=1,
+            )
+        )
+        radii.append(sp.radius)
+    points = np.stack(pts, axis=1)  # (T, n, 2)
+    clearance = box_distance(boxes, points) - max(radii)
+    return np.clip((clearance - near) / (full - near), 0.0, 1.0)
+
+
+_DOOR_BOXES: dict[int, tuple[SceneObject, tuple[str, pin.SE3, np.ndarray]]] = {}
+
+
+def _door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
+    """The door link of articulated ``obj``, its box in that link, the box's half sizes
+    (computed once per object: a scene's objects live as long as the process)."""
+    cached = _DOOR_BOXES.get(id(obj))
+    if cached is not None and cached[0] is obj:
+        return cached[1]
+    _DOOR_BOXES[id(obj)] = (obj, _find_door_box(obj))
+    return _DOOR_BOXES[id(obj)][1]
+
+
+def _find_door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
+    assert obj.articulated is not None
+    hinge = obj.model.getJointId(obj.articulated.joint)
+    door = next(
+        f.name for f in obj.model.frames if f.parentJoint == hinge and f.type == pin.FrameType.BODY
+    )
+    shape = next(
+        g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
+    )
+    in_link = obj.model.frames[shape.parentFrame].placement.inverse() * shape.placement
+    return door, in_link, np.array(shape.geometry.halfSide)
+
+
+def door_footprints(w: StageWorld, name: str) -> np.ndarray | None:
+    """(K, 5) the held door's footprint at each stage's planned angle (the reference's column
+    after the robot's nine), or None if ``name`` is not a tracked articulated object."""
+    obj = w.scene.objects.get(name)
+    track = next((t for t in w.state.objects if t.name == name), None)
+    if obj is None or obj.articulated is None or track is None or w.z_ref.shape[1] < 10:
+        return None
+    pose = pose_to_se3(track.pose.position, track.pose.orientation)
+    door, in_link, half = _door_box(obj)
+    rows = []
+    for q in w.z_ref[:, 9]:
+        box = obj.link_pose(door, pose, {obj.articulated.joint: float(q)}) * in_link
+        yaw = np.arctan2(box.rotation[1, 0], box.rotation[0, 0])
+        rows.append([box.translation[0], box.translation[1], yaw, half[0], half[1]])
+    return np.array(rows)
+
+
+class Furniture(OcpTerm):
+    """sqrt(Q_pi) w sqrt(f_d(d - r)) for each base sphere and footprint, d the distance to the
+    rectangle. Parameters: (cx, cy, yaw, half x, half y, sqrt w) per slot; with a held door,
+    the last slot is the door's footprint at each stage."""
+
+    name = "furniture"
+
+    def __init__(self, opts: MpcOptions) -> None:
+        self.count = opts.max_furniture
+        self.width = 6 * self.count
+        self.weight, self.barrier = opts.q_planar, opts.furniture_barrier
+
+    def stage(self, s: StageSymbols) -> list[ca.SX]:
+        out = []
+        for j in range(self.count):
+            # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
+            cx, cy, yaw, hx, hy, root_weight = (s.p[6 * j + i] for i in range(6))
+            c, sn = ca.cos(yaw), ca.sin(yaw)
+            for k in s.base_columns:
+                dx, dy = s.centres[0, k] - cx, s.centres[1, k] - cy
+                lx, ly = c * dx + sn * dy, -sn * dx + c * dy
+                ox, oy = ca.fmax(ca.fabs(lx) - hx, 0), ca.fmax(ca.fabs(ly) - hy, 0)
+                d = ca.sqrt(ox**2 + oy**2 + 1e-6) - s.radii[k]
+                out.append(np.sqrt(self.weight) * root_weight * self.barrier.sqrt_of(d))
+        return out
+
+    def values(self, w: StageWorld) -> np.ndarray:
+        boxes = furniture_boxes(w.scene, w.z, w.poses, w.joints, w.held, self.count)
+        base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
+        weights = furniture_weights(boxes, w.z_ref[:, :3], base_spheres)
+        rows = np.concatenate(
+            [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
+        )
+        if w.moving_box is not None:  # the last slot follows the held door, stage by stage
+            door_w = [
+                furniture_weights(w.moving_box[k : k + 1], w.z_ref[k : k + 1, :3], base_spheres)
+                for k in range(w.stages)
+            ]
+            rows[:, -1, :5] = w.moving_box
+            rows[:, -1, 5] = np.sqrt([float(d[0, 0]) for d in door_w])
+        return rows.reshape(w.stages, self.width)
