@@ -27,7 +27,13 @@ from schemas.interventions import (
     RemovePedestrian,
     SetJoint,
 )
-from schemas.motion import MotionPlanError, MotionPlanReply, MotionPlanRequest, Trajectory
+from schemas.motion import (
+    MotionPlanError,
+    MotionPlanReply,
+    MotionPlanRequest,
+    PlanFailureKind,
+    Trajectory,
+)
 from schemas.rest import (
     GoalStatusEvent,
     GoalView,
@@ -153,6 +159,7 @@ __all__ = [
     "MpcPrediction",
     "ObjectState",
     "PedestrianState",
+    "PlanFailureKind",
     "PlanView",
     "Pose",
     "RemovePedestrian",

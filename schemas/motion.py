@@ -11,9 +11,20 @@ from schemas.geometry import Bounded
 from schemas.limits import MAX_DOF, MAX_TRAJECTORY_POINTS, Text
 from schemas.world import GroundTruth
 
-__all__ = ["MotionPlanError", "MotionPlanReply", "MotionPlanRequest", "Trajectory"]
+__all__ = [
+    "MotionPlanError",
+    "MotionPlanReply",
+    "MotionPlanRequest",
+    "PlanFailureKind",
+    "Trajectory",
+]
 
 Row = Annotated[list[Bounded], Field(max_length=MAX_DOF)]  # one time step's columns
+PlanFailureKind = Literal[
+    "infeasible", "unknown_object", "invalid_request", "timed_out", "internal"
+]
+"""Why a motion plan failed: no feasible plan, an unknown object, a request that cannot be
+planned as asked, the budget ran out, or the planner's own error."""
 
 
 class Trajectory(Message):
@@ -67,7 +78,7 @@ class MotionPlanRequest(Message):
 
 class MotionPlanError(Message):
     schema_name = "smmp.motion.MotionPlanError"
-    kind: Literal["infeasible", "unknown_object", "invalid_request", "timed_out", "internal"]
+    kind: PlanFailureKind
     reason: Text
 
 

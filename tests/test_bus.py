@@ -138,7 +138,8 @@ def test_two_service_processes_talk_both_ways_and_liveliness_follows_them(router
 
     wait_for(both_talked, 30, "both nodes to receive messages and query answers")
     assert alive.get("a") and alive.get("b")
-    assert client.alive("*") == ["a", "b"]
+    # a liveliness query is answered by the router within its timeout; under load, ask again
+    wait_for(lambda: client.alive("*") == ["a", "b"], 10, "both tokens in a liveliness query")
 
     # a bad payload aimed at b is counted by b, which keeps going
     client.session.put("smmp/test/a/pose", b'{"position": "nowhere"}')

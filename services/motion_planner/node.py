@@ -52,7 +52,7 @@ class MotionPlannerNode(Node):
         deadline = received + req.timeout
         try:
             out = self.planner.plan(
-                req.action, req.object, req.target, req.world, deadline=deadline, seed=req.seed
+                req.action, req.object, req.target, req.world, deadline=deadline, rng_seed=req.seed
             )
             reply = MotionPlanReply(
                 request_id=req.request_id,

@@ -18,6 +18,7 @@ import numpy as np
 import pinocchio as pin
 
 from schemas import GroundTruth, Trajectory
+from schemas.motion import PlanFailureKind
 from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import ARM_JOINTS, BASE_JOINTS, ROBOT_DOF, RobotModel, load_robot
 from services.core.scene import CollisionShape, Scene
@@ -29,7 +30,7 @@ from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
 from services.motion_planner.grasps import APPROACH_DISTANCE, handle_grasps, side_grasps
 from services.motion_planner.initial_path import SeedOptions, initial_trajectory
 from services.motion_planner.placements import placement_candidates
-from services.motion_planner.sco import ScoOptions, ScoResult, optimize
+from services.motion_planner.sco import ScoOptions, ScoResult, ScoStatus, optimize
 from services.motion_planner.seed import ARM_MOUNT_X
 from services.motion_planner.timing import TimedPath, TimingLimits, time_parameterize
 from services.motion_planner.vkc import Vkc, build_vkc
@@ -42,9 +43,10 @@ DOOR_TARGETS = {"open": "open", "open_pose": "open", "closed": "closed", "closed
 
 
 class PlanFailure(Exception):
-    """No plan: ``kind`` is infeasible, unknown_object, invalid_request or timed_out."""
+    """No plan: ``kind`` (the bus's :data:`schemas.PlanFailureKind`) says which failure, and
+    ``reason`` says why in words."""
 
-    def __init__(self, kind: str, reason: str) -> None:
+    def __init__(self, kind: PlanFailureKind, reason: str) -> None:
         super().__init__(f"{kind}: {reason}")
         self.kind, self.reason = kind, reason
 
@@ -61,7 +63,7 @@ class PlannerOptions:
     pick_speed: float = TABLE_I.linear_pick  # m/s
     place_speed: float = TABLE_I.linear_place  # m/s
     max_candidates: int = 5
-    seed: SeedOptions = field(default_factory=SeedOptions)
+    initial_path: SeedOptions = field(default_factory=SeedOptions)
     door_step: float = 0.06  # rad of door per waypoint
     retreat: float = 0.08  # m the gripper backs off before transit
     # m, summed over the seed's waypoints: seeds deeper in collision than this are tried
@@ -148,13 +150,13 @@ class MotionPlanner:
         target: str | None,
         world: GroundTruth,
         deadline: float | None = None,
-        seed: int = 0,
+        rng_seed: int = 0,
     ) -> PlanOutcome:
         """Plan ``action`` (``pick`` or ``place``) of object ``name`` (to ``target`` for a place: a
         support, a container, or ``open``/``closed`` for an articulated object) from the tracked
         ``world``.
 
-        ``deadline`` is a ``time.monotonic()`` by which to give up; ``seed`` fixes the random
+        ``deadline`` is a ``time.monotonic()`` by which to give up; ``rng_seed`` fixes the random
         candidate order. Returns the :class:`PlanOutcome` of the first candidate whose trajectory
         passes the dense check; raises :class:`PlanFailure` with its kind (unknown object,
         invalid request, infeasible, timed out) otherwise."""
@@ -166,7 +168,7 @@ class MotionPlanner:
             )
         snap = _snapshot(world)
         obj = self.scene.objects[name]
-        rng = np.random.default_rng(seed)
+        rng = np.random.default_rng(rng_seed)
         if action == "pick":
             outcome = self._pick(name, snap, deadline, rng)
         elif action == "place" and obj.articulated is not None:
@@ -397,7 +399,15 @@ class MotionPlanner:
                     else (final.target.translation - self._arm_base(keys0[-1]))
                 )
                 seeded = initial_trajectory(
-                    vkc, collisions, goal, keys0, counts0, approach, bounds, self.options.seed, rng
+                    vkc,
+                    collisions,
+                    goal,
+                    keys0,
+                    counts0,
+                    approach,
+                    bounds,
+                    self.options.initial_path,
+                    rng,
                 )
                 if seeded is None:
                     failures.append(f"candidate {attempt}: no collision-free IK of the goal")
@@ -432,10 +442,10 @@ class MotionPlanner:
         sco = self.options.sco
         for _refine in range(3):
             result = optimize(vkc, collisions, goal, X, sco, job.deadline)
-            if result.status == "timed out":
+            if result.status is ScoStatus.timed_out:
                 raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
             if not result.success:
-                raise PlanFailure("infeasible", f"trajectory optimization: {result.status}")
+                raise PlanFailure("infeasible", f"trajectory optimization: {result.describe()}")
             # the spline through the waypoints, and PCHIP: the faster of those that pass the
             # dense check (toppra can crawl along a spline that bends sharply)
             limits = TimingLimits(base_speed=job.speed)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
@@ -21,7 +22,12 @@ from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal, residua
 from services.motion_planner.qp import QpProblem, make_solver
 from services.motion_planner.vkc import Vkc
 
-__all__ = ["ScoOptions", "ScoResult", "optimize"]
+__all__ = [
+    "ScoOptions",
+    "ScoResult",
+    "ScoStatus",
+    "optimize",
+]
 
 NEAR_RANGE = 0.08  # m: rows this close to their margin at interior samples enter the QP
 LIMIT_MARGIN = 0.01  # rad or m inside the joint limits
@@ -61,6 +67,15 @@ class ScoOptions:
     max_interior: int = 4  # samples inside one segment at most
 
 
+class ScoStatus(StrEnum):
+    """How an optimization ended (the details of an unmet one are in ``ScoResult.detail``)."""
+
+    converged = "converged"  # every constraint within its tolerance
+    unmet = "constraints unmet"  # the penalty reached its limit with constraints violated
+    timed_out = "timed out"  # the deadline passed first
+    iteration_limit = "iteration limit"
+
+
 @dataclass
 class ScoResult:
     """What the SCO ended with: the waypoints ``X`` (T x nq), success and status, iterations and QP
@@ -69,7 +84,7 @@ class ScoResult:
 
     X: np.ndarray
     success: bool
-    status: str
+    status: ScoStatus
     iterations: int
     qp_solves: int
     merit: float
@@ -77,6 +92,11 @@ class ScoResult:
     equality_residual: float
     qp_time: float = 0.0
     linearize_time: float = 0.0
+    detail: str = ""  # what an unmet optimization left violated
+
+    def describe(self) -> str:
+        """The status, with what was left violated if constraints were unmet."""
+        return f"{self.status.value} ({self.detail})" if self.detail else self.status.value
 
 
 class _Problem:
@@ -380,12 +400,12 @@ def optimize(
     X = seed.copy()
     mu, trust = opts.mu_init, opts.trust_init
     merit, viol, eq = p.merit(X, mu)
-    result = ScoResult(X, False, "iteration limit", 0, 0, merit, viol, eq)
+    result = ScoResult(X, False, ScoStatus.iteration_limit, 0, 0, merit, viol, eq)
     qp_time = lin_time = 0.0
     while True:
         for _ in range(opts.max_iterations):
             if deadline is not None and time.monotonic() > deadline:
-                result.status = "timed out"
+                result.status = ScoStatus.timed_out
                 break
             result.iterations += 1
             t0 = time.perf_counter()
@@ -423,7 +443,7 @@ def optimize(
             if not improved or trust < opts.trust_min:
                 break
         satisfied = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
-        if satisfied or mu >= opts.mu_max or result.status == "timed out":
+        if satisfied or mu >= opts.mu_max or result.status is ScoStatus.timed_out:
             break
         mu *= opts.mu_factor
         trust = max(trust, opts.trust_init / 2)
@@ -431,8 +451,9 @@ def optimize(
     result.X, result.merit, result.violation, result.equality_residual = X, merit, viol, eq
     result.success = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
     if result.success:
-        result.status = "converged"
-    elif result.status != "timed out":
-        result.status = f"constraints unmet (collision {viol:.4f} m, goal {eq:.2e})"
+        result.status = ScoStatus.converged
+    elif result.status is not ScoStatus.timed_out:
+        result.status = ScoStatus.unmet
+        result.detail = f"collision {viol:.4f} m, goal {eq:.2e}"
     result.qp_time, result.linearize_time = qp_time, lin_time
     return result

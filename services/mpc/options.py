@@ -41,12 +41,14 @@ class MpcOptions:
     max_pedestrians: int = 2
     max_walls: int = 4
     max_furniture: int = 3
-    # the paper gives no acceleration limits: these are the UR5e's and Ridgeback's comfortable
-    # ones, above what Fig. 5's pick ever asks for (0.6 m/s^2, 1.0 rad/s^2 at the most); every
-    # command, braking included, changes by at most these per tick
-    linear_acceleration: float = 1.0  # m/s^2, base x and y
-    angular_acceleration: float = 1.5  # rad/s^2, base heading
-    arm_acceleration: float = 2.0  # rad/s^2, each arm joint
+    # the paper gives no acceleration limits. Every command, braking included, changes by at
+    # most these per tick. Fig. 5's whole-body pick never asks for more than 0.6 m/s^2 and
+    # 1.0 rad/s^2; Alg. 1's arm reversed at up to 20 rad/s^2 between ticks. Tighter bounds
+    # (1 m/s^2, 1.5 and 2 rad/s^2) bound that too, but then 1 in 3 runs of the Fig. 6 story
+    # ended with the fingers 3 mm into the door or a pick that no longer plans (see the note)
+    linear_acceleration: float = 2.5  # m/s^2, base x and y
+    angular_acceleration: float = 4.0  # rad/s^2, base heading
+    arm_acceleration: float = 8.0  # rad/s^2, each arm joint
     stale_after: float = 0.2  # s without a fresh tracked state: safe stop
 
     @property

@@ -28,9 +28,9 @@ class CommandLimits:
     linear: float = TABLE_I.linear_pick
     angular: float = TABLE_I.angular
     arm: float = TABLE_I.angular
-    linear_acceleration: float = 2.0
-    angular_acceleration: float = 3.0
-    arm_acceleration: float = 4.0
+    linear_acceleration: float = 5.0
+    angular_acceleration: float = 8.0
+    arm_acceleration: float = 16.0
 
     def acceleration(self) -> np.ndarray:
         """Per-DoF bound [ax, ay, alpha, arm x 6]."""
