@@ -35,6 +35,7 @@ from services import topics
 from services.bus import Bus, BusError
 from services.demo import GOAL
 from services.settings import BusSettings
+from services.sim.kinematics import CommandLimits
 from tests import REPO_ROOT
 from tests.conftest import wait_for
 
@@ -231,7 +232,7 @@ def test_a_5_s_link_cut_mid_action_brakes_the_robot_and_the_goal_still_succeeds(
     hosts.cut("b", up=True)
 
     # braked: the simulator's command timeout, then the drives' ramp to zero
-    ramp = 0.8 / 2.0  # the fastest axis at the simulator's linear acceleration bound (s)
+    ramp = 0.8 / CommandLimits().linear_acceleration  # full speed to zero at the drives (s)
     settle = cut_at + COMMAND_TIMEOUT + ramp + 0.1
     during = [t for t in truths if settle <= t.stamp <= restored_at]
     assert during, "no ground truth while the link was down"
