@@ -2,8 +2,11 @@
 
 - ``pick`` and the place of a rigid object: the whole-body OCP (base and arm jointly);
 - the place of an articulated object (Alg. 1): the base OCP leads (with the attachment term
-  of Eq. 9), and the arm follows by IK of the planned TCP along the object's trajectory at
-  the predicted base pose, warm-started from the current arm, differenced into velocities.
+  of Eq. 9), and the arm follows by IK of the planned TCP at the predicted base pose
+  (``follower.py``), differenced into velocities.
+
+The OCP's terms, one per equation, are in ``terms/``; this module turns a tracked state into
+their stage parameters, runs the solve, and keeps the command safe.
 
 A failed solve falls back to the shifted previous plan while that plan stays clear of the
 pedestrians; otherwise, and whenever the tracked state is older than ``stale_after``, the
