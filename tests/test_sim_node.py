@@ -83,12 +83,21 @@ def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, sp
     assert not reply.accepted and "unknown object 'sofa'" in reply.reason
 
 
-@pytest.mark.service
-def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(client, spawn):
+@pytest.fixture
+def realtime_truths(client, spawn) -> list[GroundTruth]:
+    """A realtime simulator's ground truth, as it arrives (the list grows)."""
     truths: list[GroundTruth] = []
     client.subscribe(topics.GROUND_TRUTH, truths.append)
     spawn("services.sim", "--clock", "realtime")
     wait_for(lambda: truths, 30, "ground truth")
+    return truths
+
+
+@pytest.mark.service
+def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(
+    client, realtime_truths
+):
+    truths = realtime_truths
     command = client.key(topics.MPC_COMMAND.key)
     encoding = "application/json;smmp.control.VelocityCommand/1"
     for arm in ("[NaN, 0, 0, 0, 0, 0]", "[Infinity, 0, 0, 0, 0, 0]", "[1e308, 0, 0, 0, 0, 0]"):
@@ -103,14 +112,11 @@ def test_a_non_finite_command_on_the_bus_is_dropped_and_the_world_stays_valid(cl
 
 
 @pytest.mark.service
-def test_only_the_current_epochs_controller_moves_the_robot(client, spawn):
+def test_only_the_current_epochs_controller_moves_the_robot(client, realtime_truths):
     """A controller still answering the world from before a simulator restart is ignored."""
     from schemas import VelocityCommand
 
-    truths: list[GroundTruth] = []
-    client.subscribe(topics.GROUND_TRUTH, truths.append)
-    spawn("services.sim", "--clock", "realtime")
-    wait_for(lambda: truths, 30, "ground truth")
+    truths = realtime_truths
     start = truths[-1].robot.base[0]
     publisher = client.publisher(topics.MPC_COMMAND)
 
