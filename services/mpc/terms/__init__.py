@@ -12,7 +12,7 @@ the list of terms: adding a term, or sizing a count by the scene, touches one fi
 
 from services.mpc.options import MpcOptions
 from services.mpc.terms.attachment import ATTACH_BAND, Attachment
-from services.mpc.terms.base import OcpTerm, StageSymbols, StageWorld
+from services.mpc.terms.base import BarrierSlots, OcpTerm, StageSymbols, StageWorld
 from services.mpc.terms.furniture import Furniture, door_footprints
 from services.mpc.terms.pedestrians import FAR, Pedestrians, predict_pedestrians
 from services.mpc.terms.tracking import Tracking
@@ -22,6 +22,7 @@ __all__ = [
     "ATTACH_BAND",
     "FAR",
     "Attachment",
+    "BarrierSlots",
     "Furniture",
     "OcpTerm",
     "Pedestrians",

@@ -14,7 +14,7 @@ from schemas import TrackedState
 from services.core.robot_model import RobotModel
 from services.core.scene import Scene
 
-__all__ = ["OcpTerm", "StageSymbols", "StageWorld"]
+__all__ = ["BarrierSlots", "OcpTerm", "StageSymbols", "StageWorld"]
 
 
 @dataclass(frozen=True)
@@ -69,3 +69,19 @@ class OcpTerm(ABC):
     @abstractmethod
     def values(self, w: StageWorld) -> np.ndarray:
         """(K, width) numeric stage parameters for one solve."""
+
+
+class BarrierSlots(OcpTerm):
+    """A barrier term over ``count`` slots of ``per_slot`` parameters each (pedestrians,
+    walls, furniture pieces): ``weight`` Q and the barrier f_d of Eq. 5."""
+
+    per_slot: int = 0
+
+    def __init__(self, count: int, weight: float, barrier) -> None:
+        self.count, self.width = count, count * self.per_slot
+        self.weight, self.barrier = weight, barrier
+
+    def slots(self, p: ca.SX) -> list[list[ca.SX]]:
+        """The stage parameters ``p`` cut into one list per slot."""
+        n = self.per_slot
+        return [[p[n * j + i] for i in range(n)] for j in range(self.count)]

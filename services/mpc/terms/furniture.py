@@ -17,7 +17,7 @@ import pinocchio as pin
 from services.core.scene import Scene, SceneObject
 from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
-from services.mpc.terms.base import OcpTerm, StageSymbols, StageWorld
+from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.pedestrians import FAR
 
 __all__ = ["Furniture", "box_distance", "door_footprints", "furniture_boxes", "furniture_weights"]
@@ -144,23 +144,22 @@ def door_footprints(w: StageWorld, name: str) -> np.ndarray | None:
     return np.array(rows)
 
 
-class Furniture(OcpTerm):
+class Furniture(BarrierSlots):
     """sqrt(Q_pi) w sqrt(f_d(d - r)) for each base sphere and footprint, d the distance to the
     rectangle. Parameters: (cx, cy, yaw, half x, half y, sqrt w) per slot; with a held door,
     the last slot is the door's footprint at each stage."""
 
     name = "furniture"
 
+    per_slot = 6
+
     def __init__(self, opts: MpcOptions) -> None:
-        self.count = opts.max_furniture
-        self.width = 6 * self.count
-        self.weight, self.barrier = opts.q_planar, opts.furniture_barrier
+        super().__init__(opts.max_furniture, opts.q_planar, opts.furniture_barrier)
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for j in range(self.count):
-            # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
-            cx, cy, yaw, hx, hy, root_weight = (s.p[6 * j + i] for i in range(6))
+        # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
+        for cx, cy, yaw, hx, hy, root_weight in self.slots(s.p):
             c, sn = ca.cos(yaw), ca.sin(yaw)
             for k in s.base_columns:
                 dx, dy = s.centres[0, k] - cx, s.centres[1, k] - cy

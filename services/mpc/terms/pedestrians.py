@@ -7,7 +7,7 @@ import numpy as np
 
 from schemas import TrackedPedestrian
 from services.mpc.options import MpcOptions
-from services.mpc.terms.base import OcpTerm, StageSymbols, StageWorld
+from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 
 __all__ = ["FAR", "Pedestrians", "predict_pedestrians"]
 
@@ -29,21 +29,20 @@ def predict_pedestrians(
     return out
 
 
-class Pedestrians(OcpTerm):
+class Pedestrians(BarrierSlots):
     """sqrt(Q_p) sqrt(f_d(d)) for each sphere and pedestrian, d = |c_xy - r_o| - r - r_o's
     radius (Eq. 5, 7). Parameters: (x, y, radius) per pedestrian slot."""
 
     name = "pedestrians"
 
+    per_slot = 3
+
     def __init__(self, opts: MpcOptions) -> None:
-        self.count = opts.max_pedestrians
-        self.width = 3 * self.count
-        self.weight, self.barrier = opts.q_pedestrian, opts.pedestrian_barrier
+        super().__init__(opts.max_pedestrians, opts.q_pedestrian, opts.pedestrian_barrier)
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for j in range(self.count):
-            px, py, pr = s.p[3 * j], s.p[3 * j + 1], s.p[3 * j + 2]
+        for px, py, pr in self.slots(s.p):
             for k, r in enumerate(s.radii):
                 d = ca.sqrt((s.centres[0, k] - px) ** 2 + (s.centres[1, k] - py) ** 2 + 1e-9)
                 out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d - r - pr))

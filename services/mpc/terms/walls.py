@@ -7,7 +7,7 @@ import numpy as np
 
 from services.core.scene import Scene
 from services.mpc.options import MpcOptions
-from services.mpc.terms.base import OcpTerm, StageSymbols, StageWorld
+from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.pedestrians import FAR
 
 __all__ = ["Walls", "wall_planes"]
@@ -27,21 +27,20 @@ def wall_planes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
     return out
 
 
-class Walls(OcpTerm):
+class Walls(BarrierSlots):
     """sqrt(Q_pi) sqrt(f_d(n . c - c0 - r)) for each sphere and wall plane (Eq. 8).
     Parameters: (n_x, n_y, c) per wall slot."""
 
     name = "walls"
 
+    per_slot = 3
+
     def __init__(self, opts: MpcOptions) -> None:
-        self.count = opts.max_walls
-        self.width = 3 * self.count
-        self.weight, self.barrier = opts.q_planar, opts.wall_barrier
+        super().__init__(opts.max_walls, opts.q_planar, opts.wall_barrier)
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for j in range(self.count):
-            nx, ny, c0 = s.p[3 * j], s.p[3 * j + 1], s.p[3 * j + 2]
+        for nx, ny, c0 in self.slots(s.p):
             for k, r in enumerate(s.radii):
                 d = nx * s.centres[0, k] + ny * s.centres[1, k] - c0 - r
                 out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d))
