@@ -93,6 +93,11 @@ def test_a_full_disk_is_a_clear_error_and_a_failed_goal_never_a_dead_thread(
     wait_for(lambda: client.alive("task_planner"), 60, "the task planner")
     submit, get = topics.GOAL_SUBMIT, topics.GOAL_QUERY
     assert client.query(submit, GoalRequest(facts=["(open cabinet)"], id="a")).accepted
+    # the executive's first save of goal a replaces its file: filled while that save runs,
+    # the disk would get the old file's page back and goal b would fit in it
+    saved = tiny_disk / "goals" / "household" / "a.json"
+    taken = lambda: saved.exists() and '"planning"' in saved.read_text()  # noqa: E731
+    wait_for(taken, 30, "the executive to save goal a")
     _fill(tiny_disk)
     with pytest.raises(RemoteError, match="No space left"):
         client.query(submit, GoalRequest(facts=["(open cabinet)"], id="b"))
@@ -103,8 +108,9 @@ def test_a_full_disk_is_a_clear_error_and_a_failed_goal_never_a_dead_thread(
         goal = client.query(get, GoalQuery(id="a"))
         return goal if goal.status is GoalState.failed else None
 
-    # the executive's next save of goal a fails: the goal fails, with the reason
-    assert "No space left" in wait_for(failed, 60, "goal a to fail").reason
+    # with no validator, the executive retries goal a after its facts time out (5 x 10 s);
+    # that save fails: the goal fails, with the reason
+    assert "No space left" in wait_for(failed, 120, "goal a to fail").reason
     (tiny_disk / "filler").unlink()
     assert client.query(submit, GoalRequest(facts=["(open cabinet)"], id="c")).accepted
     started = lambda: client.query(get, GoalQuery(id="c")).status is GoalState.planning  # noqa: E731
