@@ -10,7 +10,7 @@ import numpy as np
 
 from benchmarks.common import Result, percentiles
 from services.core.scene import load_scene
-from services.motion_planner.planner import MotionPlanner, PlanFailure, PlannerOptions
+from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions
 from services.motion_planner.sco import ScoOptions
 from tests.harness.action_cases import ACTIONS, make_case
 

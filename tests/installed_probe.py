@@ -16,8 +16,7 @@ import time
 import services
 from services.assets import pddl_dir, robots_dir
 from services.core.scene import load_scene
-from services.motion_planner import qp
-from services.motion_planner.planner import MotionPlanner
+from services.motion_planner import MotionPlanner, qp
 from services.sim.world import World
 
 

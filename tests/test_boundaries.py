@@ -78,7 +78,7 @@ def test_every_public_definition_of_the_planners_the_controller_and_the_executiv
 
 def test_table_i_is_read_by_every_service_that_limits_motion():
     from services.core.table1 import TABLE_I
-    from services.motion_planner.planner import PlannerOptions
+    from services.motion_planner import PlannerOptions
     from services.motion_planner.timing import TimingLimits
     from services.mpc.options import MpcOptions
     from services.sim.kinematics import CommandLimits

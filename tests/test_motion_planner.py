@@ -14,9 +14,9 @@ from services.core.collision import pair_distance
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.core.se3 import pose_to_se3
+from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions, pipeline
 from services.motion_planner.grasps import handle_grasps, side_grasps
-from services.motion_planner.initial_path import seed_violation
-from services.motion_planner.planner import MotionPlanner, PlanFailure, PlannerOptions
+from services.motion_planner.seed_path import seed_violation
 from tests.harness.action_cases import ACTIONS, make_case
 
 GRIPPER = {"gripper_link", "finger_left", "finger_right", "wrist_3_link"}
@@ -195,16 +195,16 @@ def test_planning_budget_is_honoured(scene, planner):
     assert err.value.kind == "timed_out"
 
 
-def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene):
+def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, monkeypatch):
     tried: list[tuple[int, float]] = []  # (candidate, summed seed violation in m)
 
-    class Recording(MotionPlanner):
-        def _optimize_and_time(self, job, vkc, collisions, goal, seed, attempt):
-            tried.append((attempt, seed_violation(collisions, seed)))
-            raise PlanFailure("infeasible", "not optimized in this test")
+    def recording(problem, candidate, options, deadline):
+        tried.append((candidate.attempt, seed_violation(problem.collisions, candidate.seed)))
+        raise PlanFailure("infeasible", "not optimized in this test")
 
+    monkeypatch.setattr(pipeline, "optimize_and_time", recording)
     case = make_case(scene, "place-can-on-table", 9)
-    planner = Recording(scene, options=PlannerOptions(defer_violation=0.5))
+    planner = MotionPlanner(scene, options=PlannerOptions(defer_violation=0.5))
     with pytest.raises(PlanFailure):
         planner.plan(case.action, case.object, case.target, case.world)
     shallow = [(a, v) for a, v in tried if v <= 0.5]

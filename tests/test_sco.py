@@ -8,7 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from services.core.robot_model import load_robot
-from services.motion_planner.goals import FrameGoal, GoalSet, residual_and_jacobian
+from services.motion_planner.goals import FrameGoal, GoalSet, residual
 from services.motion_planner.sco import ScoOptions, _null_space, _Problem
 from services.motion_planner.vkc import build_vkc
 
@@ -51,9 +51,9 @@ def test_the_second_order_correction_pulls_a_waypoint_back_onto_its_goal():
     term = problem.terms[0][1]
     X = np.tile(x_goal, (problem.T, 1))
     X[-1] = x_goal + np.array([0.02, -0.03, 0.05, 0.04, -0.03, 0.05, 0.02, -0.04, 0.03])
-    before = np.abs(residual_and_jacobian(vkc, X[-1], term)[0]).max()
+    before = np.abs(residual(term, vkc.kinematics(X[-1]))).max()
     corrected = problem.correct(X, iterations=3)
-    after = np.abs(residual_and_jacobian(vkc, corrected[-1], term)[0]).max()
+    after = np.abs(residual(term, vkc.kinematics(corrected[-1]))).max()
     assert before > 1e-2 and after < 1e-6 * before  # Gauss-Newton: quadratic once close
     np.testing.assert_array_equal(corrected[:-1], X[:-1])  # unconstrained waypoints untouched
 

@@ -54,7 +54,7 @@ def test_closed_chain_puts_the_cabinet_at_its_world_pose(models):
         active[9] = False
         res = solve_ik(
             vkc.model,
-            vkc.data,
+            vkc.ik_data,
             vkc.object_frame,
             cabinet.pose,
             x0,
@@ -87,3 +87,31 @@ def test_grasp_frames_are_rotations():
         assert np.allclose(g.rotation.T @ g.rotation, np.eye(3))
         assert np.isclose(np.linalg.det(g.rotation), 1.0)
         assert abs(g.rotation[2, 2]) < 1e-12, "approaches are horizontal"
+
+
+def test_kinematics_are_a_value_that_refuses_to_be_read_once_stale(models):
+    from services.core.ik import IkOptions, solve_ik
+    from services.motion_planner import StaleKinematics
+    from services.motion_planner.goals import FrameGoal, residual_and_jacobian
+
+    robot, _ = models
+    vkc = build_vkc(robot)
+    x_a = np.array([0.5, 0.2, 0.3, 0.1, -1.2, 2.0, -1.0, 1.2, -1.5])
+    x_b = x_a + 0.2
+    a = vkc.kinematics(x_a, jacobians=True)
+    tcp_a = a.frame_pose(vkc.tcp_frame)
+    term = FrameGoal(vkc.tcp_frame, tcp_a)
+    r, J = residual_and_jacobian(term, a)
+    assert np.abs(r).max() < 1e-12 and J.shape == (6, 9)
+    # IK works on its own data: the chain's kinematics stay current through it
+    solve_ik(vkc.model, vkc.ik_data, vkc.tcp_frame, tcp_a, x_b, IkOptions(max_iterations=5))
+    np.testing.assert_array_equal(a.frame_pose(vkc.tcp_frame).homogeneous, tcp_a.homogeneous)
+    b = vkc.kinematics(x_b)
+    # pinocchio's data now holds x_b: a reader of a would get b's numbers, so it raises
+    with pytest.raises(StaleKinematics):
+        a.frame_pose(vkc.tcp_frame)
+    with pytest.raises(StaleKinematics):
+        residual_and_jacobian(term, a)
+    with pytest.raises(ValueError, match="without Jacobians"):
+        b.frame_jacobian(vkc.tcp_frame)
+    assert not np.allclose(b.frame_pose(vkc.tcp_frame).translation, tcp_a.translation)

@@ -12,11 +12,11 @@ from dataclasses import dataclass
 
 import coal
 import numpy as np
-import pinocchio as pin
 
 from services.core.collision import DistanceResult, bounding_radius, coal_distance, to_coal
 from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
+from services.motion_planner.kinematics import Kinematics
 from services.motion_planner.vkc import Vkc
 
 __all__ = ["CollisionModel", "CollisionOptions", "DistanceRow"]
@@ -77,10 +77,6 @@ class _Pair:
     b: int  # chain geometry id, or -1 - index into the scene shapes
     margin: float
     label: str
-
-
-def _skew(v: np.ndarray) -> np.ndarray:
-    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
 
 class CollisionModel:
@@ -198,15 +194,16 @@ class CollisionModel:
         coal.distance(ga, self._tf[pair.a], shape_b, tf_b, _DISTANCE_ONLY, result)
         return result.min_distance
 
-    def _update(self, x: np.ndarray, jacobians: bool) -> None:
-        v = self.vkc
-        if jacobians:
-            pin.computeJointJacobians(v.model, v.data, x)
-            pin.updateFramePlacements(v.model, v.data)
+    def _update(self, at: np.ndarray | Kinematics, jacobians: bool) -> Kinematics:
+        """The chain's kinematics at ``at`` (computed unless given), and coal's transforms."""
+        if isinstance(at, Kinematics) and (at.jacobians or not jacobians):
+            kin = at
         else:
-            pin.framesForwardKinematics(v.model, v.data, x)
-        pin.updateGeometryPlacements(v.model, v.data, v.geom, v.geom_data)
-        self._tf = [to_coal(m) for m in v.geom_data.oMg]
+            x = at.x if isinstance(at, Kinematics) else at
+            kin = self.vkc.kinematics(x, jacobians)
+        self._placements = kin.geometry_placements()
+        self._tf = [to_coal(m) for m in self._placements]
+        return kin
 
     def _candidates(self, extra: float) -> np.ndarray:
         """Pairs whose lower bound on distance is below margin + ``extra``.
@@ -214,8 +211,7 @@ class CollisionModel:
         Chain shapes are bounded by spheres; scene shapes by their oriented boxes, so a long
         wall is only near where it is near.
         """
-        gd = self.vkc.geom_data
-        centers = np.array([gd.oMg[i].translation for i in range(len(self._radius_chain))])
+        centers = np.array([m.translation for m in self._placements])
         ca = centers[self._a]
         ra = self._radius_chain[self._a]
         is_scene = self._b < 0
@@ -247,26 +243,20 @@ class CollisionModel:
         gb = self.vkc.geom.geometryObjects[pair.b]
         return coal_distance(ga.geometry, self._tf[pair.a], gb.geometry, self._tf[pair.b])
 
-    def _point_jacobian(self, geom_id: int, point: np.ndarray) -> np.ndarray:
-        v = self.vkc
-        joint = v.geom.geometryObjects[geom_id].parentJoint
-        if joint == 0:
-            return np.zeros((3, v.model.nv))
-        J = pin.getJointJacobian(v.model, v.data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        return J[:3] - _skew(point - v.data.oMi[joint].translation) @ J[3:]
-
-    def rows(self, x: np.ndarray) -> list[DistanceRow]:
-        """Linearized distances of the pairs within range at ``x``."""
-        self._update(x, jacobians=True)
+    def rows(self, at: np.ndarray | Kinematics) -> list[DistanceRow]:
+        """Linearized distances of the pairs within range at ``at`` (a configuration, or the
+        chain's kinematics with Jacobians at one)."""
+        kin = self._update(at, jacobians=True)
+        joint = [g.parentJoint for g in self.vkc.geom.geometryObjects]
         out = []
         for i in self._candidates(self.opts.check_range):
             pair = self.pairs[i]
             res = self._distance(int(i))
             if res.distance > pair.margin + self.opts.check_range:
                 continue
-            grad = res.normal @ self._point_jacobian(pair.a, res.point_a)
+            grad = res.normal @ kin.point_jacobian(joint[pair.a], res.point_a)
             if pair.b >= 0:
-                grad = grad - res.normal @ self._point_jacobian(pair.b, res.point_b)
+                grad = grad - res.normal @ kin.point_jacobian(joint[pair.b], res.point_b)
             out.append(DistanceRow(res.distance, grad, pair.margin, pair.label, int(i)))
         return out
 

@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from services.motion_planner.vkc import Vkc
+from services.motion_planner.kinematics import Kinematics
 
-__all__ = ["FrameGoal", "GoalSet", "JointGoal", "residual_and_jacobian"]
+__all__ = ["FrameGoal", "GoalSet", "JointGoal", "residual", "residual_and_jacobian"]
 
 
 @dataclass(frozen=True)
@@ -54,21 +54,17 @@ class GoalSet:
 
 
 def residual_and_jacobian(
-    vkc: Vkc, x: np.ndarray, term: FrameGoal | JointGoal, computed: bool = False
+    term: FrameGoal | JointGoal, kinematics: Kinematics
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Residual r(x) (m, rad) and dr/dx. ``computed``: kinematics and Jacobians are current."""
-    nv = vkc.model.nv
+    """Residual r(x) (m, rad) of ``term`` and dr/dx, at the configuration of ``kinematics``
+    (computed with Jacobians; reading stale kinematics raises)."""
+    x = kinematics.x
     if isinstance(term, JointGoal):
-        J = np.zeros((1, nv))
+        J = np.zeros((1, kinematics.vkc.model.nv))
         J[0, term.index] = 1.0
         return np.array([x[term.index] - term.value]), J
-    if not computed:
-        pin.computeJointJacobians(vkc.model, vkc.data, x)
-        pin.updateFramePlacements(vkc.model, vkc.data)
-    pose = vkc.data.oMf[term.frame]
-    Jw = pin.getFrameJacobian(
-        vkc.model, vkc.data, term.frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-    )
+    pose = kinematics.frame_pose(term.frame)
+    Jw = kinematics.frame_jacobian(term.frame)
     res = [pose.translation - term.target.translation]
     jac = [Jw[:3]]
     if term.orientation == "full":
@@ -81,3 +77,16 @@ def residual_and_jacobian(
         dz = -np.array([[0, -z[2], z[1]], [z[2], 0, -z[0]], [-z[1], z[0], 0]]) @ Jw[3:]
         jac.append(dz[:2])
     return np.concatenate(res), np.vstack(jac)
+
+
+def residual(term: FrameGoal | JointGoal, kinematics: Kinematics) -> np.ndarray:
+    """Residual r(x) (m, rad) of ``term`` at the configuration of ``kinematics``."""
+    if isinstance(term, JointGoal):
+        return np.array([kinematics.x[term.index] - term.value])
+    pose = kinematics.frame_pose(term.frame)
+    res = [pose.translation - term.target.translation]
+    if term.orientation == "full":
+        res.append(pin.log3(term.target.rotation.T @ pose.rotation))
+    elif term.orientation == "upright":
+        res.append(pose.rotation[:2, 2] - term.target.rotation[:2, 2])
+    return np.concatenate(res)

@@ -15,7 +15,7 @@ from schemas import MotionPlanError, MotionPlanReply, MotionPlanRequest
 from services import topics
 from services.bus import Responder
 from services.core.scene import load_scene
-from services.motion_planner.planner import MotionPlanner, PlanFailure
+from services.motion_planner import MotionPlanner, PlanFailure
 from services.node import Node, on_bus_thread
 
 __all__ = ["MotionPlannerNode"]

@@ -18,7 +18,13 @@ import numpy as np
 
 from services.core.robot_model import ROBOT_DOF
 from services.motion_planner.collisions import CollisionModel, DistanceRow
-from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal, residual_and_jacobian
+from services.motion_planner.goals import (
+    FrameGoal,
+    GoalSet,
+    JointGoal,
+    residual,
+    residual_and_jacobian,
+)
 from services.motion_planner.qp import QpProblem, make_solver
 from services.motion_planner.vkc import Vkc
 
@@ -188,11 +194,12 @@ class _Problem:
         if self.T > 1:
             near[0] = {r.pair: r.distance for r in self.collisions.rows(X[0])}
         for t in range(1, self.T):
-            found = self.collisions.rows(X[t])
+            kinematics = self.vkc.kinematics(X[t], jacobians=True)
+            found = self.collisions.rows(kinematics)
             rows.extend((t, 0.0, r) for r in found)
             near[t] = {r.pair: r.distance for r in found}
             for term in by_t.get(t, []):
-                r, J = residual_and_jacobian(self.vkc, X[t], term, computed=True)
+                r, J = residual_and_jacobian(term, kinematics)
                 eq_r.append(r)
                 eq_J.append(J)
                 eq_t.append(t)
@@ -215,9 +222,8 @@ class _Problem:
         lo, hi = self.vkc.lower, self.vkc.upper
         for t, terms in by_t.items():
             for _ in range(iterations):
-                parts = [
-                    residual_and_jacobian(self.vkc, X[t], term, computed=False) for term in terms
-                ]
+                kinematics = self.vkc.kinematics(X[t], jacobians=True)
+                parts = [residual_and_jacobian(term, kinematics) for term in terms]
                 r = np.concatenate([a for a, _ in parts])
                 if np.abs(r).max() < 1e-7:
                     break
@@ -227,7 +233,7 @@ class _Problem:
         return X
 
     def equality_residual(self, X: np.ndarray) -> np.ndarray:
-        out = [residual_and_jacobian(self.vkc, X[t], term)[0] for t, term in self.terms]
+        out = [residual(term, self.vkc.kinematics(X[t])) for t, term in self.terms]
         return np.concatenate(out) if out else np.zeros(0)
 
     def violation(self, X: np.ndarray) -> float:

@@ -19,6 +19,7 @@ import pinocchio as pin
 
 from services.core.robot_model import RobotModel
 from services.core.scene import SceneObject
+from services.motion_planner.kinematics import Kinematics
 
 __all__ = ["Vkc", "VkcKind", "build_vkc"]
 
@@ -52,8 +53,24 @@ class Vkc:
     base_sphere_geoms: list[int] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        self.data = self.model.createData()
+        # written only by ``kinematics``, so that a Kinematics can tell when it is stale
+        self.kinematics_data = self.model.createData()
         self.geom_data = pin.GeometryData(self.geom)
+        self.current_kinematics: Kinematics | None = None
+        self.ik_data = self.model.createData()  # the scratch data of IK solves
+
+    def kinematics(self, x: np.ndarray, jacobians: bool = False) -> Kinematics:
+        """Forward kinematics at ``x``: frame and geometry placements, and the joint Jacobians
+        if ``jacobians``. Any Kinematics computed before is stale from now on."""
+        model, data = self.model, self.kinematics_data
+        if jacobians:
+            pin.computeJointJacobians(model, data, x)
+            pin.updateFramePlacements(model, data)
+        else:
+            pin.framesForwardKinematics(model, data, x)
+        pin.updateGeometryPlacements(model, data, self.geom, self.geom_data)
+        self.current_kinematics = Kinematics(self, np.array(x, float), jacobians)
+        return self.current_kinematics
 
     @property
     def nq(self) -> int:
@@ -72,8 +89,7 @@ class Vkc:
 
     def frame_pose(self, x: np.ndarray, frame: int) -> pin.SE3:
         """The world pose of ``frame`` at state ``x``."""
-        pin.framesForwardKinematics(self.model, self.data, x)
-        return self.data.oMf[frame].copy()
+        return self.kinematics(x).frame_pose(frame)
 
     def link_name(self, geom_id: int) -> str:
         """The name of the link that carries collision geometry ``geom_id``."""

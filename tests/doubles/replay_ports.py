@@ -25,7 +25,7 @@ from schemas import (
 )
 from schemas.interventions import Intervention
 from services.core.scene import Scene
-from services.motion_planner.planner import MotionPlanner, PlanFailure
+from services.motion_planner import MotionPlanner, PlanFailure
 from services.perception.tracker import Tracker, TrackerOptions
 from services.sim.interventions import apply_intervention
 from services.sim.world import Refused, World

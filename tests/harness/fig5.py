@@ -13,7 +13,7 @@ import numpy as np
 
 from schemas import AddPedestrian, Trajectory
 from services.core.scene import load_scene
-from services.motion_planner.planner import MotionPlanner
+from services.motion_planner import MotionPlanner
 from services.mpc.controller import Controller
 from services.mpc.options import MpcOptions
 from services.mpc.references import Reference

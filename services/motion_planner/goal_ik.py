@@ -1,15 +1,13 @@
-"""Initial trajectories for the optimizer: IK of the goal, then interpolation (Sec. II-B).
+"""Goal IK and base placement: the configuration an action ends in, before any path to it.
 
-The goal configuration comes from IK from several seeds (base placed to face the target,
-elbow-up arm postures); each candidate is checked for clearance, and the first clear one
-wins. The path to it follows the grid base path, interpolating the arm; the last segment runs
-from the pre-goal to the goal, and the first one (when the gripper starts at something) backs
-away from it.
+Base placements are sampled around the target (the arm's base within reach, facing it, on the
+side the approach comes from); the goal configuration is IK of the goal term from each
+placement and each elbow-up arm posture (:data:`ARM_POSTURES`), the pre-goal IK from the goal
+with the base fixed; each is checked for clearance, and the first clear one wins.
 """
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,10 +19,17 @@ from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goals import FrameGoal
 from services.motion_planner.vkc import Vkc
 
-__all__ = ["ARM_SEEDS", "GoalConfig", "base_placements", "find_goal", "interpolate"]
+__all__ = [
+    "ARM_MOUNT_X",
+    "ARM_POSTURES",
+    "GoalConfig",
+    "arm_base",
+    "base_placements",
+    "find_goal",
+]
 
-# Elbow-up postures that reach forward (rad); the IK starts from these.
-ARM_SEEDS = (
+# Elbow-up postures that reach forward (rad); the goal IK starts from these.
+ARM_POSTURES = (
     np.array([0.0, -1.26, 2.34, -1.09, 1.17, -1.57]),
     np.array([0.0, -1.26, 2.34, -2.6, -1.17, 1.57]),
     np.array([0.0, -1.6, 2.0, -2.0, -1.57, 0.0]),
@@ -34,6 +39,12 @@ ARM_MOUNT_X = 0.25  # m, the arm's base ahead of the base centre
 IK_OPTIONS = IkOptions(
     max_iterations=150, damping=1e-4, position_tolerance=2e-4, rotation_tolerance=2e-3
 )
+
+
+def arm_base(x: np.ndarray) -> np.ndarray:
+    """The arm's base (m, on the floor) of the robot at state ``x``."""
+    c, s = np.cos(x[2]), np.sin(x[2])
+    return np.array([x[0] + ARM_MOUNT_X * c, x[1] + ARM_MOUNT_X * s, 0.0])
 
 
 @dataclass
@@ -78,14 +89,14 @@ def base_placements(
     p = target.translation[:2]
     out = []
     x = x_start.copy()
-    x[BASE_DOF:ROBOT_DOF] = ARM_SEEDS[0]
+    x[BASE_DOF:ROBOT_DOF] = ARM_POSTURES[0]
     for _ in range(samples):
         angle = back + rng.uniform(-cone, cone)
         radius = rng.uniform(*reach)
-        arm_base = p + radius * np.array([np.cos(angle), np.sin(angle)])
-        heading = float(np.arctan2(p[1] - arm_base[1], p[0] - arm_base[0]))
+        mount = p + radius * np.array([np.cos(angle), np.sin(angle)])
+        heading = float(np.arctan2(p[1] - mount[1], p[0] - mount[0]))
         heading += rng.uniform(-0.35, 0.35)
-        center = arm_base - ARM_MOUNT_X * np.array([np.cos(heading), np.sin(heading)])
+        center = mount - ARM_MOUNT_X * np.array([np.cos(heading), np.sin(heading)])
         x[:3] = [center[0], center[1], heading]
         if collisions.base_clearance(x) < 0.0:
             continue
@@ -122,13 +133,13 @@ def find_goal(
     tries = 0
     # the arm alone from each base placement first: the whole body would drift the base
     # towards the target, into the furniture the target stands in
-    seeds = [
+    starts = [
         (b, arm, active)
         for active in (active_arm, active_all)
         for b in bases
-        for arm in ARM_SEEDS[:2]
+        for arm in ARM_POSTURES[:2]
     ]
-    for base, arm, active in seeds:
+    for base, arm, active in starts:
         if tries >= max_tries:
             break
         tries += 1
@@ -139,7 +150,7 @@ def find_goal(
         for i, v in fixed.items():
             q0[i] = v
         res = solve_ik(
-            vkc.model, vkc.data, final.frame, final.target, q0, IK_OPTIONS, active, _mask(final)
+            vkc.model, vkc.ik_data, final.frame, final.target, q0, IK_OPTIONS, active, _mask(final)
         )
         if not res.success:
             continue
@@ -148,7 +159,7 @@ def find_goal(
         if pre is not None:
             pre_res = solve_ik(
                 vkc.model,
-                vkc.data,
+                vkc.ik_data,
                 pre.frame,
                 pre.target,
                 x_goal,
@@ -168,28 +179,3 @@ def find_goal(
     if best is not None and best.clearance >= min_clearance:
         return best
     return None
-
-
-def interpolate(
-    keys: list[np.ndarray],
-    counts: list[int],
-    base_path: list[np.ndarray] | None = None,
-    base_segment: int = -1,
-) -> np.ndarray:
-    """Waypoints through ``keys``; segment ``base_segment`` follows ``base_path`` (xy)."""
-    rows = [keys[0]]
-    for k, (a, b) in enumerate(itertools.pairwise(keys)):
-        n = counts[k]
-        if k == (base_segment % len(counts)) and base_path is not None and len(base_path) > 2:
-            pts = np.array(base_path)
-            seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-            s = np.concatenate([[0], np.cumsum(seg)]) / max(seg.sum(), 1e-9)
-            for t in np.linspace(0, 1, n + 1)[1:]:
-                x = a + t * (b - a)
-                x[0] = np.interp(t, s, pts[:, 0])
-                x[1] = np.interp(t, s, pts[:, 1])
-                rows.append(x)
-        else:
-            for t in np.linspace(0, 1, n + 1)[1:]:
-                rows.append(a + t * (b - a))
-    return np.array(rows)

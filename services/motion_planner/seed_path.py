@@ -1,8 +1,10 @@
-"""The optimizer's initial trajectory for one goal candidate.
+"""The seed path: the optimizer's initial trajectory for one goal candidate.
 
-IK of the goal and its pre-pose (``seed.find_goal``), the grid base path to the pre-pose, and
-interpolation along it; where straight joint-space interpolation folds the arm into the
-base, the arm is carried tucked instead (tuck, drive, unfold).
+For a pick or a rigid place: IK of the goal and its pre-pose (``goal_ik.find_goal``), the grid
+base path to the pre-pose, and interpolation along it; where straight joint-space
+interpolation folds the arm into the base, the arm is carried tucked instead (tuck, drive,
+unfold). For an articulated object: the handle followed along the door's arc by IK, a step
+of the door's joint per waypoint.
 """
 
 from __future__ import annotations
@@ -12,30 +14,43 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.motion_planner.base_path import plan_base_path
 from services.motion_planner.collisions import CollisionModel
+from services.motion_planner.goal_ik import base_placements, find_goal
 from services.motion_planner.goals import FrameGoal, GoalSet
-from services.motion_planner.seed import base_placements, find_goal, interpolate
 from services.motion_planner.vkc import Vkc
 
-__all__ = ["TUCK", "Seed", "SeedOptions", "initial_trajectory", "seed_violation"]
+__all__ = [
+    "TUCK",
+    "ArcUnreachable",
+    "SeedOptions",
+    "SeedPath",
+    "articulated_seed_path",
+    "interpolate",
+    "seed_path",
+    "seed_violation",
+]
 
 TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over the base
 
 
 @dataclass(frozen=True)
 class SeedOptions:
-    """How finely the initial path is sampled, and when the tucked-arm seed is tried."""
+    """How finely the seed path is sampled, when the tucked-arm path is tried, and the door's
+    step along its arc."""
 
     transit_spacing: float = 0.15  # m of base path per waypoint
     joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
     max_transit: int = 26  # waypoints of the transit segment at most
     tuck_above: float = 0.05  # m of summed violation past which the tucked seed is tried
+    door_step: float = 0.06  # rad of door per waypoint
+    door_waypoints: tuple[int, int] = (8, 40)  # at least, at most along the door's arc
 
 
 @dataclass(frozen=True)
-class Seed:
+class SeedPath:
     """An initial path for the SCO: T x nq waypoints, and its summed violation (m)."""
 
     waypoints: np.ndarray  # T x nq
@@ -47,7 +62,7 @@ def seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
     return float(sum(collisions.violation(x) for x in seed[1:]))
 
 
-def initial_trajectory(
+def seed_path(
     vkc: Vkc,
     collisions: CollisionModel,
     goal: GoalSet,
@@ -57,7 +72,7 @@ def initial_trajectory(
     bounds: tuple[np.ndarray, np.ndarray],
     options: SeedOptions,
     rng: np.random.Generator,
-) -> Seed | None:
+) -> SeedPath | None:
     """Waypoints from ``keys0`` (the start, and a retreat if any, ``counts0`` apart) through
     the pre-goal to the goal, with their violation; None if the goal has no collision-free IK.
 
@@ -88,7 +103,7 @@ def initial_trajectory(
         tucked_violation = seed_violation(collisions, tucked)
         if tucked_violation < violation:
             seed, violation = tucked, tucked_violation
-    return Seed(seed, violation)
+    return SeedPath(seed, violation)
 
 
 def _tucked(
@@ -130,3 +145,72 @@ def _tucked(
         goal.pre_index,
     ]
     return interpolate(keys, counts, path, base_segment=len(counts0) + 1)
+
+
+def interpolate(
+    keys: list[np.ndarray],
+    counts: list[int],
+    base_path: list[np.ndarray] | None = None,
+    base_segment: int = -1,
+) -> np.ndarray:
+    """Waypoints through ``keys``; segment ``base_segment`` follows ``base_path`` (xy)."""
+    rows = [keys[0]]
+    for k, (a, b) in enumerate(itertools.pairwise(keys)):
+        n = counts[k]
+        if k == (base_segment % len(counts)) and base_path is not None and len(base_path) > 2:
+            pts = np.array(base_path)
+            seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+            s = np.concatenate([[0], np.cumsum(seg)]) / max(seg.sum(), 1e-9)
+            for t in np.linspace(0, 1, n + 1)[1:]:
+                x = a + t * (b - a)
+                x[0] = np.interp(t, s, pts[:, 0])
+                x[1] = np.interp(t, s, pts[:, 1])
+                rows.append(x)
+        else:
+            for t in np.linspace(0, 1, n + 1)[1:]:
+                rows.append(a + t * (b - a))
+    return np.array(rows)
+
+
+class ArcUnreachable(Exception):
+    """The arm cannot follow the held object's handle past ``value`` (rad or m of its joint)."""
+
+    def __init__(self, value: float) -> None:
+        super().__init__(f"the arm cannot follow the handle to {value:.2f}")
+        self.value = value
+
+
+# the arm follows the handle exactly: no posture term to pull it off the arc
+_ARC_IK = IkOptions(
+    max_iterations=100,
+    damping=1e-4,
+    position_tolerance=1e-4,
+    rotation_tolerance=1e-3,
+    posture_weight=0.0,
+)
+
+
+def articulated_seed_path(
+    vkc: Vkc, x0: np.ndarray, value: float, options: SeedOptions
+) -> np.ndarray:
+    """Waypoints (T x nq) that turn the held object's joint from ``x0[-1]`` to ``value`` (rad or
+    m) with the closure held, the robot solved by IK at each step from the one before.
+
+    Raises :class:`ArcUnreachable` with the joint value where the IK fails."""
+    q0 = float(x0[-1])
+    lo, hi = options.door_waypoints
+    n = int(np.clip(np.ceil(abs(value - q0) / options.door_step), lo, hi))
+    active = np.ones(vkc.nq, bool)
+    active[-1] = False  # the object's joint is set; the robot follows it
+    rows, x = [x0], x0.copy()
+    for q in np.linspace(q0, value, n + 1)[1:]:
+        guess = x.copy()
+        guess[-1] = q
+        res = solve_ik(
+            vkc.model, vkc.ik_data, vkc.object_frame, vkc.closure_target, guess, _ARC_IK, active
+        )
+        if not res.success:
+            raise ArcUnreachable(float(q))
+        x = res.q
+        rows.append(x)
+    return np.array(rows)
