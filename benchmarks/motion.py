@@ -1,5 +1,6 @@
 """Motion planning: success rate and planning time per action over seeded random starts,
-and the QP backends compared on the same cases."""
+the QP backends compared on the same cases, and the can picked from every spot class (centre,
+edge, corner) of every support."""
 
 from __future__ import annotations
 
@@ -12,43 +13,68 @@ from benchmarks.common import Result, percentiles
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions
 from services.motion_planner.sco import ScoOptions
-from tests.harness.action_cases import ACTIONS, make_case
+from tests.harness.action_cases import ACTIONS, SPOT_CLASSES, make_case, make_pick_from_support
 
 SEEDS = int(os.environ.get("SMMP_BENCH_MOTION_SEEDS", "50"))
 SOLVER_SEEDS = int(os.environ.get("SMMP_BENCH_SOLVER_SEEDS", "10"))
+SPOT_SEEDS = int(os.environ.get("SMMP_BENCH_SPOT_SEEDS", "50"))
+SUPPORTS = ("tea_table", "desk")
+
+
+def _plan(planner: MotionPlanner, case) -> tuple[float, int | None]:
+    """Wall time (s) of one plan with a 30 s budget, and its SCO iterations (None: failed)."""
+    start = time.perf_counter()
+    try:
+        out = planner.plan(
+            case.action, case.object, case.target, case.world, deadline=time.monotonic() + 30
+        )
+        iterations = out.sco.iterations
+    except PlanFailure:
+        iterations = None
+    return time.perf_counter() - start, iterations
+
+
+def _summary(name: str, times: list[float], iterations: list[int], cases: int) -> list[Result]:
+    p50, p95 = percentiles(times, 50, 95)
+    ok = len(iterations)
+    print(f"    {name}: {ok}/{cases} p50 {p50:.3f} s p95 {p95:.3f} s", flush=True)
+    return [
+        Result(name, "success_rate", 100.0 * ok / cases, "%"),
+        Result(name, "planning_time_p50", p50, "s"),
+        Result(name, "planning_time_p95", p95, "s"),
+        Result(name, "sco_iterations_median", float(np.median(iterations or [0])), "1"),
+        Result(name, "cases", float(cases), "1"),
+    ]
 
 
 def _run(scene, solver: str, seeds: int, prefix: str) -> list[Result]:
     planner = MotionPlanner(scene, options=PlannerOptions(sco=ScoOptions(solver=solver)))
     results = []
     for action in ACTIONS:
-        times, ok, iterations = [], 0, []
+        times, iterations = [], []
         for seed in range(seeds):
-            case = make_case(scene, action, seed)
-            start = time.perf_counter()
-            try:
-                out = planner.plan(
-                    case.action,
-                    case.object,
-                    case.target,
-                    case.world,
-                    deadline=time.monotonic() + 30,
-                )
-                ok += 1
-                iterations.append(out.sco.iterations)
-            except PlanFailure:
-                pass
-            times.append(time.perf_counter() - start)
-        p50, p95 = percentiles(times, 50, 95)
-        name = f"{prefix}.{action}"
-        results += [
-            Result(name, "success_rate", 100.0 * ok / seeds, "%"),
-            Result(name, "planning_time_p50", p50, "s"),
-            Result(name, "planning_time_p95", p95, "s"),
-            Result(name, "sco_iterations_median", float(np.median(iterations or [0])), "1"),
-            Result(name, "cases", float(seeds), "1"),
-        ]
-        print(f"    {name}: {ok}/{seeds} p50 {p50:.3f} s p95 {p95:.3f} s", flush=True)
+            elapsed, its = _plan(planner, make_case(scene, action, seed))
+            times.append(elapsed)
+            if its is not None:
+                iterations.append(its)
+        results += _summary(f"{prefix}.{action}", times, iterations, seeds)
+    return results
+
+
+def _run_spots(scene, seeds: int) -> list[Result]:
+    """The can picked from each spot class of each support, from seeded random free starts."""
+    planner = MotionPlanner(scene)
+    results = []
+    for support in SUPPORTS:
+        for kind in SPOT_CLASSES:
+            times, iterations = [], []
+            for seed in range(seeds):
+                elapsed, its = _plan(planner, make_pick_from_support(scene, support, kind, seed))
+                times.append(elapsed)
+                if its is not None:
+                    iterations.append(its)
+            name = f"motion_planner.pick_from.{support}.{kind}"
+            results += _summary(name, times, iterations, seeds)
     return results
 
 
@@ -56,4 +82,5 @@ def run() -> list[Result]:
     scene = load_scene("household")
     results = _run(scene, "proxsuite", SEEDS, "motion_planner")
     results += _run(scene, "osqp", SOLVER_SEEDS, "motion_planner.qp_osqp")
+    results += _run_spots(scene, SPOT_SEEDS)
     return results

@@ -55,9 +55,13 @@ class StateView(Message):
 
 
 class HealthView(Message):
+    """``/healthz``: every service healthy (``ok``), each one's health, and its state in words
+    (``up``, ``down``, or ``restarting`` while its token is back too recently after a loss)."""
+
     schema_name = "smmp.rest.HealthView"
     ok: bool
     services: dict[str, bool] = Field(max_length=MAX_JOINTS)
+    states: dict[str, Text] = Field(default_factory=dict, max_length=MAX_JOINTS)
 
 
 class GoalStatusEvent(Message):

@@ -63,6 +63,30 @@ def test_figure_6_story_through_the_rest_api(stack):
     assert not story.collisions(), story.collisions()
 
 
+def test_the_story_with_the_supports_roles_swapped(stack):
+    """Fig. 6 the other way round: the can goes to the desk, and the human puts it in the
+    middle of the tea table while the robot closes the cabinet, so the robot picks it from a
+    support's centre (every candidate of that pick used to end in the table top)."""
+    _, story = stack
+    goal_facts = ["(on tea_can desk)", "(closed cabinet)"]
+    table = load_scene("household").object("tea_table")
+    middle = table.pose.act(np.array([0.0, 0.0, table.support.height + 0.06])).tolist()
+    story.triggers = [
+        Trigger(
+            "place cabinet closed_pose",
+            1,
+            {"kind": "move_object", "object": "tea_can", "position": middle},
+        )
+    ]
+    goal = story.wait(story.submit(goal_facts).id, timeout=1500)
+    assert goal.status == "succeeded", goal.reason
+    assert set(goal_facts) <= set(story.state().facts)
+    assert [i["status"] for i in story.interventions] == [200]
+    reasons = [p.reason for p in goal.plans]
+    assert any("+(on tea_can tea_table)" in r for r in reasons), reasons
+    assert not story.collisions(), story.collisions()
+
+
 def test_a_pedestrian_added_mid_action_is_avoided(stack):
     _, story = stack
     story.triggers = [

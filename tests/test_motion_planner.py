@@ -15,9 +15,9 @@ from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.core.se3 import pose_to_se3
 from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions, pipeline
-from services.motion_planner.grasps import handle_grasps, side_grasps
+from services.motion_planner.grasps import handle_grasps
 from services.motion_planner.seed_path import seed_violation
-from tests.harness.action_cases import ACTIONS, make_case
+from tests.harness.action_cases import ACTIONS, SPOT_CLASSES, make_case, make_pick_from_support
 
 GRIPPER = {"gripper_link", "finger_left", "finger_right", "wrist_3_link"}
 
@@ -88,6 +88,16 @@ def _min_distance_along(case, traj, scene) -> tuple[float, str]:
     return worst, where
 
 
+def _assert_grasps_the_cylinder(tcp: pin.SE3, can: pin.SE3, half_height: float) -> None:
+    """The TCP on the can's axis (1 cm), within its height, the fingers closing across the axis
+    (1 degree) and the approach not from below: a grasp whatever its yaw, pitch or side."""
+    local = can.actInv(tcp.translation)
+    assert np.linalg.norm(local[:2]) < 0.01 and abs(local[2]) < half_height
+    axis = can.rotation[:, 2]
+    assert abs(float(tcp.rotation[:, 1] @ axis)) < np.sin(np.radians(1))
+    assert float(tcp.rotation[:, 2] @ axis) < 1e-6
+
+
 @pytest.mark.parametrize("action", ACTIONS)
 @pytest.mark.parametrize("seed", [0, 1])
 def test_plan_is_collision_free_reaches_its_goal_and_keeps_the_limits(scene, planner, action, seed):
@@ -112,23 +122,19 @@ def test_plan_is_collision_free_reaches_its_goal_and_keeps_the_limits(scene, pla
     poses, joints = _poses(case.world)
     obj = scene.object(case.object)
     tcp = robot.tcp_pose(X[-1, :9])
-    if case.action == "pick":
-        if obj.articulated is not None:
-            link, grasps = (
-                obj.link_pose("handle", poses[case.object], joints[case.object]),
-                handle_grasps(),
-            )
-        else:
-            link, grasps = poses[case.object], side_grasps()
+    if case.action == "pick" and obj.articulated is not None:
+        link = obj.link_pose("handle", poses[case.object], joints[case.object])
         errors = [
             (
                 np.linalg.norm(tcp.translation - (link * g).translation),
                 np.linalg.norm(pin.log3((link * g).rotation.T @ tcp.rotation)),
             )
-            for g in grasps
+            for g in handle_grasps()
         ]
         position, angle = min(errors, key=lambda e: e[0] + e[1])
         assert position < 0.01 and angle < np.radians(1)
+    elif case.action == "pick":
+        _assert_grasps_the_cylinder(tcp, poses[case.object], obj.movable.half_height)
     elif obj.articulated is not None:
         target = obj.articulated.open if case.target == "open" else obj.articulated.closed
         assert abs(X[-1, 9] - target) < np.radians(1)
@@ -214,3 +220,21 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, mon
     assert [a for a, _ in shallow] == sorted(a for a, _ in shallow)  # in candidate order
     assert all(v > 0.5 for _, v in deep)
     assert [v for _, v in deep] == sorted(v for _, v in deep)  # then by depth
+
+
+@pytest.mark.parametrize("support", ["tea_table", "desk"])
+@pytest.mark.parametrize("kind", SPOT_CLASSES)
+def test_a_can_is_picked_from_anywhere_on_a_support(scene, planner, support, kind):
+    """A side grasp low over a support's top puts the wrist into it wherever the hand does
+    not hang past the edge: every candidate used to end at the contact (0/5 from the tea
+    table's centre, 0/5 from the desk's)."""
+    for seed in (0, 1):
+        case = make_pick_from_support(scene, support, kind, seed)
+        out = planner.plan(case.action, case.object, case.target, case.world)
+        worst, where = _min_distance_along(case, out.trajectory, scene)
+        assert worst > -1e-3, f"seed {seed}: {where} penetrates by {-worst:.4f} m"
+        tcp = load_robot().tcp_pose(np.asarray(out.trajectory.positions[-1][:9]))
+        poses, _ = _poses(case.world)
+        _assert_grasps_the_cylinder(
+            tcp, poses["tea_can"], scene.object("tea_can").movable.half_height
+        )

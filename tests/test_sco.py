@@ -90,3 +90,32 @@ def test_the_cost_is_the_weighted_velocity_and_acceleration_sum():
         w @ a**2 for a in np.diff(X, n=2, axis=0)
     )
     assert np.isclose(problem.cost(X), by_hand, rtol=1e-12)
+
+
+def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
+    """The palm 1 um outside its margin from the can it grasps, at the waypoint the 6-D grasp
+    pins: the distance moves only with the goal's own directions, and the goal's linearized
+    correction (delta = P at z = 0) takes it 0.1 mm inside. As a hard row it made every QP
+    infeasible whatever the trust radius, and the SCO ended where it started."""
+    from services.motion_planner.collisions import DistanceRow
+    from services.motion_planner.goals import residual_and_jacobian
+    from services.motion_planner.qp import make_solver
+    from services.motion_planner.sco import _build_qp
+
+    problem, vkc, x_goal, _ = _pick_problem()
+    T = problem.T
+    X = np.tile(x_goal, (T, 1))
+    term = problem.terms[0][1]
+    J_probe = residual_and_jacobian(term, vkc.kinematics(x_goal, jacobians=True))[1]
+    # move the last waypoint 0.1 mm along the TCP's x: the goal's residual r[0] = +1e-4
+    X[-1] = x_goal + np.linalg.pinv(J_probe)[:, 0] * 1e-4
+    r, J = residual_and_jacobian(term, vkc.kinematics(X[-1], jacobians=True))
+    assert r[0] > 5e-5
+    margin = 0.01
+    # d grows with the TCP's x: P (which brings x back by r[0]) takes the row inside
+    row = DistanceRow(margin + 1e-6, J[0].copy(), margin, "gripper_link|tea_can/tea_can", 0)
+    lin = ([(T - 1, 0.0, row)], [r], [J], [T - 1])
+    qp, info = _build_qp(problem, X, lin, mu=20.0, trust=0.3)
+    assert info["m"] == 1  # the row has its slack
+    for solver in ("proxsuite", "osqp"):
+        assert make_solver(solver).solve(qp, None).ok, solver

@@ -178,9 +178,10 @@ def health(ctx: typer.Context) -> None:
     """Which services are up; exit 1 if any is not."""
     with _client(ctx) as api:
         view = api.health()
-    table = Table("service", "up")
+    table = Table("service", "up", "state")
     for name, up in view.services.items():
-        table.add_row(name, "[green]yes[/green]" if up else "[red]no[/red]")
+        state = view.states.get(name, "")
+        table.add_row(name, "[green]yes[/green]" if up else "[red]no[/red]", state)
     console.print(table)
     if not view.ok:
         raise typer.Exit(1)

@@ -25,8 +25,9 @@ from schemas import (
 )
 from schemas.interventions import Intervention
 from services import topics
-from services.bus import Bus, BusError, BusTimeout, RemoteError
+from services.bus import Bus, BusTimeout, RemoteError
 from services.core.scene import Scene
+from services.gateway.liveness import LivenessTracker, ServiceLiveness
 from services.topics import Service
 
 __all__ = ["GatewayBridge", "ServiceUnavailable", "StreamItem"]
@@ -49,11 +50,17 @@ class StreamItem:
 
 class GatewayBridge:
     def __init__(
-        self, bus: Bus, scene: Scene, query_timeout: float = 10.0, history: int = 2000
+        self,
+        bus: Bus,
+        scene: Scene,
+        query_timeout: float = 10.0,
+        history: int = 2000,
+        stable_after: float = 10.0,
     ) -> None:
         """``query_timeout`` (s): how long a service may take to answer before a 503.
         ``history``: how many events a client that reconnects with ``Last-Event-ID`` can
-        catch up on."""
+        catch up on. ``stable_after`` (s): how long a service's token must stay up after it
+        was lost before the service counts as up again."""
         self.bus, self.scene, self.query_timeout = bus, scene, query_timeout
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
@@ -67,6 +74,8 @@ class GatewayBridge:
         bus.subscribe(topics.FACTS, self._on_facts)
         bus.subscribe(topics.TRACKED, self._on_tracked)
         bus.subscribe(topics.GOAL_STATUS, self._on_status)
+        self.liveness = LivenessTracker(stable_after)
+        bus.watch_liveliness("*", self.liveness.on_change)
 
     # --- latches and fan-out -------------------------------------------------------------
     def _on_facts(self, facts: FactSet) -> None:
@@ -143,9 +152,7 @@ class GatewayBridge:
         cmd = InterventionCommand(intervention=intervention, source="rest")
         return self._query(topics.INTERVENE, cmd)
 
-    def health(self) -> dict[str, bool]:
-        try:
-            up = set(self.bus.alive(timeout=1.0))
-        except BusError:
-            up = set()
-        return {name: name in up for name in topics.SERVICE_NAMES}
+    def health(self) -> dict[str, ServiceLiveness]:
+        """Each service's liveness: up, down, or restarting (its token back too recently
+        after a loss to count)."""
+        return self.liveness.status(topics.SERVICE_NAMES)

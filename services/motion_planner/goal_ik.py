@@ -22,6 +22,7 @@ from services.motion_planner.vkc import Vkc
 __all__ = [
     "ARM_MOUNT_X",
     "ARM_POSTURES",
+    "VERTICAL",
     "GoalConfig",
     "arm_base",
     "base_placements",
@@ -36,6 +37,7 @@ ARM_POSTURES = (
     np.array([0.0, -0.9, 1.9, -1.0, 1.57, 0.0]),
 )
 ARM_MOUNT_X = 0.25  # m, the arm's base ahead of the base centre
+VERTICAL = 0.26  # an approach whose horizontal part is shorter than this comes from above
 IK_OPTIONS = IkOptions(
     max_iterations=150, damping=1e-4, position_tolerance=2e-4, rotation_tolerance=2e-3
 )
@@ -79,14 +81,17 @@ def base_placements(
 ) -> list[np.ndarray]:
     """Base poses [x, y, theta] from which the arm can reach ``target``, best first.
 
-    Samples the arm base in an annulus around the target, within ``cone`` rad of the
-    direction the approach comes from, heading at the target; keeps those whose base spheres
+    Samples the arm base in an annulus (``reach``, m) around the target, within ``cone`` rad of
+    the direction the approach comes from (all around for an approach from above: any side
+    will do, the robot's own side first), heading at the target; keeps those whose base spheres
     clear the scene, and ranks them by how far the base must travel and turn to get there.
     """
+    p = target.translation[:2]
     a = np.asarray(approach[:2], float)
+    if np.linalg.norm(a) < VERTICAL:
+        a, cone = p - arm_base(x_start)[:2], np.pi
     a = a / np.linalg.norm(a) if np.linalg.norm(a) > 1e-6 else np.array([1.0, 0.0])
     back = np.arctan2(-a[1], -a[0])
-    p = target.translation[:2]
     out = []
     x = x_start.copy()
     x[BASE_DOF:ROBOT_DOF] = ARM_POSTURES[0]
@@ -105,6 +110,30 @@ def base_placements(
         out.append((travel + 0.3 * turn + 0.5 * abs(angle - back), x[:3].copy()))
     out.sort(key=lambda item: item[0])
     return [b for _, b in out[:keep]]
+
+
+POSTURE_CONE = np.radians(70.0)  # a posture whose approach pitch is this near the goal's is tried
+
+
+def _pitch(axis: np.ndarray) -> float:
+    """The angle (rad) of ``axis`` below the horizontal."""
+    return float(np.arcsin(np.clip(-axis[2], -1.0, 1.0)))
+
+
+def _postures_for(vkc: Vkc, final: FrameGoal) -> list[np.ndarray]:
+    """:data:`ARM_POSTURES`, those whose TCP approach is within :data:`POSTURE_CONE` of the pitch
+    of a TCP goal first (a grasp from above starts from a posture reaching down), each group in
+    its order."""
+    if final.frame != vkc.tcp_frame:
+        return list(ARM_POSTURES)
+    goal = _pitch(final.target.rotation[:, 2])
+    x = np.zeros(vkc.nq)
+    near, far = [], []
+    for arm in ARM_POSTURES:
+        x[BASE_DOF:ROBOT_DOF] = arm
+        tcp = vkc.kinematics(x).frame_pose(vkc.tcp_frame)
+        (near if abs(_pitch(tcp.rotation[:, 2]) - goal) < POSTURE_CONE else far).append(arm)
+    return near + far
 
 
 def _nearest_angle(theta: float, reference: float) -> float:
@@ -133,11 +162,9 @@ def find_goal(
     tries = 0
     # the arm alone from each base placement first: the whole body would drift the base
     # towards the target, into the furniture the target stands in
+    postures = _postures_for(vkc, final)[:2]
     starts = [
-        (b, arm, active)
-        for active in (active_arm, active_all)
-        for b in bases
-        for arm in ARM_POSTURES[:2]
+        (b, arm, active) for active in (active_arm, active_all) for b in bases for arm in postures
     ]
     for base, arm, active in starts:
         if tries >= max_tries:

@@ -6,9 +6,12 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-__all__ = ["APPROACH_DISTANCE", "handle_grasps", "side_grasps"]
+__all__ = ["APPROACH_DISTANCE", "SIDE_PITCHES", "handle_grasps", "side_grasps", "top_grasps"]
 
 APPROACH_DISTANCE = 0.10  # m: the pre-grasp stands this far back along the approach
+# rad below horizontal: the tilted approaches lift the wrist over the support a can stands on
+SIDE_PITCHES = (0.0, 0.45, 0.9)
+TOP_CLEARANCE = 0.015  # m between the gripper body and the top of an object grasped from above
 
 
 def _frame(x_axis: np.ndarray, z_axis: np.ndarray) -> np.ndarray:
@@ -23,13 +26,32 @@ def handle_grasps() -> list[pin.SE3]:
     return [pin.SE3(_frame(np.array([0, 0, s]), z), np.zeros(3)) for s in (1.0, -1.0)]
 
 
-def side_grasps(n_yaw: int = 12) -> list[pin.SE3]:
-    """TCP poses in an upright can's frame: horizontal approaches every 360/n_yaw degrees,
-    fingers horizontal; for each yaw both senses of the wrist."""
+def side_grasps(n_yaw: int = 12, pitches: tuple[float, ...] = (0.0,)) -> list[pin.SE3]:
+    """TCP poses in an upright cylinder's frame, at its centre: approaches every 360/n_yaw
+    degrees around its axis, each tilted down by each of ``pitches`` (rad; 0 is horizontal),
+    the fingers closing horizontally across the axis; for each, both senses of the wrist."""
+    out = []
+    for pitch in pitches:
+        for k in range(n_yaw):
+            yaw = 2 * np.pi * k / n_yaw
+            c, s_ = np.cos(yaw), np.sin(yaw)
+            z = np.array([c * np.cos(pitch), s_ * np.cos(pitch), -np.sin(pitch)])
+            for sense in (-1.0, 1.0):
+                y = sense * np.array([s_, -c, 0.0])
+                out.append(pin.SE3(np.column_stack([np.cross(y, z), y, z]), np.zeros(3)))
+    return out
+
+
+def top_grasps(half_height: float, finger_reach: float, n_yaw: int = 12) -> list[pin.SE3]:
+    """TCP poses in an upright object's frame approaching straight down its axis, the fingers
+    closing horizontally every 360/n_yaw degrees; the TCP as deep as the gripper body
+    (``finger_reach`` m behind the TCP) allows while it stays ``TOP_CLEARANCE`` above the top,
+    and no deeper than the object's lower part (``half_height``, m)."""
+    depth = max(half_height - finger_reach + TOP_CLEARANCE, -0.5 * half_height)
+    z = np.array([0.0, 0.0, -1.0])
     out = []
     for k in range(n_yaw):
         yaw = 2 * np.pi * k / n_yaw
-        z = np.array([np.cos(yaw), np.sin(yaw), 0.0])
-        for s in (-1.0, 1.0):
-            out.append(pin.SE3(_frame(np.array([0, 0, s]), z), np.zeros(3)))
+        y = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+        out.append(pin.SE3(np.column_stack([np.cross(y, z), y, z]), np.array([0, 0, depth])))
     return out

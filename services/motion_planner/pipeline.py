@@ -126,6 +126,7 @@ def seeded_candidates(
             bounds,
             options.seed_path,
             rng,
+            problem.reach,
         )
         if seeded is None:
             failures.append(f"candidate {attempt}: no collision-free IK of the goal")

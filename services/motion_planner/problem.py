@@ -13,6 +13,7 @@ import numpy as np
 
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goals import GoalSet
+from services.motion_planner.reachability import ReachabilityMap
 from services.motion_planner.vkc import Vkc
 
 __all__ = ["PlanJob", "PlanProblem"]
@@ -38,7 +39,9 @@ class PlanProblem:
     ``retreat_lift``: back the gripper away (and up by this many m) before transit, None to
     start moving at once. ``seed_path``: a given initial trajectory for the one candidate (the
     door's arc); None to seed each candidate through goal IK and the base path.
-    ``approach``: per candidate, the direction the base should face the target from."""
+    ``approach``: per candidate, the direction the goal is approached along (the base stands
+    behind it). ``reach``: the arm's reachability map, to sample base placements for TCP goals
+    from (None: the default annulus)."""
 
     job: PlanJob
     vkc: Vkc
@@ -48,3 +51,4 @@ class PlanProblem:
     approach: list[np.ndarray]
     retreat_lift: float | None = 0.0
     seed_path: np.ndarray | None = None
+    reach: ReachabilityMap | None = None

@@ -291,9 +291,9 @@ def _null_space(eq_r, eq_J, eq_t, T: int, n: int) -> tuple[np.ndarray, np.ndarra
 def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple[QpProblem, dict]:
     """The convex sub-problem in reduced coordinates: delta = P + B z, and slacks.
 
-    A distance row that holds now (d >= margin) is a hard row: delta = 0 satisfies it. Only
-    rows violated now get a slack (l1 penalty mu), and rows that a step inside the trust
-    region cannot reach are left out; this keeps the QP small and well conditioned.
+    A distance row that holds at z = 0 (delta = P) is a hard row. Only rows violated there get
+    a slack (l1 penalty mu), and rows that a step inside the trust region cannot reach are
+    left out; this keeps the QP small and well conditioned.
     """
     rows, eq_r, eq_J, eq_t = lin
     n, T = p.n, p.T
@@ -349,7 +349,11 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
         lo[i], hi[i] = lower[c] + P[c], upper[c] + P[c]
     lo -= G @ P
     hi = np.where(hi < 1e19, hi - G @ P, hi)
-    slack_of = [i for i, (_, _, r) in enumerate(keep) if r.distance < r.margin]
+    # z = 0 is delta = P, not 0: a row that holds now but that P (the goals' linearized
+    # correction) breaks by a hair needs a slack too, or the QP is infeasible at every trust
+    # radius when the row's gradient lies in the goals' span (the palm at its margin from
+    # the can it grasps, at the waypoint the 6-D grasp pins)
+    slack_of = [i for i, (_, _, r) in enumerate(keep) if r.distance < r.margin or lo[i] > 0]
     slack_of += [
         len(keep) + j for j, (t, d) in enumerate(near) if abs(steps[t, d]) > p.step_limit[d]
     ]

@@ -20,6 +20,7 @@ from services.motion_planner.base_path import plan_base_path
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goal_ik import base_placements, find_goal
 from services.motion_planner.goals import FrameGoal, GoalSet
+from services.motion_planner.reachability import DEFAULT_ANNULUS, ReachabilityMap
 from services.motion_planner.vkc import Vkc
 
 __all__ = [
@@ -72,15 +73,22 @@ def seed_path(
     bounds: tuple[np.ndarray, np.ndarray],
     options: SeedOptions,
     rng: np.random.Generator,
+    reach: ReachabilityMap | None = None,
 ) -> SeedPath | None:
     """Waypoints from ``keys0`` (the start, and a retreat if any, ``counts0`` apart) through
     the pre-goal to the goal, with their violation; None if the goal has no collision-free IK.
 
-    ``approach``: the direction the base should face the target from; ``bounds``: the room.
+    ``approach``: the direction the goal is approached along; ``bounds``: the room; ``reach``:
+    the arm's reachability map, for the distances to place the base at for a TCP goal.
     """
     final, pre = goal.final[0], goal.pre[0]
     assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
-    bases = base_placements(final.target, approach, keys0[-1], collisions, rng)
+    annulus = DEFAULT_ANNULUS
+    if reach is not None and final.frame == vkc.tcp_frame:
+        axis = final.target.rotation[:, 2]
+        pitch = float(np.arcsin(np.clip(-axis[2], -1.0, 1.0)))
+        annulus = reach.annulus(pitch, float(final.target.translation[2]))
+    bases = base_placements(final.target, approach, keys0[-1], collisions, rng, reach=annulus)
     found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
     if found is None:
         return None

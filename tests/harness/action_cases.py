@@ -17,7 +17,7 @@ from services.core.scene import Scene
 from services.motion_planner.grasps import handle_grasps, side_grasps
 from services.sim.world import World
 
-__all__ = ["ACTIONS", "ActionCase", "make_case"]
+__all__ = ["ACTIONS", "SPOT_CLASSES", "ActionCase", "make_case", "make_pick_from_support", "spot"]
 
 ACTIONS = ("pick-handle", "open-door", "close-door", "pick-can", "place-can-on-table")
 
@@ -119,3 +119,44 @@ def make_case(scene: Scene, name: str, seed: int) -> ActionCase:
         world.attach("tea_can", None, tolerance=0.01)
         return ActionCase(name, "place", "tea_can", "tea_table", world.ground_truth())
     raise ValueError(f"unknown action case {name!r}; choose from {ACTIONS}")
+
+
+SPOT_CLASSES = ("centre", "edge", "corner")
+EDGE_INSET = 0.02  # m between the can's side and the support's edge at an edge or a corner
+
+
+def spot(scene: Scene, support: str, kind: str, rng: np.random.Generator) -> np.ndarray:
+    """A point (support frame, m) of class ``kind`` on ``support``'s top for the household's
+    can: the centre, the middle of one of its sides, or one of its corners (drawn by ``rng``),
+    the can ``EDGE_INSET`` inside the edge."""
+    top = scene.object(support).support
+    assert top is not None, f"{support} is not a support"
+    radius = scene.object("tea_can").movable.radius
+    lo, hi = top.min + radius + EDGE_INSET, top.max - radius - EDGE_INSET
+    mid = (lo + hi) / 2
+    if kind == "centre":
+        return mid
+    if kind == "corner":
+        return np.array([rng.choice([lo[0], hi[0]]), rng.choice([lo[1], hi[1]])])
+    if kind == "edge":
+        side = int(rng.integers(0, 4))
+        return np.array([(lo[0], mid[1]), (hi[0], mid[1]), (mid[0], lo[1]), (mid[0], hi[1])][side])
+    raise ValueError(f"unknown spot class {kind!r}; choose from {SPOT_CLASSES}")
+
+
+def make_pick_from_support(scene: Scene, support: str, kind: str, seed: int) -> ActionCase:
+    """The can standing on ``support`` at a spot of class ``kind``, the cabinet open, the robot
+    at a seeded random free base pose: pick it."""
+    rng = np.random.default_rng(seed)
+    world = World(scene, check_contacts=True)
+    cabinet = scene.object("cabinet").articulated
+    world.joints["cabinet"]["door_joint"] = cabinet.open
+    world._moved("cabinet")
+    top = scene.object(support)
+    local = spot(scene, support, kind, rng)
+    height = top.support.height + scene.object("tea_can").movable.half_height
+    world.poses["tea_can"] = pin.SE3(np.eye(3), top.pose.act(np.array([*local, height])))
+    world._moved("tea_can")
+    _free_base(world, rng)
+    name = f"pick-from-{support}-{kind}"
+    return ActionCase(name, "pick", "tea_can", None, world.ground_truth())

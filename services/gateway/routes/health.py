@@ -1,5 +1,6 @@
-"""``/healthz``: each service, and whether its liveliness token is up: 200 when all are,
-503 (naming which are not) otherwise, so a probe or a load balancer can read the status."""
+"""``/healthz``: each service, and whether it is up: 200 when all are, 503 (naming which are
+not, and why: down, or restarting in a loop) otherwise, so a probe or a load balancer can read
+the status."""
 
 from __future__ import annotations
 
@@ -20,7 +21,11 @@ router = APIRouter(tags=["health"])
 )
 def healthz(b: GatewayBridge = Depends(bridge)) -> HealthView | JSONResponse:
     services = b.health()
-    view = HealthView(ok=all(services.values()), services=services)
+    view = HealthView(
+        ok=all(s.healthy for s in services.values()),
+        services={name: s.healthy for name, s in services.items()},
+        states={name: s.state for name, s in services.items()},
+    )
     if view.ok:
         return view
     return JSONResponse(status_code=503, content=view.model_dump(mode="json"))
