@@ -71,6 +71,13 @@ def test_fig5_plain_tracking_collides_and_the_mpc_avoids(controller, action):
     assert run.success, run.reason
     assert run.position_error < 0.01
     _limits_hold(run, 0.8 if action == "pick" else 0.5)
+    if action == "place":
+        # Alg. 1's arm is smooth on its own, not only once clipped to a tick's acceleration:
+        # differenced from IK it swung between its rate limits (+-0.5 rad/s) from tick to
+        # tick while the base dodged the pedestrian, and only the clip bounded it
+        arm = np.array(run.commands)[:, 3:]
+        bound = ACCELERATION[3:] * MpcOptions().dt
+        assert np.all(np.abs(np.diff(arm, axis=0)) < 0.9 * bound)
 
 
 def test_no_fresh_state_means_a_safe_stop_within_the_limits(controller):

@@ -14,10 +14,10 @@ from pathlib import Path
 import coal
 import numpy as np
 import pinocchio as pin
-import yaml
 
 from schemas.limits import MAX_JOINTS, MAX_OBJECTS
 from services.core.robot_model import ROBOTS_DIR
+from services.core.scene_file import ObjectEntry, SceneFile, SceneFileError, read_scene_file
 from services.core.se3 import planar_se3, rpy_se3
 
 _REVOLUTE_AXES = {
@@ -35,6 +35,7 @@ __all__ = [
     "SceneError",
     "SceneObject",
     "Support",
+    "Surface",
     "Wall",
     "load_scene",
 ]
@@ -44,7 +45,8 @@ WALL_HEIGHT = 2.5
 
 
 class SceneError(ValueError):
-    """A scene file is malformed or names something that does not exist."""
+    """A scene file is malformed or names something that does not exist (the message names
+    the file and the key)."""
 
 
 @dataclass(frozen=True)
@@ -58,12 +60,26 @@ class Articulation:
 
 
 @dataclass(frozen=True)
+class Surface:
+    """A shelf inside a container at ``height`` (object frame, m) over [min, max] in x, y."""
+
+    height: float
+    min: np.ndarray
+    max: np.ndarray
+
+
+@dataclass(frozen=True)
 class Container:
-    """Interior volume (object frame, m) and the surfaces inside it."""
+    """Interior volume (object frame, m) and the shelves inside it (the floor not included)."""
 
     min: np.ndarray
     max: np.ndarray
-    surface_heights: tuple[float, ...] = ()
+    surfaces: tuple[Surface, ...] = ()
+
+    @property
+    def surface_heights(self) -> tuple[float, ...]:
+        """The shelves' heights (object frame, m)."""
+        return tuple(s.height for s in self.surfaces)
 
 
 @dataclass(frozen=True)
@@ -225,63 +241,72 @@ class Scene:
         return [w.shape() for w in self.walls]
 
 
-def _array(value: object, n: int, what: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != (n,):
-        raise SceneError(f"{what}: expected {n} numbers, got {value!r}")
-    return arr
+def _resolve(relative: str, scene_dir: Path, what: str) -> Path:
+    """A file named in a scene: relative to the scene file's folder, else to ``robots/``."""
+    for base in (scene_dir, ROBOTS_DIR):
+        path = (base / relative).resolve()
+        if path.exists():
+            return path
+    raise SceneError(
+        f"{what}: no file {relative!r} beside the scene ({scene_dir}) or in {ROBOTS_DIR}"
+    )
 
 
-def _object(spec: dict, base: Path) -> SceneObject:
-    name = spec["name"]
-    urdf = (base / spec["urdf"]).resolve()
-    if not urdf.exists():
-        raise SceneError(f"{name}: no URDF at {urdf}")
-    model = pin.buildModelFromUrdf(str(urdf))
-    geom = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
-    pose = spec.get("pose", {})
+def _object(entry: ObjectEntry, scene_dir: Path) -> SceneObject:
+    name = entry.name
+    urdf = _resolve(entry.urdf, scene_dir, f"{name}.urdf")
+    try:
+        model = pin.buildModelFromUrdf(str(urdf))
+        geom = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
+    except (RuntimeError, ValueError) as err:
+        raise SceneError(f"{name}.urdf: {urdf} does not load: {err}") from None
     obj = SceneObject(
         name=name,
         urdf=urdf,
-        pose=rpy_se3(pose.get("xyz", [0, 0, 0]), pose.get("rpy", [0, 0, 0])),
-        joints={k: float(v) for k, v in spec.get("joints", {}).items()},
+        pose=rpy_se3(entry.pose.xyz, entry.pose.rpy),
+        joints=dict(entry.joints),
         model=model,
         geom=geom,
     )
-    if (a := spec.get("articulated")) is not None:
+    for joint in entry.joints:
+        if joint not in obj.joint_names:
+            raise SceneError(f"{name}.joints: no joint {joint!r} in {urdf.name}")
+    if (a := entry.articulated) is not None:
+        if a.joint not in obj.joint_names:
+            raise SceneError(f"{name}.articulated.joint: no joint {a.joint!r} in {urdf.name}")
+        if not model.existFrame(a.handle):
+            raise SceneError(f"{name}.articulated.handle: no link {a.handle!r} in {urdf.name}")
         obj.articulated = Articulation(
-            a["joint"],
-            a["handle"],
-            float(a["open"]),
-            float(a["closed"]),
-            float(a["open_above"]),
-            float(a["closed_below"]),
+            a.joint, a.handle, a.open, a.closed, a.open_above, a.closed_below
         )
-        if not model.existFrame(a["handle"]):
-            raise SceneError(f"{name}: no handle link {a['handle']!r}")
-        obj.joints.setdefault(a["joint"], float(a["closed"]))
-    if (c := spec.get("container")) is not None:
+        obj.joints.setdefault(a.joint, a.closed)
+    if (c := entry.container) is not None:
+        lo, hi = np.array(c.min), np.array(c.max)
         obj.container = Container(
-            _array(c["min"], 3, f"{name}.container.min"),
-            _array(c["max"], 3, f"{name}.container.max"),
-            tuple(float(s["height"]) for s in c.get("surfaces", [])),
+            lo,
+            hi,
+            tuple(
+                Surface(
+                    s.height,
+                    np.array(s.min) if s.min is not None else lo[:2],
+                    np.array(s.max) if s.max is not None else hi[:2],
+                )
+                for s in c.surfaces
+            ),
         )
-    if (s := spec.get("support")) is not None:
-        obj.support = Support(
-            float(s["height"]),
-            _array(s["min"], 2, f"{name}.support.min"),
-            _array(s["max"], 2, f"{name}.support.max"),
-        )
-    if (m := spec.get("movable")) is not None:
-        obj.movable = Movable(float(m["half_height"]), float(m["radius"]))
+    if (sp := entry.support) is not None:
+        obj.support = Support(sp.height, np.array(sp.min), np.array(sp.max))
+    if (m := entry.movable) is not None:
+        obj.movable = Movable(m.half_height, m.radius)
     return obj
 
 
 def load_scene(scene: str | Path) -> Scene:
     """Load ``robots/scenes/<scene>.yaml`` (or a path to a scene file).
 
-    Raises :class:`SceneError` naming the file and what is wrong (a missing key, a value of
-    the wrong shape, an unknown joint or link, a URDF that is not there)."""
+    Raises :class:`SceneError` naming the file and what is wrong: every key that does not
+    validate (``services.core.scene_file``), an unknown joint or link, a URDF that is not there
+    or does not load."""
     path = Path(scene)
     if not path.suffix:
         path = ROBOTS_DIR / "scenes" / f"{scene}.yaml"
@@ -289,54 +314,38 @@ def load_scene(scene: str | Path) -> Scene:
         available = sorted(p.stem for p in (ROBOTS_DIR / "scenes").glob("*.yaml"))
         raise SceneError(f"no scene {str(scene)!r}; available: {available}")
     try:
-        spec = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as err:
-        raise SceneError(f"{path}: not YAML: {err}") from None
-    if not isinstance(spec, dict):
-        raise SceneError(f"{path}: a scene is a mapping of name, robot, bounds, objects, walls")
+        spec = read_scene_file(path)
+    except SceneFileError as err:
+        raise SceneError(str(err)) from None
     try:
         return _scene(spec, path)
     except SceneError as err:
         raise SceneError(f"{path}: {err}") from None
-    except KeyError as err:
-        raise SceneError(f"{path}: missing key {err.args[0]!r}") from None
-    except (TypeError, ValueError, AttributeError) as err:
-        raise SceneError(f"{path}: {err}") from None
 
 
-def _scene(spec: dict, path: Path) -> Scene:
-    robots_dir = ROBOTS_DIR
-    robot = spec["robot"]
+def _scene(spec: SceneFile, path: Path) -> Scene:
+    scene_dir = path.resolve().parent
     objects = {}
-    for item in spec.get("objects", []):
-        obj = _object(item, robots_dir)
-        if obj.name in objects:
-            raise SceneError(f"duplicate object name {obj.name!r}")
+    for entry in spec.objects:
+        obj = _object(entry, scene_dir)
         if len(obj.joints) > MAX_JOINTS:
             raise SceneError(f"{obj.name}: {len(obj.joints)} joints, at most {MAX_JOINTS}")
         objects[obj.name] = obj
     if len(objects) > MAX_OBJECTS:  # every world state carries them all
         raise SceneError(f"{len(objects)} objects, at most {MAX_OBJECTS}")
-    walls = [
-        Wall(
-            w["name"],
-            (float(w["center"][0]), float(w["center"][1])),
-            float(w["length"]),
-            float(w.get("yaw", 0.0)),
-        )
-        for w in spec.get("walls", [])
-    ]
+    walls = [Wall(w.name, (w.center[0], w.center[1]), w.length, w.yaw) for w in spec.walls]
+    robot = spec.robot
     return Scene(
-        name=spec["name"],
+        name=spec.name,
         path=path,
         robot=RobotSpec(
-            robots_dir / robot["urdf"],
-            robots_dir / robot["spheres"],
-            _array(robot["base"], 3, "robot.base"),
-            _array(robot["arm"], 6, "robot.arm"),
+            _resolve(robot.urdf, scene_dir, "robot.urdf"),
+            _resolve(robot.spheres, scene_dir, "robot.spheres"),
+            np.array(robot.base),
+            np.array(robot.arm),
         ),
-        bounds_min=_array(spec["bounds"]["min"], 2, "bounds.min"),
-        bounds_max=_array(spec["bounds"]["max"], 2, "bounds.max"),
+        bounds_min=np.array(spec.bounds.min),
+        bounds_max=np.array(spec.bounds.max),
         objects=objects,
         walls=walls,
     )

@@ -33,8 +33,8 @@ def placement_candidates(
         regions.append((target.support.height, target.support.min, target.support.max))
     if target.container is not None:
         c = target.container
-        for h in (float(c.min[2]), *c.surface_heights):
-            regions.append((h, c.min[:2], c.max[:2]))
+        regions.append((float(c.min[2]), c.min[:2], c.max[:2]))
+        regions += [(shelf.height, shelf.min, shelf.max) for shelf in c.surfaces]
     out: list[tuple[float, pin.SE3]] = []
     margin = radius + edge
     for height, lo, hi in regions:

@@ -322,7 +322,14 @@ class Controller:
         lim = self.opts.limits(act.linear)
         base_next = res.states[1, :3] if res.ok else world.z[:3]
         arm = follow_arm(
-            self.robot, base_next, world.z_ref[1], world.state.robot.arm, lim[3:], self.opts.dt
+            self.robot,
+            world.z[:3],
+            base_next,
+            world.z_ref[0],
+            world.z_ref[1],
+            world.state.robot.arm,
+            lim[3:],
+            self.opts.dt,
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
         pred = np.tile(np.concatenate([world.z[:3], world.state.robot.arm]), (len(res.states), 1))

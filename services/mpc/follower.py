@@ -1,11 +1,21 @@
 """Alg. 1's follower: in the place of an articulated object the base OCP leads (with Eq. 9's
-attachment term), and the arm follows by IK of the planned TCP at the predicted base pose.
+attachment term), and the arm follows the planned TCP by resolved-rate control.
 
-Seeded at the planned arm posture, the IK stays on the plan's branch however the base moved
-(a warm start from the current arm can drift across branches). The arm's rate is the IK's
-step over one period; when it would exceed the arm's limits, the headroom says how much of
-the reference's pace the arm can keep, so that the reference slows down instead of the grip
-lagging off the handle.
+The TCP's twist V (world-aligned, m/s and rad/s) is the reference TCP's own motion over the
+period (the feed-forward) plus ``gain`` of its error to the reference now per period; the arm's
+rates are what makes the TCP move at V while the base moves at its predicted rate, by damped
+least squares on the arm's Jacobian J_M, with the base's Jacobian J_B:
+
+    qdot = J_M' (J_M J_M' + lambda^2 I)^-1 (V - J_B * base_rate).
+
+The TCP's error then shrinks by about (1 - gain) per period, and the command is a continuous
+function of the state even where the reference's TCP is out of the arm's reach from where the
+base is (the damping trades the error for bounded rates there). Differencing an IK solution
+against the measured arm instead reversed the command at every tick whenever that IK did not
+converge: in Fig. 5b the arm's rate swung between its limits (+-0.5 rad/s) from one tick to the
+next for a third of the door's motion. When the rates would exceed the arm's limits, the
+headroom says how much of the reference's pace the arm can keep, so that the reference slows
+down instead of the grip lagging off the handle.
 """
 
 from __future__ import annotations
@@ -13,13 +23,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
-from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
 
-__all__ = ["ArmFollow", "follow_arm"]
+__all__ = ["FOLLOW_DAMPING", "FOLLOW_GAIN", "ArmFollow", "follow_arm"]
 
-IK = IkOptions(max_iterations=30, damping=1e-4)
+FOLLOW_GAIN = 0.4  # of the TCP's error removed per period
+FOLLOW_DAMPING = 0.05  # lambda of the damped least squares (m, and rad at 1 m)
 
 
 @dataclass(frozen=True)
@@ -31,21 +42,41 @@ class ArmFollow:
     headroom: float
 
 
+def _twist(a: pin.SE3, b: pin.SE3) -> np.ndarray:
+    """The world-aligned displacement (m, rad) that takes pose ``a`` to pose ``b``."""
+    return np.concatenate(
+        [b.translation - a.translation, a.rotation @ pin.log3(a.rotation.T @ b.rotation)]
+    )
+
+
 def follow_arm(
     robot: RobotModel,
+    base_now: np.ndarray,
     base_next: np.ndarray,
+    z_ref_now: np.ndarray,
     z_ref_next: np.ndarray,
     arm_now: np.ndarray,
     limits: np.ndarray,
     dt: float,
+    gain: float = FOLLOW_GAIN,
 ) -> ArmFollow:
-    """The arm's rates that bring the TCP to the reference's next TCP pose from the predicted
-    next base pose ``base_next`` (x, y, theta), over one period ``dt`` (s); ``limits`` (rad/s)
-    per joint."""
-    target = robot.tcp_pose(z_ref_next[:ROBOT_DOF])
-    q0 = np.concatenate([base_next, z_ref_next[BASE_DOF:ROBOT_DOF]])
-    active = np.array([False] * BASE_DOF + [True] * (ROBOT_DOF - BASE_DOF))
-    ik = solve_ik(robot.model, robot.data, robot.tcp_frame, target, q0, IK, active)
-    rate = (ik.q[BASE_DOF:] - np.asarray(arm_now)) / dt
-    excess = float(np.max(np.abs(rate) / limits))
-    return ArmFollow(np.clip(rate, -limits, limits), 1.0 if excess <= 1.0 else 1.0 / excess)
+    """The arm's rates (rad/s) for the period ``dt`` (s) from the base's pose now
+    (``base_now``, x y theta) and predicted (``base_next``), the reference now and next (its
+    first 9 coordinates), and the measured arm ``arm_now``; ``limits`` (rad/s) per joint."""
+    ref_now = robot.tcp_pose(np.asarray(z_ref_now[:ROBOT_DOF]))
+    ref_next = robot.tcp_pose(np.asarray(z_ref_next[:ROBOT_DOF]))
+    q = np.concatenate([base_now, arm_now])
+    pin.computeJointJacobians(robot.model, robot.data, q)
+    pin.updateFramePlacements(robot.model, robot.data)
+    tcp = robot.data.oMf[robot.tcp_frame]
+    J = pin.getFrameJacobian(
+        robot.model, robot.data, robot.tcp_frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+    )
+    wanted = (_twist(ref_now, ref_next) + gain * _twist(tcp, ref_now)) / dt
+    base_rate = (np.asarray(base_next) - np.asarray(base_now)) / dt
+    J_base, J_arm = J[:, :BASE_DOF], J[:, BASE_DOF:ROBOT_DOF]
+    rhs = wanted - J_base @ base_rate
+    rate = J_arm.T @ np.linalg.solve(J_arm @ J_arm.T + FOLLOW_DAMPING**2 * np.eye(6), rhs)
+    # scaled as a whole past the limits, not clipped joint by joint: the TCP keeps its direction
+    excess = max(1.0, float(np.max(np.abs(rate) / limits)))
+    return ArmFollow(rate / excess, 1.0 / excess)

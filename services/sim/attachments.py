@@ -81,7 +81,12 @@ def settle_height(
             and np.all(local[:2] >= obj.container.min[:2])
             and np.all(local[:2] <= obj.container.max[:2])
         ):
-            surfaces.extend((float(obj.container.min[2]), *obj.container.surface_heights))
+            surfaces.append(float(obj.container.min[2]))
+            surfaces.extend(
+                shelf.height
+                for shelf in obj.container.surfaces
+                if np.all(local[:2] >= shelf.min) and np.all(local[:2] <= shelf.max)
+            )
         for height in surfaces:
             world = pose.translation[2] + height
             if best < world <= bottom + slack:

@@ -1,0 +1,222 @@
+"""The scene file's format, as pydantic models: what a user writes to describe a household.
+
+Every model refuses unknown keys (a misspelt key is an error, not a silently ignored one) and
+checks shapes and ranges, so that an error names its key (``objects[2].support.height``) and
+the file. :func:`read_scene_file` turns YAML into a :class:`SceneFile`; ``services.core.scene``
+builds the models and shapes from it, and ``smmp scene check FILE`` runs both.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+__all__ = [
+    "ArticulatedEntry",
+    "ContainerEntry",
+    "MovableEntry",
+    "ObjectEntry",
+    "RobotEntry",
+    "SceneFile",
+    "SceneFileError",
+    "SupportEntry",
+    "SurfaceEntry",
+    "WallEntry",
+    "read_scene_file",
+]
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Length = Annotated[float, Field(gt=0, allow_inf_nan=False)]  # m
+Vec2 = Annotated[list[Finite], Field(min_length=2, max_length=2)]
+Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
+Name = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=64)]
+
+
+class _Entry(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class SceneFileError(ValueError):
+    """A scene file that does not validate: ``errors`` lists each as ``(key, message)``."""
+
+    def __init__(self, path: Path, errors: list[tuple[str, str]]) -> None:
+        lines = "\n".join(f"  {key}: {message}" for key, message in errors)
+        super().__init__(f"{path}: {len(errors)} error(s)\n{lines}")
+        self.path, self.errors = path, errors
+
+
+class RobotEntry(_Entry):
+    """The robot: its URDF and collision spheres (paths as for objects) and its start."""
+
+    urdf: str = "ridgeback_ur5e.urdf"
+    spheres: str = "ridgeback_ur5e_spheres.yaml"
+    base: Vec3 = Field(description="x, y (m), theta (rad) at the start")
+    arm: Annotated[list[Finite], Field(min_length=6, max_length=6)] = Field(
+        description="the arm's six joints at the start (rad)"
+    )
+
+
+class BoundsEntry(_Entry):
+    """The room's extent in x and y (m)."""
+
+    min: Vec2
+    max: Vec2
+
+    @model_validator(mode="after")
+    def _ordered(self) -> BoundsEntry:
+        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
+            raise ValueError(f"min {self.min} must be below max {self.max} in x and y")
+        return self
+
+
+class PoseEntry(_Entry):
+    """A pose: position (m) and roll, pitch, yaw (rad)."""
+
+    xyz: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    rpy: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+
+class ArticulatedEntry(_Entry):
+    """An articulated object: its joint, the link the gripper takes, the joint values the place
+    targets ``open`` and ``closed`` name (rad), and the thresholds of the facts."""
+
+    joint: str
+    handle: str
+    open: Finite
+    closed: Finite
+    open_above: Finite
+    closed_below: Finite
+
+    @model_validator(mode="after")
+    def _thresholds(self) -> ArticulatedEntry:
+        lo, hi = sorted((self.open, self.closed))
+        if not lo <= self.closed_below <= self.open_above <= hi:
+            raise ValueError(
+                "expected closed <= closed_below <= open_above <= open (or the reverse), got "
+                f"closed {self.closed}, closed_below {self.closed_below}, "
+                f"open_above {self.open_above}, open {self.open}"
+            )
+        return self
+
+
+class SurfaceEntry(_Entry):
+    """A shelf inside a container at ``height`` (object frame, m), over [min, max] in x, y
+    (the container's footprint when left out)."""
+
+    height: Finite
+    min: Vec2 | None = None
+    max: Vec2 | None = None
+
+
+class ContainerEntry(_Entry):
+    """A container's interior volume (object frame, m) and its shelves."""
+
+    min: Vec3
+    max: Vec3
+    surfaces: list[SurfaceEntry] = Field(default_factory=list, max_length=16)
+
+    @model_validator(mode="after")
+    def _inside(self) -> ContainerEntry:
+        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
+            raise ValueError(f"min {self.min} must be below max {self.max}")
+        for k, s in enumerate(self.surfaces):
+            if not self.min[2] < s.height < self.max[2]:
+                raise ValueError(f"surfaces[{k}].height {s.height} is outside the volume")
+        return self
+
+
+class SupportEntry(_Entry):
+    """A support's top at ``height`` (object frame, m) over the footprint [min, max] in x, y."""
+
+    height: Length
+    min: Vec2
+    max: Vec2
+
+    @model_validator(mode="after")
+    def _ordered(self) -> SupportEntry:
+        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
+            raise ValueError(f"min {self.min} must be below max {self.max}")
+        return self
+
+
+class MovableEntry(_Entry):
+    """A movable upright cylinder: half its height and its radius (m)."""
+
+    half_height: Length
+    radius: Length
+
+
+class ObjectEntry(_Entry):
+    """One object: its PDDL name, URDF, pose, initial joints, and what it affords."""
+
+    name: Name
+    urdf: str
+    pose: PoseEntry = Field(default_factory=PoseEntry)
+    joints: dict[str, Finite] = Field(default_factory=dict, max_length=16)
+    articulated: ArticulatedEntry | None = None
+    container: ContainerEntry | None = None
+    support: SupportEntry | None = None
+    movable: MovableEntry | None = None
+
+    @model_validator(mode="after")
+    def _affordances(self) -> ObjectEntry:
+        if self.movable is not None and any(
+            a is not None for a in (self.articulated, self.container, self.support)
+        ):
+            raise ValueError(
+                "a movable object cannot also be articulated, a container or a support"
+            )
+        return self
+
+
+class WallEntry(_Entry):
+    """A wall: its name, the centre of its inner face's line (m), its length (m) and yaw."""
+
+    name: Name
+    center: Vec2
+    length: Length
+    yaw: Finite = 0.0
+
+
+class SceneFile(_Entry):
+    """A household: its name, the robot, the room's bounds, the objects and the walls."""
+
+    name: Name
+    robot: RobotEntry
+    bounds: BoundsEntry
+    objects: list[ObjectEntry] = Field(default_factory=list, max_length=64)
+    walls: list[WallEntry] = Field(default_factory=list, max_length=64)
+
+    @model_validator(mode="after")
+    def _unique(self) -> SceneFile:
+        names = [o.name for o in self.objects]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ValueError(f"object names used twice: {twice}")
+        return self
+
+
+def _key(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(file)"
+
+
+def read_scene_file(path: Path) -> SceneFile:
+    """The validated contents of the scene file at ``path``; raises :class:`SceneFileError`
+    with every error by its key."""
+    try:
+        raw = yaml.safe_load(Path(path).read_text())
+    except yaml.YAMLError as err:
+        raise SceneFileError(path, [("(file)", f"not YAML: {err}")]) from None
+    if not isinstance(raw, dict):
+        raise SceneFileError(path, [("(file)", "a scene is a mapping: name, robot, bounds, ...")])
+    try:
+        return SceneFile.model_validate(raw)
+    except ValidationError as err:
+        errors = [(_key(e["loc"]), e["msg"].removeprefix("Value error, ")) for e in err.errors()]
+        raise SceneFileError(path, errors) from None
