@@ -238,3 +238,42 @@ def test_a_can_is_picked_from_anywhere_on_a_support(scene, planner, support, kin
         _assert_grasps_the_cylinder(
             tcp, poses["tea_can"], scene.object("tea_can").movable.half_height
         )
+
+
+@pytest.mark.slow
+def test_another_room_two_cans_of_one_urdf_picked_and_placed_across_it():
+    """The cabinet on another wall, a turned desk, two cans sharing a URDF (and so its link's
+    name), three supports: each can from its support to another one, then the door opened."""
+    from pathlib import Path
+
+    from services.sim.world import World
+
+    scene = load_scene(Path(__file__).parent / "scenes" / "flat.yaml")
+    planner = MotionPlanner(scene)
+    world = World(scene, check_contacts=True)
+    steps = [
+        ("pick", "tea_can", None),
+        ("place", "tea_can", "tea_table"),
+        ("pick", "coffee_can", None),
+        ("place", "coffee_can", "desk"),
+        ("pick", "cabinet", None),
+        ("place", "cabinet", "open"),
+    ]
+    for action, name, target in steps:
+        out = planner.plan(action, name, target, world.ground_truth())
+        x = np.asarray(out.trajectory.positions[-1])
+        world.set_configuration(x[:3], x[3:9])
+        obj = scene.object(name)
+        if action == "pick":
+            world.attach(name, None, tolerance=0.01)
+        elif out.trajectory.articulated:
+            world.joints[name][obj.articulated.joint] = x[9]
+            world._moved(name)
+            world.detach(name)
+        else:
+            world.detach(name)
+            local = scene.object(target).pose.actInv(world.poses[name].translation)
+            top = scene.object(target).support
+            assert np.all(local[:2] > top.min) and np.all(local[:2] < top.max)
+            assert abs(local[2] - top.height - obj.movable.half_height) < 1e-6
+    assert world.joints["cabinet"]["door_joint"] == pytest.approx(1.5708, abs=0.02)

@@ -6,13 +6,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from schemas import AddPedestrian
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.barrier import Barrier
 from services.mpc.controller import Controller, PlanReplay, TickOutput
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
+from services.mpc.terms import Pedestrians
 from services.perception.tracker import Tracker
+from services.sim.interventions import apply_intervention
 from tests.harness.fig5 import run_scenario, setup
 
 
@@ -78,6 +81,50 @@ def test_fig5_plain_tracking_collides_and_the_mpc_avoids(controller, action):
         arm = np.array(run.commands)[:, 3:]
         bound = ACCELERATION[3:] * MpcOptions().dt
         assert np.all(np.abs(np.diff(arm, axis=0)) < 0.9 * bound)
+
+
+# Fig. 5a's pedestrian and five more around the robot's way to the closet (m, m/s)
+CROWD = [
+    ((-0.8, 4.2), (0.1, 0.35)),
+    ((0.3, 7.4), (0.0, -0.3)),
+    ((1.0, 3.2), (-0.05, 0.3)),
+    ((-2.4, 4.0), (0.0, 0.0)),
+    ((2.6, 4.4), (-0.2, 0.05)),
+    ((-0.3, 7.2), (0.1, 0.0)),
+]
+
+
+def test_the_ocp_models_every_pedestrian_of_a_crowd_nearest_first(controller):
+    """Six pedestrians around the robot are six predicted cylinders in the OCP (it used to
+    model the nearest two), nearest first."""
+    world, trajectory = setup("pick")
+    for k, ((px, py), (vx, vy)) in enumerate(CROWD):
+        apply_intervention(
+            world,
+            AddPedestrian(kind="add_pedestrian", id=f"p{k}", position=[px, py], velocity=[vx, vy]),
+        )
+    state = Tracker().update(world.ground_truth())
+    term = next(t for t in controller.whole.ocp.terms if isinstance(t, Pedestrians))
+    controller.start("crowd", trajectory)
+    z = np.concatenate([state.robot.base, state.robot.arm])
+    times = np.arange(3) * 0.05
+    w = controller._world(state, z, controller.action.reference.at(times), times)
+    slots = term.values(w)[0].reshape(term.count, 3)
+    live = slots[slots[:, 0] < 100]
+    assert len(live) == len(CROWD)
+    distances = np.hypot(live[:, 0] - z[0], live[:, 1] - z[1])
+    assert np.all(np.diff(distances) >= 0)
+    controller.cancel()
+
+
+@pytest.mark.slow
+def test_a_crowd_of_six_is_avoided_where_plain_tracking_walks_into_it(controller):
+    plain = run_scenario("pick", None, "plain", limit_s=25, crowd=CROWD)
+    assert plain.min_distance < 0, "without the MPC a sphere enters a pedestrian"
+    run = run_scenario("pick", controller, "mpc", limit_s=60, crowd=CROWD)
+    assert run.min_distance > 0, f"a sphere came within {run.min_distance:.3f} m"
+    assert not [c for c in run.contacts if "pedestrian" in c]
+    assert run.success, run.reason
 
 
 def test_no_fresh_state_means_a_safe_stop_within_the_limits(controller):

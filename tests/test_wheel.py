@@ -114,7 +114,10 @@ def test_smmp_scene_check_from_the_installed_package(installed):
     bad.write_text("name: bad\nrobot: {urdf: ridgeback_ur5e.urdf}\n")
     refused = installed.run(installed.bin("smmp"), "scene", "check", str(bad))
     assert refused.returncode == 1
-    assert "missing key 'spheres'" in refused.stderr and str(bad) in refused.stderr
+    # every missing key, by its name (the robot's spheres have a default)
+    for key in ("robot.base", "robot.arm", "bounds"):
+        assert f"{key}: Field required" in refused.stderr, refused.stderr
+    assert str(bad) in refused.stderr
 
 
 def test_smmp_up_check_from_outside_the_checkout(installed):

@@ -156,10 +156,20 @@ class SceneObject:
             q[self.model.joints[self.model.getJointId(name)].idx_q] = value
         return q
 
+    @property
+    def root_link(self) -> str:
+        """The URDF's root body (the object's frame)."""
+        return next(
+            f.name for f in self.model.frames if f.type == pin.FrameType.BODY and f.parentJoint == 0
+        )
+
     def link_pose(self, link: str, pose: pin.SE3, joints: dict[str, float]) -> pin.SE3:
-        """World pose of ``link`` with the object's root at ``pose`` (m, rad)."""
+        """World pose of ``link`` with the object's root at ``pose`` (m, rad); the object's own
+        name names its root body (two cans may share one URDF, and its link's name)."""
         if not self.model.existFrame(link):
-            raise SceneError(f"{self.name} has no link {link!r}")
+            if link != self.name:
+                raise SceneError(f"{self.name} has no link {link!r}")
+            link = self.root_link
         pin.framesForwardKinematics(self.model, self.data, self.q_of(joints))
         return pose * self.data.oMf[self.model.getFrameId(link)]
 

@@ -38,7 +38,7 @@ class MpcOptions:
     # furniture faces guard only against deviations: the planner keeps its own clearance
     furniture_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 50.0, 0.0))
     attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
-    max_pedestrians: int = 2
+    max_pedestrians: int = 8  # the nearest, predicted (Eq. 6); more are left to the next ticks
     max_walls: int = 4
     max_furniture: int = 3
     # the paper gives no acceleration limits. Every command, braking included, changes by at

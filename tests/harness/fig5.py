@@ -84,12 +84,18 @@ def run_scenario(
     mode: str = "mpc",
     limit_s: float = 60.0,
     options: MpcOptions | None = None,
+    crowd: list[tuple[tuple[float, float], tuple[float, float]]] | None = None,
 ) -> Run:
+    """The scenario in closed loop; ``crowd``: the pedestrians' starts and velocities (m, m/s),
+    Fig. 5's one by default. ``Run.sphere_distances``: per sphere, to the nearest of them."""
     world, trajectory = setup(action)
-    (px, py), (vx, vy) = FIG5[action]
-    apply_intervention(
-        world, AddPedestrian(kind="add_pedestrian", id="p", position=[px, py], velocity=[vx, vy])
-    )
+    for k, ((px, py), (vx, vy)) in enumerate(crowd or [FIG5[action]]):
+        apply_intervention(
+            world,
+            AddPedestrian(
+                kind="add_pedestrian", id=f"p{k}", position=[px, py], velocity=[vx, vy]
+            ),
+        )
     tracker = Tracker()
     ref = Reference(trajectory)
     run = Run(f"{action}-{mode}")
@@ -127,12 +133,17 @@ def run_scenario(
         for _ in range(per_tick):
             report = world.step(SIM_DT)
             run.contacts += [f"{c.a}|{c.b}" for c in report.contacts]
-        ped = world.pedestrians["p"]
         centres = world.robot.sphere_centers(world.q)
         run.sphere_distances.append(
-            np.linalg.norm(centres[:, :2] - ped.position, axis=1)
-            - world.robot.sphere_radii
-            - ped.radius
+            np.min(
+                [
+                    np.linalg.norm(centres[:, :2] - ped.position, axis=1)
+                    - world.robot.sphere_radii
+                    - ped.radius
+                    for ped in world.pedestrians.values()
+                ],
+                axis=0,
+            )
         )
         if done:
             break
