@@ -92,9 +92,7 @@ def run_scenario(
     for k, ((px, py), (vx, vy)) in enumerate(crowd or [FIG5[action]]):
         apply_intervention(
             world,
-            AddPedestrian(
-                kind="add_pedestrian", id=f"p{k}", position=[px, py], velocity=[vx, vy]
-            ),
+            AddPedestrian(kind="add_pedestrian", id=f"p{k}", position=[px, py], velocity=[vx, vy]),
         )
     tracker = Tracker()
     ref = Reference(trajectory)
