@@ -240,6 +240,17 @@ def test_a_can_is_picked_from_anywhere_on_a_support(scene, planner, support, kin
         )
 
 
+def _plan_as_the_executive_retries(planner, action, name, target, world):
+    """Up to three plans, as the executive makes them: each retry with the next random seed."""
+    failures = []
+    for attempt in range(3):
+        try:
+            return planner.plan(action, name, target, world.ground_truth(), rng_seed=attempt)
+        except PlanFailure as failure:
+            failures.append(failure.reason)
+    raise AssertionError(f"{action} {name} {target}: {failures}")
+
+
 @pytest.mark.slow
 def test_another_room_two_cans_of_one_urdf_picked_and_placed_across_it():
     """The cabinet on another wall, a turned desk, two cans sharing a URDF (and so its link's
@@ -260,7 +271,7 @@ def test_another_room_two_cans_of_one_urdf_picked_and_placed_across_it():
         ("place", "cabinet", "open"),
     ]
     for action, name, target in steps:
-        out = planner.plan(action, name, target, world.ground_truth())
+        out = _plan_as_the_executive_retries(planner, action, name, target, world)
         x = np.asarray(out.trajectory.positions[-1])
         world.set_configuration(x[:3], x[3:9])
         obj = scene.object(name)

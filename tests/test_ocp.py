@@ -42,7 +42,9 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     z = np.concatenate([[1.0, 2.0, 0.4], rng.uniform(-1, 1, 6)])
     u_prev, u = rng.uniform(-0.3, 0.3, 9), rng.uniform(-0.3, 0.3, 9)
     z_ref = z + rng.normal(scale=0.05, size=9)
-    peds = np.array([[1.6, 2.3, 0.25], [5.0, 5.0, 0.25]][: o.max_pedestrians])
+    # one pedestrian near the robot, the rest of the slots farther off
+    peds = np.array([[1.6, 2.3, 0.25]] + [[5.0 + k, 5.0, 0.25] for k in range(o.max_pedestrians)])
+    peds = peds[: o.max_pedestrians]
     walls = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, -4.0], [0.0, -1.0, -4.0]])
     furniture = np.array(
         [

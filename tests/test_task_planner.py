@@ -161,6 +161,9 @@ def test_an_action_that_keeps_failing_fails_the_goal(scene, domain, fd):
     status = Executive(domain, fd, ports).run(_goal("g", FIG6_GOAL))
     assert status.status is GoalState.failed
     assert "pick cabinet failed 3 times" in status.reason
+    # each retry asks the motion planner for other random base placements
+    seeds = [r.seed for r in ports.requests if r.action == "pick" and r.object == "cabinet"]
+    assert seeds == [0, 1, 2]
 
 
 def test_goals_survive_on_disk(tmp_path, caplog):

@@ -190,7 +190,7 @@ class Executive:
             status.progress = done / (done + len(remaining))
             self._update(status)
             try:
-                self.run_action(status, action)
+                self.run_action(status, action, attempt=failures)
             except ActionFailed as err:
                 failures += 1
                 self.ports.emit("warning", f"{action} failed: {err}", status.id)
@@ -240,10 +240,11 @@ class Executive:
         self._adopt(status, plan, "replan")
         return list(plan.actions)
 
-    def run_action(self, status: GoalStatus, action: Action) -> None:
+    def run_action(self, status: GoalStatus, action: Action, attempt: int = 0) -> None:
         """Run one action of the goal: plan its motion from the tracked world, execute it on the
         MPC, and close or open the gripper at its end. Raises :class:`ActionFailed` saying which
-        step failed and why."""
+        step failed and why. ``attempt`` (0 the first time) seeds the motion planner's random
+        base placements, so that a retry samples other ones instead of the same again."""
         name = action.args[0]
         target = action.args[1] if len(action.args) > 1 else None
         target = POSE_TARGETS.get(target, target) if target else None
@@ -259,6 +260,7 @@ class Executive:
             target=target,
             world=self.ports.world(self.changed_at + 0.01),
             timeout=self.options.motion_timeout,
+            seed=attempt,
         )
         reply = self.ports.plan_motion(request)
         if not reply.ok:

@@ -45,6 +45,7 @@ class ReplayPorts:
         # (action label, occurrence, fraction of its duration, intervention)
         self.hooks: list[tuple[str, int, float, Intervention]] = []
         self.fail_motion: set[str] = set()  # "pick x" labels whose motion plan is refused
+        self.requests: list[MotionPlanRequest] = []
         self.runs: dict[str, int] = {}
         self.current: str | None = None
         self.applied: list[str] = []
@@ -71,6 +72,7 @@ class ReplayPorts:
         return FactSet(stamp=self.sim.time, version=len(self.events), facts=facts)
 
     def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply:
+        self.requests.append(request)
         label = f"{request.action} {request.object}"
         if label in self.fail_motion:
             return MotionPlanReply(
@@ -79,7 +81,9 @@ class ReplayPorts:
                 error=MotionPlanError(kind="infeasible", reason="refused by the test double"),
             )
         try:
-            out = self.planner.plan(request.action, request.object, request.target, request.world)
+            out = self.planner.plan(
+                request.action, request.object, request.target, request.world, rng_seed=request.seed
+            )
         except PlanFailure as f:
             return MotionPlanReply(
                 request_id=request.request_id,
