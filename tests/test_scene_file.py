@@ -44,6 +44,9 @@ BROKEN = {
         height=2.0
     ),
     "objects[1].name": lambda s: s["objects"][1].update(name="Tea Table"),
+    "objects[0].container.surfaces[0]": lambda s: s["objects"][0]["container"]["surfaces"][
+        0
+    ].update(min=[0.2, 0.0], max=[-0.2, 0.3]),
     "walls[0].length": lambda s: s["walls"][0].update(length=0),
 }
 

@@ -39,6 +39,12 @@ class _Entry(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+def _below(lo: list[float] | None, hi: list[float] | None) -> None:
+    """Refuse an extent whose ``lo`` is not below its ``hi`` on every axis."""
+    if lo is not None and hi is not None and not all(a < b for a, b in zip(lo, hi, strict=True)):
+        raise ValueError(f"min {lo} must be below max {hi} on every axis")
+
+
 class SceneFileError(ValueError):
     """A scene file that does not validate: ``errors`` lists each as ``(key, message)``."""
 
@@ -67,8 +73,7 @@ class BoundsEntry(_Entry):
 
     @model_validator(mode="after")
     def _ordered(self) -> BoundsEntry:
-        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
-            raise ValueError(f"min {self.min} must be below max {self.max} in x and y")
+        _below(self.min, self.max)
         return self
 
 
@@ -110,6 +115,11 @@ class SurfaceEntry(_Entry):
     min: Vec2 | None = None
     max: Vec2 | None = None
 
+    @model_validator(mode="after")
+    def _ordered(self) -> SurfaceEntry:
+        _below(self.min, self.max)
+        return self
+
 
 class ContainerEntry(_Entry):
     """A container's interior volume (object frame, m) and its shelves."""
@@ -120,8 +130,7 @@ class ContainerEntry(_Entry):
 
     @model_validator(mode="after")
     def _inside(self) -> ContainerEntry:
-        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
-            raise ValueError(f"min {self.min} must be below max {self.max}")
+        _below(self.min, self.max)
         for k, s in enumerate(self.surfaces):
             if not self.min[2] < s.height < self.max[2]:
                 raise ValueError(f"surfaces[{k}].height {s.height} is outside the volume")
@@ -137,8 +146,7 @@ class SupportEntry(_Entry):
 
     @model_validator(mode="after")
     def _ordered(self) -> SupportEntry:
-        if not all(a < b for a, b in zip(self.min, self.max, strict=True)):
-            raise ValueError(f"min {self.min} must be below max {self.max}")
+        _below(self.min, self.max)
         return self
 
 

@@ -22,8 +22,10 @@ from services.motion_planner.vkc import Vkc
 __all__ = [
     "ARM_MOUNT_X",
     "ARM_POSTURES",
+    "DEFAULT_ANNULUS",
     "VERTICAL",
     "GoalConfig",
+    "approach_pitch",
     "arm_base",
     "base_placements",
     "find_goal",
@@ -37,6 +39,7 @@ ARM_POSTURES = (
     np.array([0.0, -0.9, 1.9, -1.0, 1.57, 0.0]),
 )
 ARM_MOUNT_X = 0.25  # m, the arm's base ahead of the base centre
+DEFAULT_ANNULUS = (0.45, 0.85)  # m from the arm's base: where bases are sampled at most
 VERTICAL = 0.26  # an approach whose horizontal part is shorter than this comes from above
 IK_OPTIONS = IkOptions(
     max_iterations=150, damping=1e-4, position_tolerance=2e-4, rotation_tolerance=2e-3
@@ -76,7 +79,7 @@ def base_placements(
     rng: np.random.Generator,
     samples: int = 120,
     keep: int = 12,
-    reach: tuple[float, float] = (0.45, 0.85),
+    reach: tuple[float, float] = DEFAULT_ANNULUS,
     cone: float = 1.2,
 ) -> list[np.ndarray]:
     """Base poses [x, y, theta] from which the arm can reach ``target``, best first.
@@ -115,8 +118,8 @@ def base_placements(
 POSTURE_CONE = np.radians(70.0)  # a posture whose approach pitch is this near the goal's is tried
 
 
-def _pitch(axis: np.ndarray) -> float:
-    """The angle (rad) of ``axis`` below the horizontal."""
+def approach_pitch(axis: np.ndarray) -> float:
+    """The angle (rad) of an approach ``axis`` below the horizontal."""
     return float(np.arcsin(np.clip(-axis[2], -1.0, 1.0)))
 
 
@@ -126,13 +129,13 @@ def _postures_for(vkc: Vkc, final: FrameGoal) -> list[np.ndarray]:
     its order."""
     if final.frame != vkc.tcp_frame:
         return list(ARM_POSTURES)
-    goal = _pitch(final.target.rotation[:, 2])
+    goal = approach_pitch(final.target.rotation[:, 2])
     x = np.zeros(vkc.nq)
     near, far = [], []
     for arm in ARM_POSTURES:
         x[BASE_DOF:ROBOT_DOF] = arm
         tcp = vkc.kinematics(x).frame_pose(vkc.tcp_frame)
-        (near if abs(_pitch(tcp.rotation[:, 2]) - goal) < POSTURE_CONE else far).append(arm)
+        (near if abs(approach_pitch(tcp.rotation[:, 2]) - goal) < POSTURE_CONE else far).append(arm)
     return near + far
 
 

@@ -59,6 +59,7 @@ class HandModel:
         if not any(s.link == SWEPT_LINK for s in shapes):
             raise ValueError(f"{robot.urdf}: no {SWEPT_LINK} collision shape for the hand model")
         self.shapes = tuple(shapes)
+        self._radii = [bounding_radius(s.shape) for s in shapes]
         body = next(s for s in shapes if s.link == "gripper_link")
         if not isinstance(body.shape, coal.Box):
             raise ValueError(f"{robot.urdf}: the gripper body must be a box")
@@ -70,9 +71,16 @@ class HandModel:
         object grasped included: the fingers straddle it, the palm must stay off it), and the
         pair."""
         worst, label = np.inf, ""
-        for hand in self.shapes:
+        centres = np.array([s.placement.translation for s in scene]).reshape(-1, 3)
+        radii = np.array([bounding_radius(s.shape) for s in scene])
+        for hand, hand_radius in zip(self.shapes, self._radii, strict=True):
             placement = tcp * hand.in_tcp
-            for shape in scene:
+            # bounding spheres: a pair cannot be nearer than this, so most need no coal query
+            bound = np.linalg.norm(centres - placement.translation, axis=1) - radii - hand_radius
+            for k in np.argsort(bound):
+                if bound[k] >= worst:
+                    break
+                shape = scene[k]
                 d = pair_distance(hand.shape, placement, shape.shape, shape.placement).distance
                 if d < worst:
                     worst, label = d, f"{hand.link}|{shape.owner}/{shape.link}"

@@ -19,11 +19,10 @@ import pinocchio as pin
 
 from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
-from services.motion_planner.goal_ik import ARM_MOUNT_X, ARM_POSTURES
+from services.motion_planner.goal_ik import ARM_MOUNT_X, ARM_POSTURES, DEFAULT_ANNULUS
 
-__all__ = ["DEFAULT_ANNULUS", "ReachabilityMap", "reachability_of"]
+__all__ = ["ReachabilityMap", "reachability_of"]
 
-DEFAULT_ANNULUS = (0.45, 0.85)  # m from the arm's base: where bases are sampled at most
 REACH_MARGIN = 0.05  # m kept inside the farthest reachable distance
 _IK = IkOptions(max_iterations=120, damping=1e-4, position_tolerance=1e-3, rotation_tolerance=1e-2)
 

@@ -18,9 +18,14 @@ from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.motion_planner.base_path import plan_base_path
 from services.motion_planner.collisions import CollisionModel
-from services.motion_planner.goal_ik import base_placements, find_goal
+from services.motion_planner.goal_ik import (
+    DEFAULT_ANNULUS,
+    approach_pitch,
+    base_placements,
+    find_goal,
+)
 from services.motion_planner.goals import FrameGoal, GoalSet
-from services.motion_planner.reachability import DEFAULT_ANNULUS, ReachabilityMap
+from services.motion_planner.reachability import ReachabilityMap
 from services.motion_planner.vkc import Vkc
 
 __all__ = [
@@ -85,8 +90,7 @@ def seed_path(
     assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
     annulus = DEFAULT_ANNULUS
     if reach is not None and final.frame == vkc.tcp_frame:
-        axis = final.target.rotation[:, 2]
-        pitch = float(np.arcsin(np.clip(-axis[2], -1.0, 1.0)))
+        pitch = approach_pitch(final.target.rotation[:, 2])
         annulus = reach.annulus(pitch, float(final.target.translation[2]))
     bases = base_placements(final.target, approach, keys0[-1], collisions, rng, reach=annulus)
     found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
