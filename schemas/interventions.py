@@ -11,7 +11,7 @@ from schemas.geometry import Quaternion
 from schemas.limits import MAX_WAYPOINTS, Text
 
 # What a person can do to a household: numbers finite and within physical reach, lists short.
-# (The simulator checks positions against the scene's own bounds and joints against their
+# (The simulator checks floor positions against the scene's own bounds and joints against their
 # limits; these bounds keep absurd values from reaching any arithmetic at all.)
 REACH = 1000.0  # m: no household coordinate is further from the origin
 Coordinate = Annotated[float, Field(ge=-REACH, le=REACH, allow_inf_nan=False)]

@@ -239,6 +239,20 @@ def test_pedestrian_walks_its_waypoints_and_stops(scene):
         (SetJoint(kind="set_joint", object="desk", value=1.0), "no articulated joint"),
         (AddPedestrian(kind="add_pedestrian", id="p", position=[1.0, 0.0]), "inside the robot"),
         (RemovePedestrian(kind="remove_pedestrian", id="ghost"), "unknown pedestrian"),
+        (
+            MoveObject(kind="move_object", object="tea_can", position=[30.0, 0.0, 0.8]),
+            "outside the room",
+        ),
+        (AddPedestrian(kind="add_pedestrian", id="p", position=[0.0, 40.0]), "outside the room"),
+        (
+            AddPedestrian(
+                kind="add_pedestrian",
+                id="p",
+                position=[3.0, 0.0],
+                waypoints=[[3.0, -2.0], [900.0, 0.0]],
+            ),
+            "outside the room",
+        ),
     ],
 )
 def test_interventions_refuse_what_they_must(scene, intervention, reason):

@@ -40,8 +40,21 @@ def _first_overlap(world: World, name: str) -> str | None:
     return f"{name} would be inside {worst[1]} ({-worst[0]:.3f} m deep)"
 
 
+def _inside_the_room(world: World, what: str, point: list[float]) -> None:
+    """Refuse a floor position (x, y in m) outside the scene's bounds: nothing of the household
+    is there, and the planners' grids and the walls' barriers only cover the room."""
+    lo, hi = world.scene.bounds_min[:2], world.scene.bounds_max[:2]
+    xy = np.asarray(point[:2], float)
+    if np.any(xy < lo) or np.any(xy > hi):
+        raise Refused(
+            f"{what} at ({xy[0]:.2f}, {xy[1]:.2f}) is outside the room "
+            f"[{lo[0]:.2f}, {hi[0]:.2f}] x [{lo[1]:.2f}, {hi[1]:.2f}] m"
+        )
+
+
 def _move_object(world: World, cmd: MoveObject) -> str:
     obj = world.object(cmd.object)
+    _inside_the_room(world, cmd.object, cmd.position)
     if world.attachment is not None and world.attachment.object == cmd.object:
         raise Refused(f"the robot holds {cmd.object}; it cannot be moved now")
     if obj.movable is None:
@@ -97,6 +110,9 @@ def _set_joint(world: World, cmd: SetJoint) -> str:
 def _add_pedestrian(world: World, cmd: AddPedestrian) -> str:
     if cmd.id in world.pedestrians:
         raise Refused(f"pedestrian {cmd.id!r} already exists")
+    _inside_the_room(world, f"pedestrian {cmd.id!r}", cmd.position)
+    for i, waypoint in enumerate(cmd.waypoints):
+        _inside_the_room(world, f"pedestrian {cmd.id!r}'s waypoint {i}", waypoint)
     ped = Pedestrian(
         cmd.id,
         np.array(cmd.position, float),
