@@ -17,6 +17,14 @@ from schemas.control import (
     VelocityCommand,
 )
 from schemas.events import Event, Health
+from schemas.floor_plan import (
+    FootprintView,
+    MapView,
+    PredicateView,
+    SceneObjectView,
+    SurfaceView,
+    SwingView,
+)
 from schemas.geometry import Pose
 from schemas.interventions import (
     AddPedestrian,
@@ -116,6 +124,12 @@ ALL_MODELS: tuple[type[Message], ...] = (
     StateView,
     HealthView,
     GoalStatusEvent,
+    FootprintView,
+    SurfaceView,
+    SwingView,
+    SceneObjectView,
+    PredicateView,
+    MapView,
 )
 
 MODELS_BY_ID: dict[str, type[Message]] = {m.schema_id(): m for m in ALL_MODELS}
@@ -136,6 +150,7 @@ __all__ = [
     "ExecuteAction",
     "FactSet",
     "FactsQuery",
+    "FootprintView",
     "GoalAccepted",
     "GoalList",
     "GoalQuery",
@@ -151,6 +166,7 @@ __all__ = [
     "InterventionCommand",
     "InterventionReply",
     "JointState",
+    "MapView",
     "Message",
     "MotionPlanError",
     "MotionPlanReply",
@@ -162,12 +178,16 @@ __all__ = [
     "PlanFailureKind",
     "PlanView",
     "Pose",
+    "PredicateView",
     "RemovePedestrian",
     "RobotState",
+    "SceneObjectView",
     "SetJoint",
     "SolveStats",
     "StateView",
     "StreamEvent",
+    "SurfaceView",
+    "SwingView",
     "TaskPlan",
     "TrackedObject",
     "TrackedPedestrian",

@@ -8,6 +8,7 @@ from pydantic import Field
 
 from schemas.base import Message
 from schemas.events import Event
+from schemas.floor_plan import Point2D
 from schemas.limits import (
     MAX_ACTIONS,
     MAX_FACTS,
@@ -19,6 +20,8 @@ from schemas.limits import (
 )
 from schemas.task import GoalState
 from schemas.world import RobotState, TrackedObject, TrackedPedestrian
+
+MAX_PATH = 2048  # points of a path shown (the planned one is thinned to fit)
 
 __all__ = ["GoalStatusEvent", "GoalView", "HealthView", "PlanView", "StateView", "StreamEvent"]
 
@@ -46,12 +49,22 @@ class GoalView(Message):
 
 
 class StateView(Message):
+    """``/v1/state``: what the robot believes now, what it is doing, and where it means to go.
+
+    ``plan_path``: the base's planned path (x, y in m) of the action being executed;
+    ``prediction``: the MPC's predicted base path over its horizon; ``goal``: the latest goal
+    with its plan history."""
+
     schema_name = "smmp.rest.StateView"
     stamp: float | None = Field(default=None, description="simulation time (s)")
     facts: list[str] = Field(max_length=MAX_FACTS)
     objects: list[TrackedObject] = Field(max_length=MAX_OBJECTS)
     robot: RobotState | None = None
     pedestrians: list[TrackedPedestrian] = Field(max_length=MAX_PEDESTRIANS)
+    goal: GoalView | None = None
+    action_id: str | None = None
+    plan_path: list[Point2D] = Field(default_factory=list, max_length=MAX_PATH)
+    prediction: list[Point2D] = Field(default_factory=list, max_length=MAX_PATH)
 
 
 class HealthView(Message):

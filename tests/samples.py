@@ -16,6 +16,7 @@ from schemas import (
     ExecuteAction,
     FactSet,
     FactsQuery,
+    FootprintView,
     GoalAccepted,
     GoalList,
     GoalQuery,
@@ -30,6 +31,7 @@ from schemas import (
     InterventionCommand,
     InterventionReply,
     JointState,
+    MapView,
     Message,
     MotionPlanError,
     MotionPlanReply,
@@ -40,11 +42,15 @@ from schemas import (
     PedestrianState,
     PlanView,
     Pose,
+    PredicateView,
     RemovePedestrian,
     RobotState,
+    SceneObjectView,
     SetJoint,
     SolveStats,
     StateView,
+    SurfaceView,
+    SwingView,
     TaskPlan,
     TrackedObject,
     TrackedPedestrian,
@@ -77,6 +83,13 @@ PLAN = TaskPlan(
     planning_time=0.01,
 )
 
+FOOTPRINT = FootprintView(
+    owner="desk", link="top", role="furniture", top=0.74, polygon=[[0, 0], [1, 0], [1, 1]]
+)
+SURFACE = SurfaceView(owner="desk", name="top", height=0.74, polygon=[[0, 0], [1, 0], [1, 1]])
+SWING = SwingView(
+    object="cabinet", joint="door_joint", closed=0.0, open=1.6, value=0.0, path=[[0, 0], [1, 1]]
+)
 SAMPLES: list[Message] = [
     POSE,
     JointState(names=["a"], positions=[0.1], velocities=[0.0]),
@@ -133,5 +146,19 @@ SAMPLES: list[Message] = [
     GoalView(id="g1", facts=["(closed cabinet)"], status=GoalState.queued, plans=[], progress=0.0),
     StateView(facts=["(closed cabinet)"], objects=[], robot=ROBOT, pedestrians=[]),
     HealthView(ok=True, services={"sim": True}),
+    FOOTPRINT,
+    SURFACE,
+    SWING,
+    SceneObjectView(name="tea_can", kinds=["movable"], half_height=0.06),
+    PredicateView(name="on", arity=2),
+    MapView(
+        scene="household",
+        bounds=[-1.5, -3.0, 5.0, 3.0],
+        footprints=[FOOTPRINT],
+        surfaces=[SURFACE],
+        swings=[SWING],
+        objects=[SceneObjectView(name="desk", kinds=["support"])],
+        predicates=[PredicateView(name="open", arity=1)],
+    ),
     GoalStatusEvent(goal_id="g1", status=GoalState.executing, current_action="pick", progress=0.5),
 ]

@@ -180,6 +180,89 @@ def test_state_health_and_events(api, doubles):
     assert json.loads(got[0][5:])["message"] == "plan v1"
 
 
+def test_the_map_draws_the_scene_at_the_tracked_state_and_state_shows_the_plan(api, doubles):
+    from schemas import (
+        ActionResult,
+        ExecuteAction,
+        MpcPrediction,
+        SetJoint,
+        TrackedObject,
+        TrackedState,
+    )
+    from services.sim.interventions import apply_intervention
+    from services.sim.world import World
+    from tests.samples import TRAJECTORY
+
+    http, bus = api
+    scene = load_scene("household")
+    world = World(scene, check_contacts=False)
+    apply_intervention(world, SetJoint(kind="set_joint", object="cabinet", value=1.2))
+    apply_intervention(
+        world, MoveObject(kind="move_object", object="tea_can", position=[0.4, 0.1, 0.5])
+    )
+    truth = world.ground_truth()
+    bus.publisher(topics.TRACKED).put(
+        TrackedState(
+            stamp=truth.stamp,
+            robot=truth.robot,
+            objects=[
+                TrackedObject(name=o.name, pose=o.pose, joints=o.joints, last_seen=truth.stamp)
+                for o in truth.objects
+            ],
+            pedestrians=[],
+        )
+    )
+    wait_for(lambda: http.get("/v1/map").json()["stamp"] is not None, 5, "the tracked state")
+    view = http.get("/v1/map").json()
+    assert view["scene"] == "household" and view["bounds"] == [-1.5, -3.0, 5.0, 3.0]
+    roles = {(f["owner"], f["role"]) for f in view["footprints"]}
+    assert {("cabinet", "articulated"), ("cabinet", "furniture"), ("tea_can", "movable")} <= roles
+    assert ("robot", "robot") in roles and ("walls", "wall") in roles
+    (can,) = [f for f in view["footprints"] if f["owner"] == "tea_can"]
+    assert can["circle"][:2] == pytest.approx([0.4, 0.1], abs=1e-6)  # where it was moved
+    (swing,) = view["swings"]
+    assert swing["object"] == "cabinet" and swing["value"] == pytest.approx(1.2)
+    tops = {(s["owner"], s["name"]): s["height"] for s in view["surfaces"]}
+    assert tops[("desk", "top")] > tops[("tea_table", "top")] > 0.3
+    kinds = {o["name"]: o["kinds"] for o in view["objects"]}
+    assert kinds["tea_can"] == ["movable"] and "articulated" in kinds["cabinet"]
+    assert {"on", "open"} <= {p["name"] for p in view["predicates"]}
+
+    bus.publisher(topics.EXECUTE).put(ExecuteAction(action_id="a1", trajectory=TRAJECTORY))
+    bus.publisher(topics.MPC_PREDICTION).put(
+        MpcPrediction(stamp=1.0, action_id="a1", dt=0.1, states=[[1.0, 2.0, 0.0] + [0.0] * 6] * 3)
+    )
+    bus.publisher(topics.GOAL_STATUS).put(
+        GoalStatus(
+            id="g7", facts=["(open cabinet)"], status=GoalState.executing, created=0.0, updated=0.0
+        )
+    )
+    wait_for(lambda: http.get("/v1/state").json()["prediction"], 5, "the prediction")
+    state = http.get("/v1/state").json()
+    assert state["action_id"] == "a1" and state["goal"]["id"] == "g7"
+    assert state["plan_path"][0] == TRAJECTORY.positions[0][:2]
+    assert state["plan_path"][-1] == TRAJECTORY.positions[-1][:2]
+    assert state["prediction"] == [[1.0, 2.0]] * 3
+    bus.publisher(topics.EXECUTE).put(
+        ExecuteAction(action_id="a1", trajectory=TRAJECTORY, cancel=True)
+    )
+    wait_for(lambda: not http.get("/v1/state").json()["plan_path"], 5, "the cancel")
+    assert http.get("/v1/state").json()["prediction"] == []
+    bus.publisher(topics.EXECUTE).put(ExecuteAction(action_id="a2", trajectory=TRAJECTORY))
+    wait_for(lambda: http.get("/v1/state").json()["plan_path"], 5, "the next action")
+    bus.publisher(topics.MPC_RESULT).put(ActionResult(action_id="a2", stamp=2.0, success=True))
+    wait_for(lambda: not http.get("/v1/state").json()["plan_path"], 5, "the action's end")
+
+
+def test_the_console_is_served_at_the_root(api):
+    http, _ = api
+    page = http.get("/")
+    assert page.status_code == 200 and "text/html" in page.headers["content-type"]
+    assert 'src="/console/console.js"' in page.text
+    assert "smmpConsole" in http.get("/console/console.js").text
+    assert "/" not in http.get("/openapi.json").json()["paths"]
+
+
 EXTREMES = [math.nan, math.inf, -math.inf, 1e308, -1e308, 1e200, -0.0, 5e-324, 2**63]
 
 

@@ -93,11 +93,20 @@ def remote(client, doubles):  # noqa: F811
 
 
 @pytest.mark.parametrize(
-    "path", ["/v1/state", "/v1/goals/g1", "/healthz", "/docs", "/openapi.json"]
+    "path", ["/v1/state", "/v1/map", "/v1/goals/g1", "/healthz", "/docs", "/openapi.json"]
 )
 def test_off_loopback_every_route_needs_the_token(remote, path):
     assert remote.get(path).status_code == 401
     assert remote.get(path, headers={"Authorization": "Bearer s3cret"}).status_code != 401
+
+
+def test_off_loopback_the_console_page_loads_without_the_token_and_its_data_does_not(remote):
+    """The page and its scripts hold no data; it asks for the token and sends it itself."""
+    for path in ("/", "/console/console.js", "/console/console.css"):
+        assert remote.get(path).status_code == 200
+    assert remote.get("/console/../routes/state.py").status_code in (401, 404)
+    assert remote.get("/v1/state").status_code == 401
+    assert remote.post("/", json={}).status_code == 401
 
 
 def test_a_non_ascii_token_is_a_401_not_a_500(remote):

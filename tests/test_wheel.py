@@ -88,6 +88,9 @@ def test_the_wheel_carries_the_robots_the_scenes_and_the_domain(installed):
         if f"services/assets/{p.relative_to(REPO_ROOT)}" not in names
     ]
     assert not missing, missing
+    console = {p.name for p in (REPO_ROOT / "services" / "gateway" / "console").iterdir()}
+    assert {"index.html", "console.js", "console.css"} <= console
+    assert {f"services/gateway/console/{n}" for n in console} <= names
     assert not [n for n in names if n.startswith(("tests/", "benchmarks/", "robots/", "pddl/"))]
     metadata = zipfile.ZipFile(installed.wheel).read(
         next(n for n in names if n.endswith(".dist-info/METADATA"))

@@ -9,6 +9,7 @@
     smmp watch                                   live events and goal status
     smmp state                                   facts, tracked objects, robot, pedestrians
     smmp scene check FILE                        validate a scene file
+    smmp plot RECORDING.mcap                     the run's plots from a recording
     smmp bench [NAME...]                         the benchmarks (from a source checkout)
 
 Built on typer; the REST commands speak through :class:`services.client.Client`.

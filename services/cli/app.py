@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from services.cli import api, scene, stack
+from services.cli import api, plot, scene, stack
 from services.client import DEFAULT_URL, Client
 
 __all__ = ["Gateway", "app"]
@@ -52,6 +52,7 @@ app.command("up")(stack.up)
 app.command("router")(stack.router)
 app.command("demo")(stack.demo)
 app.command("bench")(stack.bench)
+app.command("plot")(plot.plot)
 # the REST API
 app.command("goal")(api.goal)
 app.command("state")(api.state)

@@ -61,6 +61,7 @@ def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
             print(f"not healthy: {missing}; see {output / 'logs'}")
             return 1
         print(f"all healthy after {time.monotonic() - start:.0f} s: {', '.join(launcher.alive())}")
+        print(f"console: http://127.0.0.1:{port}/  live 3D view: ws://127.0.0.1:8765 (Foxglove)")
         story = Story(f"http://127.0.0.1:{port}", printer=lambda s: print(s, flush=True))
         story.triggers = fig6_triggers()
         print(f"goal: {' '.join(GOAL)}")

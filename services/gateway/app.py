@@ -5,13 +5,14 @@ from __future__ import annotations
 from fastapi import Depends, FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
+from fastapi.responses import FileResponse, JSONResponse, RedirectResponse
+from fastapi.staticfiles import StaticFiles
 
 from services.bus import RemoteError
 from services.gateway.bridge import GatewayBridge, ServiceUnavailable
 from services.gateway.deps import bearer
-from services.gateway.guard import EdgeGuard
-from services.gateway.routes import events, goals, health, interventions, state
+from services.gateway.guard import CONSOLE_DIR, EdgeGuard
+from services.gateway.routes import events, floor_plan, goals, health, interventions, state
 from services.gateway.settings import GatewaySettings
 
 __all__ = ["create_app"]
@@ -30,9 +31,20 @@ def create_app(bridge: GatewayBridge, settings: GatewaySettings) -> FastAPI:
     app.state.bridge = bridge
     app.state.settings = settings
     app.add_middleware(EdgeGuard, settings=settings)
-    for module in (goals, interventions, state, events, health):
+    for module in (goals, interventions, state, floor_plan, events, health):
         # the EdgeGuard checks the token on every route; this declares it in OpenAPI
         app.include_router(module.router, dependencies=[Depends(bearer)])
+
+    # the console: static files, no data in them (the data routes want the token)
+    app.mount("/console", StaticFiles(directory=CONSOLE_DIR), name="console")
+
+    @app.get("/", include_in_schema=False)
+    def console() -> FileResponse:
+        return FileResponse(CONSOLE_DIR / "index.html")
+
+    @app.get("/console", include_in_schema=False)
+    def console_folder() -> RedirectResponse:
+        return RedirectResponse("/")
 
     @app.exception_handler(RequestValidationError)
     async def named_validation_error(_request: Request, exc: RequestValidationError):

@@ -4,6 +4,7 @@ state, live events for server-sent-event clients, and the services' liveliness."
 from __future__ import annotations
 
 import asyncio
+import functools
 import secrets
 import threading
 from collections import deque
@@ -11,7 +12,9 @@ from dataclasses import dataclass
 from typing import Any, TypeVar
 
 from schemas import (
+    ActionResult,
     Event,
+    ExecuteAction,
     FactSet,
     GoalAccepted,
     GoalQuery,
@@ -21,11 +24,13 @@ from schemas import (
     InterventionCommand,
     InterventionReply,
     Message,
+    MpcPrediction,
     TrackedState,
 )
 from schemas.interventions import Intervention
 from services import topics
 from services.bus import Bus, BusTimeout, RemoteError
+from services.core.robot_model import RobotModel, load_robot
 from services.core.scene import Scene
 from services.gateway.liveness import LivenessTracker, ServiceLiveness
 from services.topics import Service
@@ -33,6 +38,7 @@ from services.topics import Service
 __all__ = ["GatewayBridge", "ServiceUnavailable", "StreamItem"]
 
 R = TypeVar("R", bound=Message)
+PATH_POINTS = 400  # a planned path is thinned to about this many points for the console
 
 
 class ServiceUnavailable(RuntimeError):
@@ -65,6 +71,10 @@ class GatewayBridge:
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
         self.tracked: TrackedState | None = None
+        self.goal_status: GoalStatus | None = None  # the latest goal's, as it changes
+        self.action_id: str | None = None
+        self.plan_path: list[list[float]] = []  # the executed action's base path (m)
+        self.prediction: MpcPrediction | None = None
         self.listeners: list[tuple[asyncio.AbstractEventLoop, asyncio.Queue]] = []
         # ids of another gateway run are not comparable with ours: they carry the run's token
         self.run_token = secrets.token_hex(4)
@@ -74,8 +84,16 @@ class GatewayBridge:
         bus.subscribe(topics.FACTS, self._on_facts)
         bus.subscribe(topics.TRACKED, self._on_tracked)
         bus.subscribe(topics.GOAL_STATUS, self._on_status)
+        bus.subscribe(topics.EXECUTE, self._on_execute)
+        bus.subscribe(topics.MPC_PREDICTION, self._on_prediction)
+        bus.subscribe(topics.MPC_RESULT, self._on_result)
         self.liveness = LivenessTracker(stable_after)
         bus.watch_liveliness("*", self.liveness.on_change)
+
+    @functools.cached_property
+    def robot(self) -> RobotModel:
+        """The robot's model (its spheres drawn on the map), loaded on first use."""
+        return load_robot(self.scene.robot.urdf, self.scene.robot.spheres)
 
     # --- latches and fan-out -------------------------------------------------------------
     def _on_facts(self, facts: FactSet) -> None:
@@ -83,6 +101,25 @@ class GatewayBridge:
 
     def _on_tracked(self, state: TrackedState) -> None:
         self.tracked = state
+
+    def _on_execute(self, execute: ExecuteAction) -> None:
+        if execute.cancel:
+            if execute.action_id == self.action_id:
+                self.action_id, self.plan_path = None, []
+            return
+        rows = execute.trajectory.positions
+        stride = max(1, len(rows) // PATH_POINTS)
+        path = [[row[0], row[1]] for row in rows[::stride]]
+        if rows and (len(rows) - 1) % stride:
+            path.append([rows[-1][0], rows[-1][1]])
+        self.action_id, self.plan_path = execute.action_id, path
+
+    def _on_result(self, result: ActionResult) -> None:
+        if result.action_id == self.action_id:  # done: no plan to show any more
+            self.action_id, self.plan_path = None, []
+
+    def _on_prediction(self, prediction: MpcPrediction) -> None:
+        self.prediction = prediction
 
     def _broadcast(self, kind: str, data: dict[str, Any]) -> None:
         # numbered, remembered and handed to every listener under one lock: ids stay in order
@@ -101,6 +138,7 @@ class GatewayBridge:
         self._broadcast(event.kind, event.model_dump(mode="json"))
 
     def _on_status(self, status: GoalStatus) -> None:
+        self.goal_status = status
         event = GoalStatusEvent(
             goal_id=status.id,
             status=status.status,

@@ -5,11 +5,12 @@ from __future__ import annotations
 from fastapi import APIRouter, Depends, HTTPException, status
 from pydantic import Field
 
-from schemas import GoalAccepted, GoalView, PlanView, parse_fact
+from schemas import GoalAccepted, GoalView, parse_fact
 from schemas.base import Message
 from services.core.goals import GoalError, check_goal
 from services.gateway.bridge import GatewayBridge
 from services.gateway.deps import bridge
+from services.gateway.views import goal_view
 
 router = APIRouter(prefix="/v1/goals", tags=["goals"])
 
@@ -48,22 +49,4 @@ def get_goal(goal_id: str, b: GatewayBridge = Depends(bridge)) -> GoalView:
     goal = b.goal(goal_id)
     if goal is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"unknown goal {goal_id!r}")
-    plans = [
-        PlanView(
-            version=p.version,
-            actions=[str(a) for a in p.actions],
-            reason=p.reason,
-            planning_time=p.planning_time,
-        )
-        for p in goal.plans
-    ]
-    return GoalView(
-        id=goal.id,
-        facts=goal.facts,
-        status=goal.status,
-        reason=goal.reason,
-        plans=plans,
-        current_action=goal.current_action,
-        step=goal.action_index,
-        progress=goal.progress,
-    )
+    return goal_view(goal)

@@ -1,0 +1,139 @@
+"""The console in a real browser against a running stack, and the live 3D view's WebSocket.
+
+The browser is Debian's Chromium (``apt-get install chromium``; ``.ci/run`` installs it),
+driven by Playwright; where no Chromium or no Playwright is found the browser test skips and
+says which. A screenshot of the page is written to ``.artefacts/console.png`` (the README
+shows it)."""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import shutil
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from services.client import Client
+from services.launcher import SERVICES, Launcher, free_endpoint
+from tests.test_recorder import _free_port, _watch_live
+
+pytestmark = [pytest.mark.service, pytest.mark.slow]
+
+ARTEFACTS = Path(os.environ.get("SMMP_TEST_ARTEFACTS", Path(__file__).parent.parent / ".artefacts"))
+GOAL_TIMEOUT = 900.0  # s of wall time for one opening of the cabinet in lockstep
+
+
+def _chromium() -> str | None:
+    for name in (os.environ.get("SMMP_CHROMIUM"), "chromium", "chromium-browser", "google-chrome"):
+        if name and (path := shutil.which(name)):
+            return path
+    return None
+
+
+@pytest.fixture(scope="module")
+def stack(tmp_path_factory) -> Iterator[tuple[str, int]]:
+    tmp = tmp_path_factory.mktemp("console")
+    port, live = int(free_endpoint().rsplit(":", 1)[1]), _free_port()
+    launcher = Launcher(
+        services=SERVICES,
+        scene="household",
+        clock="lockstep",
+        endpoint=free_endpoint(),
+        log_dir=tmp / "logs",
+        env={"SMMP_DATA_DIR": str(tmp / "data"), "SMMP_GATEWAY_PORT": str(port)},
+        extra_args={"recorder": ["--output", str(tmp / "run.mcap"), "--live-port", str(live)]},
+    )
+    launcher.start()
+    stop = threading.Event()
+    supervisor = threading.Thread(target=launcher.supervise, args=(stop,), daemon=True)
+    try:
+        assert launcher.wait_healthy(300) == [], "the stack did not come up"
+        supervisor.start()
+        yield f"http://127.0.0.1:{port}", live
+    finally:
+        stop.set()
+        launcher.shutdown()
+
+
+def test_the_live_view_advertises_and_streams_transforms_and_geometry(stack):
+    _, live = stack
+    wanted = {"foxglove.FrameTransforms", "foxglove.SceneUpdate"}
+    received = asyncio.run(_watch_live(live, wanted, 5.0))
+    assert received.get("foxglove.FrameTransforms", 0) >= 10, received
+    # the geometry is sent once, and again to a viewer that subscribes late
+    assert received.get("foxglove.SceneUpdate", 0) >= 1, received
+
+
+def test_the_console_in_a_browser(stack):
+    chromium = _chromium()
+    if chromium is None:
+        pytest.skip("no Chromium found (apt-get install chromium, or set SMMP_CHROMIUM)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        pytest.skip("Playwright is not installed (pip install playwright)")
+    url, _ = stack
+    rest = Client(url)
+    ARTEFACTS.mkdir(parents=True, exist_ok=True)
+    errors: list[str] = []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=["--no-sandbox"])
+        page = browser.new_page(viewport={"width": 1400, "height": 900})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(url)
+        # the map shows the robot (its spheres) and the can, where /v1/state has them
+        page.wait_for_selector("#robot circle", timeout=30_000)
+        can = page.wait_for_selector("[data-object=tea_can]", timeout=30_000)
+        tracked = {o.name: o for o in rest.state().objects}
+        assert float(can.get_attribute("cx")) == pytest.approx(
+            tracked["tea_can"].pose.position[0], abs=0.05
+        )
+        assert page.locator("#robot circle").count() >= 10
+
+        # a goal from the form: choices from the scene
+        page.select_option("#facts .fact .predicate", "open")
+        options = page.locator("#facts .fact .argument option").all_inner_texts()
+        assert options == ["cabinet"]  # only the articulated object fits (open ?)
+        page.click("#submit-goal")
+        page.wait_for_selector("#goal-summary[data-status=succeeded]", timeout=GOAL_TIMEOUT * 1000)
+        actions = page.locator("#plan-actions li").all_inner_texts()
+        assert any(a.startswith("pick") for a in actions), actions
+        assert page.locator("#plan-history li").count() >= 1
+        assert page.locator("#events li").count() >= 3
+
+        # a pedestrian by pressing on the map and dragging its velocity
+        page.check("input[name=mode][value=pedestrian]")
+        start, end = _screen(page, (-1.0, -2.3)), _screen(page, (-0.4, -2.3))
+        page.mouse.move(*start)
+        page.mouse.down()
+        page.mouse.move(*end, steps=5)
+        page.mouse.up()
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not rest.state().pedestrians:
+            time.sleep(0.2)
+        (person,) = rest.state().pedestrians
+        assert person.id == "person1"
+        assert person.position[1] == pytest.approx(-2.3, abs=0.2)
+        assert person.velocity[0] > 0.1  # the drag went +x
+        page.wait_for_selector("[data-pedestrian=person1]", timeout=10_000)
+        page.screenshot(path=str(ARTEFACTS / "console.png"))
+        browser.close()
+    assert not errors, errors
+
+
+def _screen(page, xy: tuple[float, float]) -> tuple[float, float]:
+    """Where the world point ``xy`` (m) is on the page (px)."""
+    return page.evaluate(
+        """([x, y]) => {
+            const svg = document.getElementById("map");
+            const p = svg.createSVGPoint(); p.x = x; p.y = -y;
+            const q = p.matrixTransform(svg.getScreenCTM());
+            return [q.x, q.y];
+        }""",
+        list(xy),
+    )
