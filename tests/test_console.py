@@ -122,8 +122,88 @@ def test_the_console_in_a_browser(stack):
         assert person.velocity[0] > 0.1  # the drag went +x
         page.wait_for_selector("[data-pedestrian=person1]", timeout=10_000)
         page.screenshot(path=str(ARTEFACTS / "console.png"))
+
+        # the can dragged out of the cabinet onto the desk, then the cabinet closed by its button
+        page.check("input[name=mode][value=move]")
+        target = _desk_spot(page)
+        page.locator("[data-object=tea_can]").hover()
+        page.mouse.down()
+        page.mouse.move(*_screen(page, target), steps=8)
+        page.mouse.up()
+        _until(lambda: _position(rest, "tea_can")[2] > 0.7, "the can on the desk")
+        x, y, _ = _position(rest, "tea_can")
+        assert (x, y) == pytest.approx(target, abs=0.1)
+        page.click("button[data-object=cabinet][data-action=close]")
+        _until(lambda: "(closed cabinet)" in rest.state().facts, "the cabinet closed")
+        assert "(on tea_can desk)" in rest.state().facts
         browser.close()
     assert not errors, errors
+
+
+def _until(predicate, what: str, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def _position(rest: Client, name: str) -> list[float]:
+    return next(o.pose.position for o in rest.state().objects if o.name == name)
+
+
+def _desk_spot(page) -> tuple[float, float]:
+    """The middle of the desk's top, as the page's map has it."""
+    return tuple(
+        page.evaluate(
+            """() => {
+                const s = window.smmpConsole.map.surfaces.find((s) => s.owner === "desk");
+                const n = s.polygon.length;
+                return [s.polygon.reduce((a, p) => a + p[0], 0) / n,
+                        s.polygon.reduce((a, p) => a + p[1], 0) / n];
+            }"""
+        )
+    )
+
+
+def test_the_console_behind_the_token_off_loopback(router, client):
+    """Off loopback the page loads, finds its data refused, asks for the token, and with it
+    shows the room."""
+    import uvicorn
+
+    from services.core.scene import load_scene
+    from services.gateway.app import create_app
+    from services.gateway.bridge import GatewayBridge
+    from services.gateway.settings import GatewaySettings
+
+    chromium = _chromium()
+    if chromium is None:
+        pytest.skip("no Chromium found (apt-get install chromium, or set SMMP_CHROMIUM)")
+    from playwright.sync_api import sync_playwright
+
+    port = _free_port()
+    settings = GatewaySettings(host="0.0.0.0", token="s3cret")  # as bound off loopback
+    app = create_app(GatewayBridge(client, load_scene("household")), settings)
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    _until(lambda: server.started, "the gateway")
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=chromium, args=["--no-sandbox"])
+            page = browser.new_page()
+            page.goto(f"http://127.0.0.1:{port}/")
+            page.wait_for_selector("#token-box:not([hidden])", timeout=10_000)
+            assert page.locator("[data-object=tea_can]").count() == 0
+            page.fill("#token", "s3cret")
+            page.dispatch_event("#token", "change")
+            page.wait_for_selector("[data-object=tea_can]", timeout=10_000)
+            assert page.locator("#scene-name").inner_text() == "household"
+            browser.close()
+    finally:
+        server.should_exit = True
+        thread.join(10)
 
 
 def _screen(page, xy: tuple[float, float]) -> tuple[float, float]:
