@@ -222,3 +222,21 @@ def test_geometry_locked_to_its_frames_lands_where_the_world_has_it():
                 for d in drawn[state.name]
             )
             assert nearest < 1e-6, (state.name, shape.name)
+
+
+def test_a_live_port_in_use_records_all_the_same(tmp_path):
+    import argparse
+
+    from services.recorder.node import RecorderNode
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        node = RecorderNode(options=argparse.Namespace(live_port=taken.getsockname()[1]))
+        recorder = node._open(tmp_path / "run.mcap")
+    assert recorder.live_port is None
+    recorder.write("smmp/x", b"{}", None, 5)
+    recorder.close()
+    with (tmp_path / "run.mcap").open("rb") as f:
+        (message,) = [m for _, _, m in make_reader(f).iter_messages()]
+    assert message.log_time == 5

@@ -55,14 +55,14 @@ class _Subscribed(foxglove.ServerListener):
 
 class McapRecorder:
     def __init__(self, path: Path, live: LiveServer | None = None, on_viewer=None) -> None:
-        """``live``: also serve every channel on a Foxglove WebSocket server. ``on_viewer``:
-        called (on the server's thread) when a viewer subscribes to the scene."""
+        """``live``: also serve every channel on a Foxglove WebSocket server (``RuntimeError``
+        if its port is in use). ``on_viewer``: called (on the server's thread, which must not
+        log on a channel) when a viewer subscribes to the scene."""
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.context = foxglove.Context()
-        self._writer = foxglove.open_mcap(self.path, allow_overwrite=True, context=self.context)
         self.server = None
-        if live is not None:
+        if live is not None:  # first: a port in use raises before the file is begun
             self.server = foxglove.start_server(
                 name="smmp",
                 host=live.host,
@@ -70,6 +70,7 @@ class McapRecorder:
                 context=self.context,
                 server_listener=_Subscribed(on_viewer or (lambda: None)),
             )
+        self._writer = foxglove.open_mcap(self.path, allow_overwrite=True, context=self.context)
         self._channels: dict[str, foxglove.Channel] = {}
         self.tf = fc.FrameTransformsChannel(FOXGLOVE_TOPICS["tf"], context=self.context)
         self.scene = fc.SceneUpdateChannel(FOXGLOVE_TOPICS["scene"], context=self.context)
