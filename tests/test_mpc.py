@@ -3,17 +3,21 @@ scenarios in closed loop (plain tracking collides, the MPC does not), and safe b
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from schemas import AddPedestrian
 from services.core.robot_model import load_robot
-from services.core.scene import load_scene
+from services.core.scene import Wall, load_scene
 from services.mpc.barrier import Barrier
 from services.mpc.controller import Controller, PlanReplay, TickOutput
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
 from services.mpc.terms import Pedestrians
+from services.mpc.terms.rectangles import box_distance
+from services.mpc.terms.walls import wall_boxes
 from services.perception.tracker import Tracker
 from services.sim.interventions import apply_intervention
 from tests.harness.fig5 import run_scenario, setup
@@ -125,6 +129,41 @@ def test_a_crowd_of_six_is_avoided_where_plain_tracking_walks_into_it(controller
     assert run.min_distance > 0, f"a sphere came within {run.min_distance:.3f} m"
     assert not [c for c in run.contacts if "pedestrian" in c]
     assert run.success, run.reason
+
+
+# a partition whose line crosses the way to the closet, and whose segment ends 1.6 m short of it
+PARTITION = Wall("partition", center=(0.0, 3.0), length=2.0, yaw=np.pi / 2)
+
+
+def test_a_wall_is_a_segment_not_a_plane_through_the_room():
+    """Eq. 8's distance is to the wall's footprint: past the end of a partition the robot is
+    as free as in an open room (a plane would put it 'behind' the partition)."""
+    scene = dataclasses.replace(
+        load_scene("closet"), walls=[*load_scene("closet").walls, PARTITION]
+    )
+    base = np.array([0.5, 6.0])  # across the partition's line, beyond its end
+    boxes = wall_boxes(scene, base, 4)
+    (row,) = [b for b in boxes if np.allclose(b[:2], PARTITION.center)]
+    assert row[3] == pytest.approx(1.0) and row[4] == pytest.approx(0.05)
+    d = box_distance(boxes, base.reshape(1, 1, 2))[0]
+    assert d[np.flatnonzero((boxes[:, :2] == PARTITION.center).all(axis=1))[0]] == pytest.approx(
+        np.hypot(0.45, 2.0), abs=1e-6
+    )
+    assert np.all(np.diff(d) >= 0)  # nearest first
+
+
+@pytest.mark.slow
+def test_the_mpc_passes_the_end_of_a_partition_as_if_it_were_not_there():
+    """The Fig. 5a pick, no pedestrian, with a partition whose line (not its segment) crosses
+    the base's way: the pick succeeds as in the plain closet."""
+    scene = load_scene("closet")
+    controller = Controller(
+        load_robot(), dataclasses.replace(scene, walls=[*scene.walls, PARTITION])
+    )
+    run = run_scenario("pick", controller, "mpc", limit_s=60, crowd=[], walls=(PARTITION,))
+    assert run.success, run.reason
+    assert run.position_error < 0.01
+    assert not run.contacts
 
 
 def test_no_fresh_state_means_a_safe_stop_within_the_limits(controller):

@@ -7,12 +7,13 @@ avoidance: what the robot would do without the MPC.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from schemas import AddPedestrian, Trajectory
-from services.core.scene import load_scene
+from services.core.scene import Wall, load_scene
 from services.motion_planner import MotionPlanner
 from services.mpc.controller import Controller
 from services.mpc.options import MpcOptions
@@ -53,9 +54,12 @@ class Run:
         return float(np.min(self.sphere_distances)) if self.sphere_distances else np.inf
 
 
-def setup(action: str) -> tuple[World, Trajectory]:
-    """The world at the start of the scenario and the motion planner's reference for it."""
+def setup(action: str, walls: tuple[Wall, ...] = ()) -> tuple[World, Trajectory]:
+    """The world at the start of the scenario and the motion planner's reference for it;
+    ``walls``: more walls than the closet's own (a partition, say)."""
     scene = load_scene("closet")
+    if walls:
+        scene = dataclasses.replace(scene, walls=[*scene.walls, *walls])
     world = World(scene)
     planner = MotionPlanner(scene)
     pick = planner.plan("pick", "closet", None, world.ground_truth()).trajectory
@@ -85,11 +89,13 @@ def run_scenario(
     limit_s: float = 60.0,
     options: MpcOptions | None = None,
     crowd: list[tuple[tuple[float, float], tuple[float, float]]] | None = None,
+    walls: tuple[Wall, ...] = (),
 ) -> Run:
     """The scenario in closed loop; ``crowd``: the pedestrians' starts and velocities (m, m/s),
-    Fig. 5's one by default. ``Run.sphere_distances``: per sphere, to the nearest of them."""
-    world, trajectory = setup(action)
-    for k, ((px, py), (vx, vy)) in enumerate(crowd or [FIG5[action]]):
+    Fig. 5's one by default, ``[]`` for none. ``Run.sphere_distances``: per sphere, to the
+    nearest of them. ``walls``: more walls (the controller must know the same scene)."""
+    world, trajectory = setup(action, walls)
+    for k, ((px, py), (vx, vy)) in enumerate([FIG5[action]] if crowd is None else crowd):
         apply_intervention(
             world,
             AddPedestrian(kind="add_pedestrian", id=f"p{k}", position=[px, py], velocity=[vx, vy]),
@@ -132,17 +138,18 @@ def run_scenario(
             report = world.step(SIM_DT)
             run.contacts += [f"{c.a}|{c.b}" for c in report.contacts]
         centres = world.robot.sphere_centers(world.q)
-        run.sphere_distances.append(
-            np.min(
-                [
-                    np.linalg.norm(centres[:, :2] - ped.position, axis=1)
-                    - world.robot.sphere_radii
-                    - ped.radius
-                    for ped in world.pedestrians.values()
-                ],
-                axis=0,
+        if world.pedestrians:
+            run.sphere_distances.append(
+                np.min(
+                    [
+                        np.linalg.norm(centres[:, :2] - ped.position, axis=1)
+                        - world.robot.sphere_radii
+                        - ped.radius
+                        for ped in world.pedestrians.values()
+                    ],
+                    axis=0,
+                )
             )
-        )
         if done:
             break
     return run

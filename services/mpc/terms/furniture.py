@@ -19,8 +19,9 @@ from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.pedestrians import FAR
+from services.mpc.terms.rectangles import box_distance, rectangle_distance
 
-__all__ = ["Furniture", "box_distance", "door_footprints", "furniture_boxes", "furniture_weights"]
+__all__ = ["Furniture", "door_footprints", "furniture_boxes", "furniture_weights"]
 
 
 def _footprint(scene: Scene, name: str, poses: dict, joints: dict) -> tuple | None:
@@ -63,18 +64,6 @@ def furniture_boxes(
     out = np.tile(np.array([FAR, FAR, 0.0, 0.1, 0.1]), (count, 1))
     for j, (_, box) in enumerate(boxes[:count]):
         out[j] = box
-    return out
-
-
-def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """(T, count): distance (m) from the nearest of ``points`` (T, n, 2) to each footprint."""
-    out = np.empty((points.shape[0], boxes.shape[0]))
-    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
-        c, s = np.cos(yaw), np.sin(yaw)
-        dx, dy = points[..., 0] - cx, points[..., 1] - cy
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0))
-        out[:, j] = d.min(axis=1)
     return out
 
 
@@ -160,12 +149,9 @@ class Furniture(BarrierSlots):
         out = []
         # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
         for cx, cy, yaw, hx, hy, root_weight in self.slots(s.p):
-            c, sn = ca.cos(yaw), ca.sin(yaw)
             for k in s.base_columns:
-                dx, dy = s.centres[0, k] - cx, s.centres[1, k] - cy
-                lx, ly = c * dx + sn * dy, -sn * dx + c * dy
-                ox, oy = ca.fmax(ca.fabs(lx) - hx, 0), ca.fmax(ca.fabs(ly) - hy, 0)
-                d = ca.sqrt(ox**2 + oy**2 + 1e-6) - s.radii[k]
+                px, py = s.centres[0, k], s.centres[1, k]
+                d = rectangle_distance(cx, cy, yaw, hx, hy, px, py) - s.radii[k]
                 out.append(np.sqrt(self.weight) * root_weight * self.barrier.sqrt_of(d))
         return out
 

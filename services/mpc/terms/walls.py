@@ -1,51 +1,57 @@
-"""Eq. 8: every sphere kept on the room's side of the nearest walls' planes."""
+"""Eq. 8: every sphere kept off the nearest walls, each wall a finite segment.
+
+Eq. 8 takes a wall as a plane; a room that is not a rectangle (an L, a partition) has walls
+whose planes cut through the room, and a plane would then forbid the robot half of its own
+room. Here each wall is its footprint, the rectangle of its length and thickness that the
+planner and the simulator collide with, and the distance of Eq. 8 is the distance from a
+sphere's centre to that rectangle (``rectangles.py``); along a straight wall it is the
+plane's distance exactly. The walls nearest the base fill the term's slots."""
 
 from __future__ import annotations
 
 import casadi as ca
 import numpy as np
 
-from services.core.scene import Scene
+from services.core.scene import WALL_THICKNESS, Scene
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
-from services.mpc.terms.pedestrians import FAR
+from services.mpc.terms.rectangles import FAR_RECTANGLE, box_distance, rectangle_distance
 
-__all__ = ["Walls", "wall_planes"]
+__all__ = ["Walls", "wall_boxes"]
 
 
-def wall_planes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
-    """(count, 3): n_x, n_y, c of the faces of the ``count`` walls nearest the base (n into
-    the room, so that a point p is n . p - c (m) inside)."""
-    planes = []
-    for wall in scene.walls:
-        point, normal = wall.plane(scene.room_center)
-        planes.append((float(normal @ (base[:2] - point)), normal, float(normal @ point)))
-    planes.sort(key=lambda p: p[0])
-    out = np.tile(np.array([1.0, 0.0, -FAR]), (count, 1))
-    for j, (_, n, c) in enumerate(planes[:count]):
-        out[j] = [n[0], n[1], c]
+def wall_boxes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
+    """(count, 5): cx, cy (m), yaw (rad), half length, half thickness (m) of the ``count``
+    walls nearest the base (its x, y in m), nearest first; empty slots are far away."""
+    boxes = np.array(
+        [[*w.center, w.yaw, w.length / 2, WALL_THICKNESS / 2] for w in scene.walls], float
+    ).reshape(-1, 5)
+    out = np.tile(FAR_RECTANGLE, (count, 1))
+    if len(boxes):
+        distance = box_distance(boxes, np.asarray(base[:2], float).reshape(1, 1, 2))[0]
+        nearest = np.argsort(distance, kind="stable")[:count]
+        out[: len(nearest)] = boxes[nearest]
     return out
 
 
 class Walls(BarrierSlots):
-    """sqrt(Q_pi) sqrt(f_d(n . c - c0 - r)) for each sphere and wall plane (Eq. 8).
-    Parameters: (n_x, n_y, c) per wall slot."""
+    """sqrt(Q_pi) sqrt(f_d(d - r)) for each sphere and wall, d the distance from the sphere's
+    centre to the wall's footprint (Eq. 8). Parameters: (cx, cy, yaw, hx, hy) per slot."""
 
     name = "walls"
 
-    per_slot = 3
+    per_slot = 5
 
     def __init__(self, opts: MpcOptions) -> None:
         super().__init__(opts.max_walls, opts.q_planar, opts.wall_barrier)
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for nx, ny, c0 in self.slots(s.p):
+        for cx, cy, yaw, hx, hy in self.slots(s.p):
             for k, r in enumerate(s.radii):
-                d = nx * s.centres[0, k] + ny * s.centres[1, k] - c0 - r
+                d = rectangle_distance(cx, cy, yaw, hx, hy, s.centres[0, k], s.centres[1, k]) - r
                 out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d))
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:
-        planes = wall_planes(w.scene, w.z, self.count).ravel()
-        return np.tile(planes, (w.stages, 1))
+        return np.tile(wall_boxes(w.scene, w.z, self.count).ravel(), (w.stages, 1))

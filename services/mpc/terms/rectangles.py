@@ -1,0 +1,38 @@
+"""Distances from points on the floor to rectangles: a wall's or a piece of furniture's
+footprint, (cx, cy) its centre (m), yaw its heading (rad), (hx, hy) its half sizes (m).
+
+The symbolic one is smoothed by 1e-6 m^2 under the root, so that its derivative exists on
+the rectangle's boundary; inside the rectangle it is 1 mm."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from services.mpc.terms.pedestrians import FAR
+
+__all__ = ["FAR_RECTANGLE", "box_distance", "rectangle_distance"]
+
+FAR_RECTANGLE = np.array([FAR, FAR, 0.0, 0.1, 0.1])  # an empty slot: nothing within reach
+
+
+def rectangle_distance(cx, cy, yaw, hx, hy, px, py) -> ca.SX:
+    """Distance (m) from (px, py) to the rectangle, as a casadi expression."""
+    c, s = ca.cos(yaw), ca.sin(yaw)
+    dx, dy = px - cx, py - cy
+    lx, ly = c * dx + s * dy, -s * dx + c * dy
+    ox, oy = ca.fmax(ca.fabs(lx) - hx, 0), ca.fmax(ca.fabs(ly) - hy, 0)
+    return ca.sqrt(ox**2 + oy**2 + 1e-6)
+
+
+def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(T, count): distance (m) from the nearest of ``points`` (T, n, 2) to each rectangle
+    of ``boxes`` (count, 5)."""
+    out = np.empty((points.shape[0], boxes.shape[0]))
+    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
+        c, s = np.cos(yaw), np.sin(yaw)
+        dx, dy = points[..., 0] - cx, points[..., 1] - cy
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0))
+        out[:, j] = d.min(axis=1)
+    return out
