@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from services.client import Client
-from services.launcher import SERVICES, Launcher, free_endpoint
+from tests.harness.stack import running_stack
 from tests.test_recorder import _free_port, _watch_live
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
@@ -36,27 +36,10 @@ def _chromium() -> str | None:
 
 @pytest.fixture(scope="module")
 def stack(tmp_path_factory) -> Iterator[tuple[str, int]]:
+    live = _free_port()
     tmp = tmp_path_factory.mktemp("console")
-    port, live = int(free_endpoint().rsplit(":", 1)[1]), _free_port()
-    launcher = Launcher(
-        services=SERVICES,
-        scene="household",
-        clock="lockstep",
-        endpoint=free_endpoint(),
-        log_dir=tmp / "logs",
-        env={"SMMP_DATA_DIR": str(tmp / "data"), "SMMP_GATEWAY_PORT": str(port)},
-        extra_args={"recorder": ["--output", str(tmp / "run.mcap"), "--live-port", str(live)]},
-    )
-    launcher.start()
-    stop = threading.Event()
-    supervisor = threading.Thread(target=launcher.supervise, args=(stop,), daemon=True)
-    try:
-        assert launcher.wait_healthy(300) == [], "the stack did not come up"
-        supervisor.start()
-        yield f"http://127.0.0.1:{port}", live
-    finally:
-        stop.set()
-        launcher.shutdown()
+    with running_stack(tmp, recorder_args=("--live-port", str(live))) as (_, url):
+        yield url, live
 
 
 def test_the_live_view_advertises_and_streams_transforms_and_geometry(stack):

@@ -13,54 +13,58 @@ import pytest
 
 from schemas import Event
 from services.core.scene import load_scene
-from services.demo import GOAL, fig6_triggers
+from services.core.story_file import load_story
+from services.demo import triggers
 from services.demo.story import Story, Trigger
-from services.launcher import SERVICES, Launcher, free_endpoint
+from services.launcher import Launcher
 from services.sim.node import CHECKPOINT_PERIOD
+from tests.harness.stack import running_stack
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
 
 
 @pytest.fixture
 def stack(tmp_path) -> Iterator[tuple[Launcher, Story]]:
-    port = int(free_endpoint().rsplit(":", 1)[1])
-    launcher = Launcher(
-        services=SERVICES,
-        scene="household",
-        clock="lockstep",
-        endpoint=free_endpoint(),
-        log_dir=tmp_path / "logs",
-        env={"SMMP_DATA_DIR": str(tmp_path / "data"), "SMMP_GATEWAY_PORT": str(port)},
-        extra_args={"recorder": ["--output", str(tmp_path / "run.mcap")]},
-    )
-    launcher.start()
-    stop = threading.Event()
-    supervisor = threading.Thread(target=launcher.supervise, args=(stop,), daemon=True)
-    story = None
-    try:
-        assert launcher.wait_healthy(300) == [], "the stack did not come up"
-        supervisor.start()
-        story = Story(f"http://127.0.0.1:{port}", printer=lambda _s: None)
-        yield launcher, story
-    finally:
-        stop.set()
-        if story is not None:
+    with running_stack(tmp_path) as (launcher, url):
+        story = Story(url, printer=lambda _s: None)
+        try:
+            yield launcher, story
+        finally:
             story.close()
-        launcher.shutdown()
 
 
 def test_figure_6_story_through_the_rest_api(stack):
     _, story = stack
-    story.triggers = fig6_triggers()
-    goal = story.wait(story.submit(GOAL).id, timeout=1500)
+    told = load_story(load_scene("household"))  # Fig. 6, from robots/scenes/household.story.yaml
+    story.triggers = triggers(told)
+    goal = story.wait(story.submit(told.goal).id, timeout=1500)
     assert goal.status == "succeeded", goal.reason
-    assert set(GOAL) <= set(story.state().facts)
+    assert set(told.goal) <= set(story.state().facts)
     assert [i["status"] for i in story.interventions] == [200, 200]
     reasons = [p.reason for p in goal.plans]
     assert len(goal.plans) >= 3
     assert any("+(on tea_can desk)" in r for r in reasons), reasons
     assert any("+(open cabinet)" in r for r in reasons), reasons
     assert not story.collisions(), story.collisions()
+
+
+def test_the_studio_story_through_the_rest_api(tmp_path):
+    """Another household, its story from its own file: an L-shaped room with a partition,
+    the cabinet facing north, the tea table round the corner of the L; two interventions."""
+    scene = load_scene("studio")
+    told = load_story(scene)
+    with running_stack(tmp_path, scene="studio") as (_, url):
+        story = Story(url, printer=lambda _s: None)
+        try:
+            story.triggers = triggers(told)
+            goal = story.wait(story.submit(told.goal).id, timeout=1500)
+            assert goal.status == "succeeded", goal.reason
+            assert set(told.goal) <= set(story.state().facts)
+            assert [i["status"] for i in story.interventions] == [200] * len(told.interventions)
+            assert len(goal.plans) >= 3  # each intervention changed the world: a new plan
+            assert not story.collisions(), story.collisions()
+        finally:
+            story.close()
 
 
 def test_the_story_with_the_supports_roles_swapped(stack):

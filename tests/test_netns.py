@@ -33,7 +33,8 @@ from pydantic import SecretStr
 from schemas import ActionProgress, GoalQuery, GoalRequest, GoalStatus, GroundTruth
 from services import topics
 from services.bus import Bus, BusError
-from services.demo import GOAL
+from services.core.scene import load_scene
+from services.core.story_file import load_story
 from services.settings import BusSettings
 from services.sim.kinematics import CommandLimits
 from tests import REPO_ROOT
@@ -212,7 +213,9 @@ def test_a_5_s_link_cut_mid_action_brakes_the_robot_and_the_goal_still_succeeds(
     progress: list[ActionProgress] = []
     client.subscribe(topics.GROUND_TRUTH, truths.append)
     client.subscribe(topics.MPC_PROGRESS, progress.append)
-    accepted = client.query(topics.GOAL_SUBMIT, GoalRequest(facts=GOAL), timeout=30)
+    accepted = client.query(
+        topics.GOAL_SUBMIT, GoalRequest(facts=load_story(load_scene("household")).goal), timeout=30
+    )
     assert accepted.accepted, accepted.reason
 
     def speed(truth: GroundTruth) -> float:

@@ -45,12 +45,12 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     # one pedestrian near the robot, the rest of the slots farther off
     peds = np.array([[1.6, 2.3, 0.25]] + [[5.0 + k, 5.0, 0.25] for k in range(o.max_pedestrians)])
     peds = peds[: o.max_pedestrians]
-    walls = np.array(  # (cx, cy, yaw, half length, half thickness): a room's sides, a partition
+    walls = np.array(  # (cx, cy, yaw, half length, half thickness, sqrt w): sides, a partition
         [
-            [-0.05, 2.0, np.pi / 2, 2.0, 0.05],
-            [2.0, -0.05, 0.0, 2.0, 0.05],
-            [1.0, 2.6, np.pi / 2, 0.5, 0.05],
-            [4.05, 2.0, np.pi / 2, 2.0, 0.05],
+            [-0.05, 2.0, np.pi / 2, 2.0, 0.05, 1.0],
+            [2.0, -0.05, 0.0, 2.0, 0.05, 0.6],
+            [1.0, 2.6, np.pi / 2, 0.5, 0.05, 1.0],
+            [4.05, 2.0, np.pi / 2, 2.0, 0.05, 0.0],
         ]
     )
     furniture = np.array(
@@ -76,9 +76,9 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     for px, py, pr in peds:  # Eq. 5-7: every sphere against each pedestrian's cylinder
         d = np.sqrt((centres[:, 0] - px) ** 2 + (centres[:, 1] - py) ** 2 + 1e-9) - radii - pr
         expected.append(np.sqrt(o.q_pedestrian) * _f(o.pedestrian_barrier, d))
-    for cx, cy, yaw, hx, hy in walls[: o.max_walls]:  # Eq. 8: every sphere against each wall
+    for cx, cy, yaw, hx, hy, root_w in walls[: o.max_walls]:  # Eq. 8: every sphere, each wall
         d = np.array([_box_distance(c, cx, cy, yaw, hx, hy) for c in centres]) - radii
-        expected.append(np.sqrt(o.q_planar) * _f(o.wall_barrier, d))
+        expected.append(np.sqrt(o.q_planar) * root_w * _f(o.wall_barrier, d))
     base = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
     for cx, cy, yaw, hx, hy, root_w in furniture:  # the base's spheres against each footprint
         d = np.array([_box_distance(centres[i], cx, cy, yaw, hx, hy) for i in base]) - radii[base]
@@ -92,7 +92,7 @@ def test_the_attachment_term_keeps_the_base_within_its_band(robot):
     assert ocp.layout.slice("attachment") == slice(ocp.layout.np - 4, ocp.layout.np)
     z, u_prev, u = np.array([1.0, 2.0, 0.4]), np.zeros(3), np.array([0.1, 0.0, 0.05])
     far = np.tile([50.0, 50.0, 0.25], o.max_pedestrians)  # no pedestrian, wall or piece in reach
-    walls = np.tile([70.0, 70.0, 0.0, 0.1, 0.1], o.max_walls)
+    walls = np.tile([70.0, 70.0, 0.0, 0.1, 0.1, 1.0], o.max_walls)
     furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 1.0], o.max_furniture)
     handle = np.array([1.6, 2.4])
     for d_low, d_up in ((0.60, 0.80), (0.80, 0.90), (0.30, 0.50)):  # inside, too near, too far

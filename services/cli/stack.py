@@ -130,11 +130,23 @@ def demo(
         Path, typer.Option(help="recording, plots and logs; env SMMP_DEMO_OUTPUT")
     ] = Path(os.environ.get("SMMP_DEMO_OUTPUT", "demo_output")),
     timeout: Annotated[float, typer.Option(help="wall s for the goal")] = 900.0,
+    story: Annotated[
+        Path | None,
+        typer.Option(help="the story file (default: <scene>.story.yaml beside the scene)"),
+    ] = None,
 ) -> None:
-    """The Fig. 6 tea-can task with two human interventions, through the REST API."""
+    """A scene's story through the REST API: the household's is Fig. 6 (the tea can, two
+    interventions), the closet's Fig. 5 (the door, two pedestrians)."""
+    from services.core.scene import SceneError
+    from services.core.scene_file import SceneFileError
     from services.demo import run_demo
 
-    raise typer.Exit(run_demo(scene, clock, output, timeout))
+    try:
+        code = run_demo(scene, clock, output, timeout, story)
+    except (SceneError, SceneFileError) as err:
+        typer.echo(f"cannot tell the story: {err}", err=True)
+        raise typer.Exit(1) from None
+    raise typer.Exit(code)
 
 
 def bench(

@@ -25,6 +25,7 @@ __all__ = [
     "SupportEntry",
     "SurfaceEntry",
     "WallEntry",
+    "errors_by_key",
     "read_scene_file",
 ]
 
@@ -214,6 +215,11 @@ def _key(loc: tuple) -> str:
     return out or "(file)"
 
 
+def errors_by_key(err: ValidationError) -> list[tuple[str, str]]:
+    """(key, message) of each error of a file's validation, the key as the user wrote it."""
+    return [(_key(e["loc"]), e["msg"].removeprefix("Value error, ")) for e in err.errors()]
+
+
 def read_scene_file(path: Path) -> SceneFile:
     """The validated contents of the scene file at ``path``; raises :class:`SceneFileError`
     with every error by its key."""
@@ -226,5 +232,4 @@ def read_scene_file(path: Path) -> SceneFile:
     try:
         return SceneFile.model_validate(raw)
     except ValidationError as err:
-        errors = [(_key(e["loc"]), e["msg"].removeprefix("Value error, ")) for e in err.errors()]
-        raise SceneFileError(path, errors) from None
+        raise SceneFileError(path, errors_by_key(err)) from None

@@ -1,6 +1,6 @@
-"""``smmp demo``: the Fig. 6 story driven through the REST API (``story``), recorded, printed
-and plotted (``plots``); ``run`` starts the stack and tells the story."""
+"""``smmp demo``: a scene's story (``services.core.story_file``) driven through the REST API
+(``story``), recorded, printed and plotted (``plots``); ``run`` starts the stack and tells it."""
 
-from services.demo.run import GOAL, fig6_triggers, run_demo
+from services.demo.run import run_demo, triggers
 
-__all__ = ["GOAL", "fig6_triggers", "run_demo"]
+__all__ = ["run_demo", "triggers"]

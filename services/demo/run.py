@@ -1,9 +1,10 @@
-"""``make demo``: the experiment of Fig. 6 through the REST API.
+"""``make demo``: a scene's story through the REST API.
 
-The goal ``(on tea_can tea_table)`` and ``(closed cabinet)`` with the can inside the closed
-cabinet; while the robot closes the cabinet the human moves the can to the desk; while the
-robot places the can (again) the human opens the cabinet; the robot replans each time.
-Prints the story, writes an MCAP and plots, and exits 0 only when the final facts hold.
+The story (``robots/scenes/<scene>.story.yaml``, see ``services.core.story_file``) gives the
+goal and what people do meanwhile: the household's is Fig. 6 (the can from the closed
+cabinet to the tea table while a person moves it to the desk and reopens the cabinet), the
+closet's Fig. 5 (the door opened while two people cross the robot's way). Prints the story,
+writes an MCAP and plots, and exits 0 only when the goal's facts hold.
 """
 
 from __future__ import annotations
@@ -12,23 +13,25 @@ import shutil
 import time
 from pathlib import Path
 
+from services.core.scene import load_scene
+from services.core.story_file import Story as StoryFile
+from services.core.story_file import load_story
 from services.demo.story import Story, Trigger
 from services.launcher import SERVICES, Launcher, free_endpoint
 
-GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
-DESK = [1.8, 2.2, 0.8]
+__all__ = ["run_demo", "triggers"]
 
 
-def fig6_triggers() -> list[Trigger]:
+def triggers(story: StoryFile) -> list[Trigger]:
+    """The story's interventions as the REST driver's triggers."""
     return [
         Trigger(
-            "place cabinet closed_pose",
-            1,
-            {"kind": "move_object", "object": "tea_can", "position": DESK},
-        ),
-        Trigger(
-            "place tea_can tea_table", 2, {"kind": "set_joint", "object": "cabinet", "value": 1.57}
-        ),
+            step.during.action,
+            step.during.occurrence,
+            step.do.model_dump(mode="json", exclude_none=True),
+            delay=step.during.delay,
+        )
+        for step in story.interventions
     ]
 
 
@@ -36,12 +39,16 @@ def _free_port() -> int:
     return int(free_endpoint().rsplit(":", 1)[1])
 
 
-def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
+def run_demo(
+    scene: str, clock: str, output: Path, timeout: float, story_file: Path | None = None
+) -> int:
+    loaded = load_scene(scene)
+    told = load_story(loaded, story_file)  # before anything starts: a bad story is an error
     if output.exists():
         shutil.rmtree(output)
     output.mkdir(parents=True)
     port = _free_port()
-    mcap = output / "fig6.mcap"
+    mcap = output / f"{loaded.name}.mcap"
     launcher = Launcher(
         services=SERVICES,
         scene=scene,
@@ -63,11 +70,11 @@ def run_demo(scene: str, clock: str, output: Path, timeout: float) -> int:
         print(f"all healthy after {time.monotonic() - start:.0f} s: {', '.join(launcher.alive())}")
         print(f"console: http://127.0.0.1:{port}/  live 3D view: ws://127.0.0.1:8765 (Foxglove)")
         story = Story(f"http://127.0.0.1:{port}", printer=lambda s: print(s, flush=True))
-        story.triggers = fig6_triggers()
-        print(f"goal: {' '.join(GOAL)}")
-        goal = story.wait(story.submit(GOAL).id, timeout)
+        story.triggers = triggers(told)
+        print(f"goal: {' '.join(told.goal)}")
+        goal = story.wait(story.submit(told.goal).id, timeout)
         state = story.state()
-        holds = set(GOAL) <= set(state.facts)
+        holds = set(told.goal) <= set(state.facts)
         print(f"\ngoal {goal.id}: {goal.status}" + (f" ({goal.reason})" if goal.reason else ""))
         for plan in goal.plans:
             print(f"  plan v{plan.version} ({plan.reason}): {', '.join(plan.actions)}")

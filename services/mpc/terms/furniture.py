@@ -19,9 +19,9 @@ from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.pedestrians import FAR
-from services.mpc.terms.rectangles import box_distance, rectangle_distance
+from services.mpc.terms.rectangles import clearance_weights, rectangle_distance
 
-__all__ = ["Furniture", "door_footprints", "furniture_boxes", "furniture_weights"]
+__all__ = ["Furniture", "door_footprints", "furniture_boxes"]
 
 
 def _footprint(scene: Scene, name: str, poses: dict, joints: dict) -> tuple | None:
@@ -65,29 +65,6 @@ def furniture_boxes(
     for j, (_, box) in enumerate(boxes[:count]):
         out[j] = box
     return out
-
-
-def furniture_weights(
-    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
-) -> np.ndarray:
-    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
-    ``near`` (m) of a footprint (less their radius), 1 beyond ``full`` (m)."""
-    c, s = np.cos(base_refs[:, 2]), np.sin(base_refs[:, 2])
-    pts, radii = [], []
-    for sp in spheres:
-        pts.append(
-            np.stack(
-                [
-                    base_refs[:, 0] + c * sp.center[0] - s * sp.center[1],
-                    base_refs[:, 1] + s * sp.center[0] + c * sp.center[1],
-                ],
-                axis=1,
-            )
-        )
-        radii.append(sp.radius)
-    points = np.stack(pts, axis=1)  # (T, n, 2)
-    clearance = box_distance(boxes, points) - max(radii)
-    return np.clip((clearance - near) / (full - near), 0.0, 1.0)
 
 
 _DOOR_BOXES: dict[int, tuple[SceneObject, tuple[str, pin.SE3, np.ndarray]]] = {}
@@ -158,13 +135,13 @@ class Furniture(BarrierSlots):
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = furniture_boxes(w.scene, w.z, w.poses, w.joints, w.held, self.count)
         base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        weights = furniture_weights(boxes, w.z_ref[:, :3], base_spheres)
+        weights = clearance_weights(boxes, w.z_ref[:, :3], base_spheres)
         rows = np.concatenate(
             [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
         )
         if w.moving_box is not None:  # the last slot follows the held door, stage by stage
             door_w = [
-                furniture_weights(w.moving_box[k : k + 1], w.z_ref[k : k + 1, :3], base_spheres)
+                clearance_weights(w.moving_box[k : k + 1], w.z_ref[k : k + 1, :3], base_spheres)
                 for k in range(w.stages)
             ]
             rows[:, -1, :5] = w.moving_box

@@ -11,7 +11,7 @@ import numpy as np
 
 from services.mpc.terms.pedestrians import FAR
 
-__all__ = ["FAR_RECTANGLE", "box_distance", "rectangle_distance"]
+__all__ = ["FAR_RECTANGLE", "box_distance", "clearance_weights", "rectangle_distance"]
 
 FAR_RECTANGLE = np.array([FAR, FAR, 0.0, 0.1, 0.1])  # an empty slot: nothing within reach
 
@@ -36,3 +36,28 @@ def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
         d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0))
         out[:, j] = d.min(axis=1)
     return out
+
+
+def clearance_weights(
+    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
+) -> np.ndarray:
+    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
+    ``near`` (m) of a rectangle (less their radius), 1 beyond ``full`` (m). Where the plan
+    itself runs that close, its own clearance governs; a barrier would only hold the robot
+    off its goal."""
+    c, s = np.cos(base_refs[:, 2]), np.sin(base_refs[:, 2])
+    pts, radii = [], []
+    for sp in spheres:
+        pts.append(
+            np.stack(
+                [
+                    base_refs[:, 0] + c * sp.center[0] - s * sp.center[1],
+                    base_refs[:, 1] + s * sp.center[0] + c * sp.center[1],
+                ],
+                axis=1,
+            )
+        )
+        radii.append(sp.radius)
+    points = np.stack(pts, axis=1)  # (T, n, 2)
+    clearance = box_distance(boxes, points) - max(radii)
+    return np.clip((clearance - near) / (full - near), 0.0, 1.0)

@@ -5,7 +5,10 @@ whose planes cut through the room, and a plane would then forbid the robot half 
 room. Here each wall is its footprint, the rectangle of its length and thickness that the
 planner and the simulator collide with, and the distance of Eq. 8 is the distance from a
 sphere's centre to that rectangle (``rectangles.py``); along a straight wall it is the
-plane's distance exactly. The walls nearest the base fill the term's slots."""
+plane's distance exactly. The walls nearest the base fill the term's slots. As for
+furniture, a wall's weight fades where the reference's base itself runs close to it (a pick
+beside a partition): there the plan's clearance governs, and the barrier would only hold the
+robot off its goal (it held a pick 16 mm short)."""
 
 from __future__ import annotations
 
@@ -15,7 +18,12 @@ import numpy as np
 from services.core.scene import WALL_THICKNESS, Scene
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
-from services.mpc.terms.rectangles import FAR_RECTANGLE, box_distance, rectangle_distance
+from services.mpc.terms.rectangles import (
+    FAR_RECTANGLE,
+    box_distance,
+    clearance_weights,
+    rectangle_distance,
+)
 
 __all__ = ["Walls", "wall_boxes"]
 
@@ -35,23 +43,30 @@ def wall_boxes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
 
 
 class Walls(BarrierSlots):
-    """sqrt(Q_pi) sqrt(f_d(d - r)) for each sphere and wall, d the distance from the sphere's
-    centre to the wall's footprint (Eq. 8). Parameters: (cx, cy, yaw, hx, hy) per slot."""
+    """sqrt(Q_pi) w sqrt(f_d(d - r)) for each sphere and wall, d the distance from the
+    sphere's centre to the wall's footprint (Eq. 8). Parameters: (cx, cy, yaw, hx, hy,
+    sqrt w) per slot."""
 
     name = "walls"
 
-    per_slot = 5
+    per_slot = 6
 
     def __init__(self, opts: MpcOptions) -> None:
         super().__init__(opts.max_walls, opts.q_planar, opts.wall_barrier)
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for cx, cy, yaw, hx, hy in self.slots(s.p):
+        for cx, cy, yaw, hx, hy, root_weight in self.slots(s.p):
             for k, r in enumerate(s.radii):
                 d = rectangle_distance(cx, cy, yaw, hx, hy, s.centres[0, k], s.centres[1, k]) - r
-                out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d))
+                out.append(np.sqrt(self.weight) * root_weight * self.barrier.sqrt_of(d))
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:
-        return np.tile(wall_boxes(w.scene, w.z, self.count).ravel(), (w.stages, 1))
+        boxes = wall_boxes(w.scene, w.z, self.count)
+        base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
+        weights = clearance_weights(boxes, w.z_ref[:, :3], base_spheres)
+        rows = np.concatenate(
+            [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
+        )
+        return rows.reshape(w.stages, self.width)
