@@ -209,7 +209,9 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, mon
         raise PlanFailure("infeasible", "not optimized in this test")
 
     monkeypatch.setattr(pipeline, "optimize_and_time", recording)
-    case = make_case(scene, "place-can-on-table", 9)
+    # a start whose candidates' seeds are both shallow and deep (the places' seeds are all
+    # shallow since each spot is turned to the hand's side)
+    case = make_case(scene, "pick-can", 6)
     planner = MotionPlanner(scene, options=PlannerOptions(defer_violation=0.5))
     with pytest.raises(PlanFailure):
         planner.plan(case.action, case.object, case.target, case.world)
@@ -288,3 +290,31 @@ def test_another_room_two_cans_of_one_urdf_picked_and_placed_across_it():
             assert np.all(local[:2] > top.min) and np.all(local[:2] < top.max)
             assert abs(local[2] - top.height - obj.movable.half_height) < 1e-6
     assert world.joints["cabinet"]["door_joint"] == pytest.approx(1.5708, abs=0.02)
+
+
+def test_an_open_shelf_is_filled_and_emptied_through_the_side_it_opens_on():
+    """A container with no door, its opening on its own -y side: the can from the desk into
+    it, then out of it again, each plan free of collisions in the simulator's own check."""
+    from pathlib import Path
+
+    from services.sim.world import World
+
+    scene = load_scene(Path(__file__).parent / "scenes" / "open_shelf.yaml")
+    planner = MotionPlanner(scene)
+    world = World(scene, check_contacts=True)
+    shelf = scene.object("shelf")
+    for action, target in (("pick", None), ("place", "shelf"), ("pick", None)):
+        out = _plan_as_the_executive_retries(planner, action, "tea_can", target, world)
+        held = frozenset({"tea_can"}) if world.attachment is not None else frozenset()
+        for x in _dense(np.asarray(out.trajectory.positions)):
+            world.set_configuration(x[:3], x[3:9])
+            contacts, _ = world.contacts.check(world.q, world.shapes(), [], held)
+            assert not contacts, (action, contacts)
+        if action == "pick":
+            world.attach("tea_can", None, tolerance=0.01)
+        else:
+            world.detach("tea_can")
+            local = shelf.pose.actInv(world.poses["tea_can"].translation)
+            assert np.all(local >= shelf.container.min) and np.all(local <= shelf.container.max)
+            resting = [shelf.container.min[2], *shelf.container.surface_heights]
+            assert min(abs(local[2] - 0.06 - h) for h in resting) < 1e-6  # on a board

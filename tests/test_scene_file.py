@@ -48,6 +48,7 @@ BROKEN = {
         0
     ].update(min=[0.2, 0.0], max=[-0.2, 0.3]),
     "walls[0].length": lambda s: s["walls"][0].update(length=0),
+    "objects[0].container.opening": lambda s: s["objects"][0]["container"].update(opening="up"),
 }
 
 

@@ -257,3 +257,29 @@ def test_the_ports_order_tracked_states_by_epoch_before_stamp():
     assert resumed == [9.8]
     deliver(state(0, 10.1))  # from the old simulator, delivered late
     assert ports.now() == 9.8
+
+
+def test_an_open_shelf_is_always_open_and_needs_no_opening():
+    """A container with no door: the validator says it is open, a goal may not ask it closed,
+    and a plan puts a can into it and takes it out with no door action."""
+    from pathlib import Path
+
+    from services.core.goals import check_goal
+    from services.perception.tracker import Tracker
+    from services.sim.world import World
+    from services.state_validator.rules import facts_of
+
+    shelf = load_scene(Path(__file__).parent / "scenes" / "open_shelf.yaml")
+    facts = facts_of(shelf, Tracker().update(World(shelf).ground_truth()))
+    assert "(open shelf)" in facts and "(closed shelf)" not in facts
+    with pytest.raises(GoalError, match="no door"):
+        check_goal(shelf, ["(closed shelf)"])
+    domain = VkcDomain(shelf)
+    planner = FastDownward(domain.path)
+    into = _plan(planner, domain, sorted(facts), ["(inside tea_can shelf)"])
+    assert into == ["pick tea_can", "place tea_can shelf"]
+    inside = ["(handempty)", "(inside tea_can shelf)", "(open shelf)"]
+    assert _plan(planner, domain, inside, ["(on tea_can desk)"]) == [
+        "pick tea_can",
+        "place tea_can desk",
+    ]

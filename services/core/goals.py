@@ -42,6 +42,8 @@ def check_fact(scene: Scene, fact: str) -> tuple[str, tuple[str, ...]]:
         if arg not in scene.objects:
             known = ", ".join(sorted(scene.objects))
             raise GoalError(fact, f"unknown object {arg!r}; the scene has {known}")
+    if predicate == "closed" and scene.objects[args[0]].articulated is None:
+        raise GoalError(fact, f"{args[0]} has no door or drawer: it cannot be closed")
     return predicate, args
 
 

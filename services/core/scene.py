@@ -44,6 +44,14 @@ WALL_THICKNESS = 0.1
 WALL_HEIGHT = 2.5
 
 
+OPENINGS = {  # a container's opening side (scene file) as a unit vector in the object frame
+    "+x": np.array([1.0, 0.0, 0.0]),
+    "-x": np.array([-1.0, 0.0, 0.0]),
+    "+y": np.array([0.0, 1.0, 0.0]),
+    "-y": np.array([0.0, -1.0, 0.0]),
+}
+
+
 class SceneError(ValueError):
     """A scene file is malformed or names something that does not exist (the message names
     the file and the key)."""
@@ -70,11 +78,13 @@ class Surface:
 
 @dataclass(frozen=True)
 class Container:
-    """Interior volume (object frame, m) and the shelves inside it (the floor not included)."""
+    """Interior volume (object frame, m), the shelves inside it (the floor not included), and
+    ``opening``: the unit vector (object frame) its open side faces."""
 
     min: np.ndarray
     max: np.ndarray
     surfaces: tuple[Surface, ...] = ()
+    opening: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0]))
 
     @property
     def surface_heights(self) -> tuple[float, ...]:
@@ -303,6 +313,7 @@ def _object(entry: ObjectEntry, scene_dir: Path) -> SceneObject:
                 )
                 for s in c.surfaces
             ),
+            OPENINGS[c.opening].copy(),
         )
     if (sp := entry.support) is not None:
         obj.support = Support(sp.height, np.array(sp.min), np.array(sp.max))

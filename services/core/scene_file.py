@@ -9,7 +9,7 @@ builds the models and shapes from it, and ``smmp scene check FILE`` runs both.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -123,11 +123,14 @@ class SurfaceEntry(_Entry):
 
 
 class ContainerEntry(_Entry):
-    """A container's interior volume (object frame, m) and its shelves."""
+    """A container's interior volume (object frame, m), its shelves, and the side its opening
+    faces in the object's frame. A container that is not also articulated has no door: it is
+    always open (an open shelf, a bin)."""
 
     min: Vec3
     max: Vec3
     surfaces: list[SurfaceEntry] = Field(default_factory=list, max_length=16)
+    opening: Literal["+x", "-x", "+y", "-y"] = "+x"
 
     @model_validator(mode="after")
     def _inside(self) -> ContainerEntry:

@@ -13,6 +13,7 @@ import itertools
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
 from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF
@@ -68,6 +69,17 @@ def seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
     return float(sum(collisions.violation(x) for x in seed[1:]))
 
 
+def _tcp_goal(vkc: Vkc, final: FrameGoal) -> pin.SE3 | None:
+    """Where the TCP is at ``final``: the goal itself for a TCP goal; for a carried object
+    placed upright, the TCP by the grasp (its height and pitch do not depend on the yaw the
+    goal leaves free, and they are what the reachability map is indexed by)."""
+    if final.frame == vkc.tcp_frame:
+        return final.target
+    if final.frame == vkc.object_frame and vkc.grasp is not None:
+        return final.target * vkc.grasp.inverse()
+    return None
+
+
 def seed_path(
     vkc: Vkc,
     collisions: CollisionModel,
@@ -89,9 +101,10 @@ def seed_path(
     final, pre = goal.final[0], goal.pre[0]
     assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
     annulus = DEFAULT_ANNULUS
-    if reach is not None and final.frame == vkc.tcp_frame:
-        pitch = approach_pitch(final.target.rotation[:, 2])
-        annulus = reach.annulus(pitch, float(final.target.translation[2]))
+    tcp_goal = _tcp_goal(vkc, final)
+    if reach is not None and tcp_goal is not None:
+        pitch = approach_pitch(tcp_goal.rotation[:, 2])
+        annulus = reach.annulus(pitch, float(tcp_goal.translation[2]))
     bases = base_placements(final.target, approach, keys0[-1], collisions, rng, reach=annulus)
     found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
     if found is None:

@@ -48,6 +48,7 @@ class Vkc:
     handle_frame: int | None = None
     closure_target: pin.SE3 | None = None  # articulated: the root body's world pose
     object_joint: str | None = None
+    grasp: pin.SE3 | None = None  # rigid: the object's pose in the TCP frame
     robot_geoms: list[int] = field(default_factory=list)
     object_geoms: dict[int, str] = field(default_factory=dict)  # geom id -> object link
     base_sphere_geoms: list[int] = field(default_factory=list)
@@ -177,6 +178,7 @@ def build_vkc(
             tcp,
             obj.name,
             frame,
+            grasp=grasp.copy(),
             robot_geoms=robot_geoms,
             object_geoms=object_geoms,
             base_sphere_geoms=spheres,

@@ -4,7 +4,8 @@
   centre is inside s's footprint;
 - ``(inside o c)``: o's centre is within c's interior volume;
 - ``(open a)`` / ``(closed a)``: a's joint above ``open_above`` / below ``closed_below``
-  (in between, neither: a door ajar is not open enough to reach through);
+  (in between, neither: a door ajar is not open enough to reach through); a container with
+  no door (not articulated: an open shelf, a bin) is always open;
 - ``(holding o)``: o is attached to the gripper (a held object is on or inside nothing).
 Facts change only after holding for ``debounce`` consecutive frames, so that measurement noise
 at a threshold does not make them flicker.
@@ -42,6 +43,8 @@ def facts_of(scene: Scene, state: TrackedState, options: RuleOptions | None = No
     else:
         facts.add("(handempty)")
     for name, obj in scene.objects.items():
+        if obj.container is not None and obj.articulated is None:
+            facts.add(f"(open {name})")
         if obj.articulated is not None and name in joints:
             value = joints[name].get(obj.articulated.joint)
             if value is not None:

@@ -124,12 +124,13 @@ def _near(shape: CollisionShape, point: np.ndarray, reach: float) -> bool:
 def container_inward(
     scene: Scene, name: str, point: np.ndarray, snap: WorldSnapshot
 ) -> np.ndarray | None:
-    """The horizontal direction into the container ``point`` is in (its -x), if any."""
+    """The horizontal direction into the container ``point`` is in (against its opening), if
+    any."""
     for other, obj in scene.objects.items():
         if other == name or obj.container is None:
             continue
         local = snap.poses[other].actInv(point)
         if np.all(local >= obj.container.min) and np.all(local <= obj.container.max):
-            inward = -snap.poses[other].rotation[:2, 0]
+            inward = -(snap.poses[other].rotation @ obj.container.opening)[:2]
             return inward / np.linalg.norm(inward)
     return None

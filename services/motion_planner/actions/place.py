@@ -15,6 +15,7 @@ from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.options import PlannerOptions
 from services.motion_planner.placements import placement_candidates
 from services.motion_planner.problem import PlanJob, PlanProblem
+from services.motion_planner.reachability import reachability_of
 from services.motion_planner.vkc import build_vkc
 from services.motion_planner.world import WorldSnapshot, obstacles
 
@@ -57,17 +58,43 @@ def place_problem(
     )
     if not spots:
         raise PlanFailure("infeasible", f"no free placement on {target}")
-    goals = []
+    inward = None
+    if dest.container is not None:  # into a container: through its opening
+        inward = -(snap.poses[target].rotation @ dest.container.opening)
+    goals, approach = [], []
     for spot in spots[: options.max_candidates]:
-        above = pin.SE3(spot.rotation, spot.translation + np.array([0, 0, PRE_PLACE_HEIGHT]))
+        # the base faces the spot from where the arm stands now, or from a container's front
+        toward = inward if inward is not None else spot.translation - base
+        turned = _facing(spot, grasp, toward)
+        above = pin.SE3(turned.rotation, turned.translation + np.array([0, 0, PRE_PLACE_HEIGHT]))
         goals.append(
             GoalSet(
-                [FrameGoal(vkc.object_frame, spot, "upright")],
+                [FrameGoal(vkc.object_frame, turned, "upright")],
                 [FrameGoal(vkc.object_frame, above, "upright")],
                 pre_index=PRE_PLACE_WAYPOINTS,
             )
         )
-    # the base faces the spot from where the arm stands now
-    approach = [g.final[0].target.translation - base for g in goals]  # type: ignore[union-attr]
+        approach.append(np.asarray(toward, float))
     job = PlanJob("place", name, name, target, options.place_speed)
-    return PlanProblem(job, vkc, collisions, snap.x0, goals, approach, retreat_lift=RETREAT_LIFT)
+    return PlanProblem(
+        job,
+        vkc,
+        collisions,
+        snap.x0,
+        goals,
+        approach,
+        retreat_lift=RETREAT_LIFT,
+        reach=reachability_of(robot),
+    )
+
+
+def _facing(spot: pin.SE3, grasp: pin.SE3, toward: np.ndarray) -> pin.SE3:
+    """``spot`` turned about the vertical so that the hand, holding the object by ``grasp``
+    (the object in the TCP frame), comes in along ``toward`` (world, m). The goal leaves the
+    yaw free, but IK converges from near it only: the error's translation is a screw, coupled
+    to the yaw error (a spot turned half round from the hand's side failed every IK)."""
+    axis = grasp.inverse().rotation[:, 2]  # the TCP's approach in the object frame
+    if np.hypot(axis[0], axis[1]) < 0.3 or np.hypot(toward[0], toward[1]) < 1e-6:
+        return spot  # from above: any yaw will do
+    yaw = np.arctan2(toward[1], toward[0]) - np.arctan2(axis[1], axis[0])
+    return pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), spot.translation.copy())
