@@ -1,5 +1,6 @@
 """Motion planning: success rate and planning time per action over seeded random starts,
-the QP backends compared on the same cases, and the can picked from every spot class (centre,
+the QP backends compared on the same cases, the can placed on every support and into the
+cabinet from the end of a pick, and the can picked from every spot class (centre,
 edge, corner) of every support."""
 
 from __future__ import annotations
@@ -13,12 +14,21 @@ from benchmarks.common import Result, percentiles
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions
 from services.motion_planner.sco import ScoOptions
-from tests.harness.action_cases import ACTIONS, SPOT_CLASSES, make_case, make_pick_from_support
+from tests.harness.action_cases import (
+    ACTIONS,
+    PLACE_TARGETS,
+    SPOT_CLASSES,
+    ActionCase,
+    make_case,
+    make_pick_from_support,
+    make_place_after_pick,
+)
 
 SEEDS = int(os.environ.get("SMMP_BENCH_MOTION_SEEDS", "50"))
 SOLVER_SEEDS = int(os.environ.get("SMMP_BENCH_SOLVER_SEEDS", "10"))
 SPOT_SEEDS = int(os.environ.get("SMMP_BENCH_SPOT_SEEDS", "50"))
 SUPPORTS = ("tea_table", "desk")
+PLACE_SEEDS = int(os.environ.get("SMMP_BENCH_PLACE_SEEDS", "20"))
 
 
 def _plan(planner: MotionPlanner, case) -> tuple[float, int | None]:
@@ -78,9 +88,39 @@ def _run_spots(scene, seeds: int) -> list[Result]:
     return results
 
 
+def _run_places(scene, seeds: int) -> list[Result]:
+    """The can placed on each target (each support's top, the open cabinet's inside) from the
+    end of a pick from another support at a random spot class: the executive's pick-place
+    pairs. Starts whose pick fails are counted apart, not as failed places."""
+    planner = MotionPlanner(scene)
+    rng = np.random.default_rng(0)
+    results = []
+    for target in PLACE_TARGETS:
+        times, iterations, skipped = [], [], 0
+        for seed in range(seeds):
+            source = [s for s in SUPPORTS if s != target][
+                int(rng.integers(0, 1 + (target == "cabinet")))
+            ]
+            kind = SPOT_CLASSES[int(rng.integers(0, len(SPOT_CLASSES)))]
+            start = make_place_after_pick(scene, source, kind, seed, planner)
+            if start is None:
+                skipped += 1
+                continue
+            case = ActionCase(f"place-on-{target}", "place", "tea_can", target, start)
+            elapsed, its = _plan(planner, case)
+            times.append(elapsed)
+            if its is not None:
+                iterations.append(its)
+        name = f"motion_planner.place_on.{target}"
+        results += _summary(name, times, iterations, len(times))
+        results.append(Result(name, "starts_whose_pick_failed", float(skipped), "1"))
+    return results
+
+
 def run() -> list[Result]:
     scene = load_scene("household")
     results = _run(scene, "proxsuite", SEEDS, "motion_planner")
     results += _run(scene, "osqp", SOLVER_SEEDS, "motion_planner.qp_osqp")
     results += _run_spots(scene, SPOT_SEEDS)
+    results += _run_places(scene, PLACE_SEEDS)
     return results

@@ -17,7 +17,16 @@ from services.core.scene import Scene
 from services.motion_planner.grasps import handle_grasps, side_grasps
 from services.sim.world import World
 
-__all__ = ["ACTIONS", "SPOT_CLASSES", "ActionCase", "make_case", "make_pick_from_support", "spot"]
+__all__ = [
+    "ACTIONS",
+    "PLACE_TARGETS",
+    "SPOT_CLASSES",
+    "ActionCase",
+    "make_case",
+    "make_pick_from_support",
+    "make_place_after_pick",
+    "spot",
+]
 
 ACTIONS = ("pick-handle", "open-door", "close-door", "pick-can", "place-can-on-table")
 
@@ -160,3 +169,33 @@ def make_pick_from_support(scene: Scene, support: str, kind: str, seed: int) -> 
     _free_base(world, rng)
     name = f"pick-from-{support}-{kind}"
     return ActionCase(name, "pick", "tea_can", None, world.ground_truth())
+
+
+PLACE_TARGETS = ("tea_table", "desk", "cabinet")  # two supports' tops, the cabinet's inside
+
+
+def make_place_after_pick(
+    scene: Scene, support: str, kind: str, seed: int, planner
+) -> GroundTruth | None:
+    """The world at the end of the pick of :func:`make_pick_from_support` (the can in the
+    gripper, as the executive leaves it before a place), or None if that pick fails."""
+    from services.motion_planner import PlanFailure
+
+    case = make_pick_from_support(scene, support, kind, seed)
+    world = World(scene, check_contacts=True)
+    world.joints["cabinet"]["door_joint"] = scene.object("cabinet").articulated.open
+    world._moved("cabinet")
+    for obj in case.world.objects:
+        world.poses[obj.name] = pin.SE3(
+            pin.Quaternion(np.array(obj.pose.orientation)).toRotationMatrix(),
+            np.array(obj.pose.position),
+        )
+        world._moved(obj.name)
+    try:
+        pick = planner.plan("pick", "tea_can", None, case.world, rng_seed=seed)
+    except PlanFailure:
+        return None
+    x = np.asarray(pick.trajectory.positions[-1])
+    world.set_configuration(x[:3], x[3:9])
+    world.attach("tea_can", None, tolerance=0.01)
+    return world.ground_truth()
