@@ -27,6 +27,12 @@ from services.mpc.terms.rectangles import (
 
 __all__ = ["Walls", "wall_boxes"]
 
+# the reference's base clearance (m) below which a wall's weight is 0, and above which it is
+# 1: the wall barrier f_d is above 1 % of its maximum out to about 0.22 m, so a reference
+# that ends within that of a wall had its final pose pulled away by 1-2 cm (a place at the
+# studio's tea table stopped 16 mm short)
+FADE_NEAR, FADE_FULL = 0.22, 0.35
+
 
 def wall_boxes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
     """(count, 5): cx, cy (m), yaw (rad), half length, half thickness (m) of the ``count``
@@ -65,7 +71,9 @@ class Walls(BarrierSlots):
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = wall_boxes(w.scene, w.z, self.count)
         base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        weights = clearance_weights(boxes, w.z_ref[:, :3], base_spheres)
+        weights = clearance_weights(
+            boxes, w.z_ref[:, :3], base_spheres, near=FADE_NEAR, full=FADE_FULL
+        )
         rows = np.concatenate(
             [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
         )
