@@ -32,12 +32,7 @@ def check(
     for column in ("object", "urdf", "affords"):
         table.add_column(column)
     for name, obj in loaded.objects.items():
-        affords = [
-            kind
-            for kind in ("articulated", "container", "support", "movable")
-            if getattr(obj, kind) is not None
-        ]
-        table.add_row(name, obj.urdf.name, ", ".join(affords) or "-")
+        table.add_row(name, obj.urdf.name, ", ".join(obj.affordances) or "-")
     console.print(table)
     lo, hi = loaded.bounds_min, loaded.bounds_max
     console.print(

@@ -167,6 +167,12 @@ class SceneObject:
         return q
 
     @property
+    def affordances(self) -> list[str]:
+        """What the object affords, of movable, support, container and articulated."""
+        kinds = ("movable", "support", "container", "articulated")
+        return [k for k in kinds if getattr(self, k) is not None]
+
+    @property
     def root_link(self) -> str:
         """The URDF's root body (the object's frame)."""
         return next(

@@ -48,16 +48,6 @@ def goal_view(goal: GoalStatus) -> GoalView:
     )
 
 
-def _kinds(obj) -> list[str]:
-    flags = {
-        "movable": obj.movable,
-        "support": obj.support,
-        "container": obj.container,
-        "articulated": obj.articulated,
-    }
-    return [k for k, v in flags.items() if v is not None]
-
-
 def map_view(scene: Scene, robot: RobotModel, tracked: TrackedState | None) -> MapView:
     """The floor plan at ``tracked`` (the scene file's poses for what is not tracked yet)."""
     poses, joints, spheres = {}, {}, None
@@ -104,7 +94,7 @@ def map_view(scene: Scene, robot: RobotModel, tracked: TrackedState | None) -> M
         objects=[
             SceneObjectView(
                 name=name,
-                kinds=_kinds(obj),
+                kinds=obj.affordances,
                 half_height=obj.movable.half_height if obj.movable else None,
             )
             for name, obj in scene.objects.items()

@@ -8,6 +8,7 @@ import pinocchio as pin
 
 from services.core.robot_model import RobotModel
 from services.core.scene import Scene
+from services.motion_planner.actions.pick import container_inward
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.failures import PlanFailure
 from services.motion_planner.goal_ik import arm_base
@@ -58,13 +59,12 @@ def place_problem(
     )
     if not spots:
         raise PlanFailure("infeasible", f"no free placement on {target}")
-    inward = None
-    if dest.container is not None:  # into a container: through its opening
-        inward = -(snap.poses[target].rotation @ dest.container.opening)
     goals, approach = [], []
     for spot in spots[: options.max_candidates]:
-        # the base faces the spot from where the arm stands now, or from a container's front
-        toward = inward if inward is not None else spot.translation - base
+        # the base faces the spot from where the arm stands now; a spot inside a container
+        # (not on its top) from the side it opens on, as a pick from there comes
+        inward = container_inward(scene, name, spot.translation, snap)
+        toward = np.array([*inward, 0.0]) if inward is not None else spot.translation - base
         turned = _facing(spot, grasp, toward)
         above = pin.SE3(turned.rotation, turned.translation + np.array([0, 0, PRE_PLACE_HEIGHT]))
         goals.append(
