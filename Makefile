@@ -12,7 +12,7 @@ SCENE  ?= household
 CLOCK  ?= lockstep
 PYTEST_ARGS ?=
 
-.PHONY: install demo test test-netns bench up down lint format schemas lock clean
+.PHONY: install demo test test-full test-netns bench bench-full up down lint format schemas lock clean
 
 $(STAMP): pyproject.toml setup.py constraints.txt
 	@test -n "$(PYTHON_BIN)" || { echo "needs $(PYTHON) (on PATH or under pyenv)"; exit 1; }
@@ -30,11 +30,18 @@ test: $(STAMP)
 	$(PY) -m pytest -q $(PYTEST_ARGS)
 
 # the stack across network namespaces, as separate hosts (needs root; skipped, saying why, if not)
+test-full: $(STAMP)
+	$(PY) -m pytest -q -m full $(PYTEST_ARGS)
+
 test-netns: $(STAMP)
 	$(PY) -m pytest -q -m netns $(PYTEST_ARGS)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+# the kitchen's spot classes and the pedestrian encounters at 50 starts each (about 20 min more)
+bench-full: $(STAMP)
+	SMMP_BENCH_KITCHEN_SEEDS=50 SMMP_BENCH_ENCOUNTERS=50 $(PY) -m benchmarks
 
 # secrets from the environment or deploy/.env (deploy/.env.example lists them)
 up:

@@ -9,7 +9,7 @@ import time
 
 from benchmarks.common import RESULTS, show, write_results
 
-BENCHMARKS = ("bus", "sim", "motion", "task", "mpc")
+BENCHMARKS = ("bus", "sim", "motion", "spots", "task", "mpc", "encounters")
 
 
 def main(argv: list[str] | None = None) -> int:

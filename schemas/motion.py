@@ -64,12 +64,18 @@ class MotionPlanRequest(Message):
     """Plan one action from the given world state."""
 
     schema_name = "smmp.motion.MotionPlanRequest"
+    schema_version = 2  # 2: then_target
     request_id: str
     action: Literal["pick", "place"]
     object: str
     target: str | None = Field(
         default=None,
         description="place: a support or container (rigid object), or 'open'/'closed' (door)",
+    )
+    then_target: str | None = Field(
+        default=None,
+        description="pick: where the task plan puts the object next, so that the grasp suits "
+        "that place (from above into a drawer, from the side into a cabinet)",
     )
     world: GroundTruth
     timeout: float = Field(default=20.0, gt=0, le=600, description="wall-clock budget (s)")

@@ -67,6 +67,28 @@ def test_the_studio_story_through_the_rest_api(tmp_path):
             story.close()
 
 
+@pytest.mark.full
+def test_the_kitchen_story_through_the_rest_api(tmp_path):
+    """The kitchen: a drawer pulled out, the box from the desk put in it and the drawer pushed
+    shut with the box riding in it, the coffee can from the open shelf to the tea table; a
+    person moves the can to the counter meanwhile, another walks down the room."""
+    scene = load_scene("kitchen")
+    told = load_story(scene)
+    with running_stack(tmp_path, scene="kitchen") as (_, url):
+        story = Story(url, printer=lambda _s: None)
+        try:
+            story.triggers = triggers(told)
+            goal = story.wait(story.submit(told.goal).id, timeout=1500)
+            assert goal.status == "succeeded", goal.reason
+            facts = set(story.state().facts)
+            assert set(told.goal) <= facts
+            assert [i["status"] for i in story.interventions] == [200] * len(told.interventions)
+            assert len(goal.plans) >= 2  # the can moved to the counter: a new plan
+            assert not story.collisions(), story.collisions()
+        finally:
+            story.close()
+
+
 def test_the_story_with_the_supports_roles_swapped(stack):
     """Fig. 6 the other way round: the can goes to the desk, and the human puts it in the
     middle of the tea table while the robot closes the cabinet, so the robot picks it from a

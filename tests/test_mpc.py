@@ -328,3 +328,22 @@ def test_a_replayed_execute_action_does_not_restart_the_action():
     node.on_execute(ExecuteAction(action_id="g/1/1/def", trajectory=TRAJECTORY))
     node.on_execute(first)  # an old action never comes back either
     assert node.controller.started == ["g/1/0/abc", "g/1/1/def"]
+
+
+@pytest.mark.slow
+def test_a_pick_from_a_shelf_against_a_wall_reaches_its_goal():
+    """The kitchen's coffee can on the open shelf at the west wall: the arm reaches within the
+    wall barrier's range of the wall while the base stands well clear of it. The wall's weight
+    faded by the base's clearance only, so the barrier pushed the arm off and held the base 48
+    mm short of its goal until the execution timed out."""
+    from services.motion_planner import MotionPlanner
+    from services.sim.world import World
+    from tests.harness.closed_loop import track
+
+    scene = load_scene("kitchen")
+    world = World(scene, check_contacts=True)
+    plan = MotionPlanner(scene).plan("pick", "coffee_can", None, world.ground_truth())
+    result = track(world, Controller(load_robot(), scene), plan.trajectory, limit_s=60.0)
+    assert result.success, result.reason
+    assert result.position_error < 0.008
+    assert not result.contacts

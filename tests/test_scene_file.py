@@ -114,7 +114,7 @@ def test_a_shelfs_footprint_bounds_the_placements_on_it(tmp_path):
     cabinet = scene.objects["cabinet"]
     shelf = cabinet.container.surfaces[0]
     np.testing.assert_array_equal(shelf.min, [-0.2, 0.1])
-    spots = placement_candidates(cabinet, cabinet.pose, 0.06, 0.04, np.zeros(3), [], limit=100)
+    spots = placement_candidates(cabinet, cabinet.pose, {}, 0.06, 0.04, np.zeros(3), [], limit=100)
     on_shelf = [cabinet.pose.actInv(p.translation) for p in spots]
     on_shelf = [p for p in on_shelf if p[2] > shelf.height]
     assert on_shelf and all(p[1] >= 0.1 for p in on_shelf)

@@ -149,8 +149,9 @@ def floor_plan(
             height, polygon = _rectangle(pose, sup.min, sup.max, sup.height)
             surfaces.append(TopSurface(name, "top", height, polygon))
         if obj.container is not None:
+            frame = obj.container_frame(pose, q)
             for k, shelf in enumerate(obj.container.surfaces):
-                height, polygon = _rectangle(pose, shelf.min, shelf.max, shelf.height)
+                height, polygon = _rectangle(frame, shelf.min, shelf.max, shelf.height)
                 surfaces.append(TopSurface(name, f"shelf {k}", height, polygon))
         if obj.articulated is not None:
             swings.append(_swing(name, obj, pose, q))

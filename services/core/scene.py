@@ -20,10 +20,13 @@ from services.core.robot_model import ROBOTS_DIR
 from services.core.scene_file import ObjectEntry, SceneFile, SceneFileError, read_scene_file
 from services.core.se3 import planar_se3, rpy_se3
 
-_REVOLUTE_AXES = {
+_AXES = {  # the suffix of a joint model aligned with an axis of its frame
     "RX": np.array([1.0, 0.0, 0.0]),
     "RY": np.array([0.0, 1.0, 0.0]),
     "RZ": np.array([0.0, 0.0, 1.0]),
+    "PX": np.array([1.0, 0.0, 0.0]),
+    "PY": np.array([0.0, 1.0, 0.0]),
+    "PZ": np.array([0.0, 0.0, 1.0]),
 }
 
 __all__ = [
@@ -49,6 +52,7 @@ OPENINGS = {  # a container's opening side (scene file) as a unit vector in the 
     "-x": np.array([-1.0, 0.0, 0.0]),
     "+y": np.array([0.0, 1.0, 0.0]),
     "-y": np.array([0.0, -1.0, 0.0]),
+    "+z": np.array([0.0, 0.0, 1.0]),  # open at the top: a drawer, a bin
 }
 
 
@@ -59,12 +63,17 @@ class SceneError(ValueError):
 
 @dataclass(frozen=True)
 class Articulation:
+    """An articulated part: its joint, the link the gripper takes, the joint's values ``open``
+    and ``closed`` name and the facts' thresholds (rad for a door, m for a drawer), and whether
+    the joint slides (``prismatic``, a drawer) or turns (a door)."""
+
     joint: str
     handle: str
     open: float
     closed: float
     open_above: float
     closed_below: float
+    prismatic: bool = False
 
 
 @dataclass(frozen=True)
@@ -79,12 +88,15 @@ class Surface:
 @dataclass(frozen=True)
 class Container:
     """Interior volume (object frame, m), the shelves inside it (the floor not included), and
-    ``opening``: the unit vector (object frame) its open side faces."""
+    ``opening``: the unit vector (object frame) its open side faces. ``link``: the link whose
+    frame all of it is in (a drawer's box, which slides out with what it holds), None for the
+    object's own frame."""
 
     min: np.ndarray
     max: np.ndarray
     surfaces: tuple[Surface, ...] = ()
     opening: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0]))
+    link: str | None = None
 
     @property
     def surface_heights(self) -> tuple[float, ...]:
@@ -103,8 +115,17 @@ class Support:
 
 @dataclass(frozen=True)
 class Movable:
+    """An upright movable object: half its height and the radius of its footprint (m; for a box,
+    its half-diagonal), and a box's half sizes along its x, y, z (None for a cylinder)."""
+
     half_height: float
     radius: float
+    half_box: np.ndarray | None = None
+
+    @classmethod
+    def box(cls, sizes: list[float]) -> Movable:
+        half = np.asarray(sizes, float) / 2
+        return cls(float(half[2]), float(np.hypot(half[0], half[1])), half)
 
 
 @dataclass(frozen=True)
@@ -144,16 +165,21 @@ class SceneObject:
     def joint_names(self) -> list[str]:
         return list(self.model.names)[1:]
 
-    def hinge_axis(self, joint: str) -> np.ndarray:
-        """The axis of revolute ``joint`` in its own frame (a unit vector)."""
+    def joint_axis(self, joint: str) -> tuple[np.ndarray, bool]:
+        """The axis of ``joint`` in its own frame (a unit vector), and whether the joint is
+        prismatic (it slides along the axis, a drawer) rather than revolute (a door)."""
         jmodel = self.model.joints[self.model.getJointId(joint)]
         short = jmodel.shortname()
-        for suffix, axis in _REVOLUTE_AXES.items():
+        kind = short.removeprefix("JointModel")
+        prismatic = kind in ("PX", "PY", "PZ") or kind.startswith("Prismatic")
+        revolute = kind in ("RX", "RY", "RZ", "RUBX", "RUBY", "RUBZ") or kind.startswith("Revolute")
+        if not (prismatic or revolute):
+            raise SceneError(f"{self.name}.{joint}: a door turns and a drawer slides ({short})")
+        for suffix, axis in _AXES.items():
             if short.endswith(suffix):
-                return axis.copy()
-        if hasattr(jmodel, "axis"):
-            return np.asarray(jmodel.axis, dtype=float)
-        raise ValueError(f"{self.name}.{joint}: only revolute joints can be doors ({short})")
+                return axis.copy(), prismatic
+        axis = np.asarray(jmodel.extract().axis, dtype=float)
+        return axis / np.linalg.norm(axis), prismatic
 
     def joint_limits(self, joint: str) -> tuple[float, float]:
         jid = self.model.getJointId(joint)
@@ -188,6 +214,13 @@ class SceneObject:
             link = self.root_link
         pin.framesForwardKinematics(self.model, self.data, self.q_of(joints))
         return pose * self.data.oMf[self.model.getFrameId(link)]
+
+    def container_frame(self, pose: pin.SE3, joints: dict[str, float]) -> pin.SE3:
+        """World pose of the frame the container's volume and shelves are given in, the object's
+        root at ``pose`` with ``joints`` (a drawer's box moves with its joint)."""
+        if self.container is None or self.container.link is None:
+            return pose
+        return self.link_pose(self.container.link, pose, joints)
 
     def shapes(self, pose: pin.SE3, joints: dict[str, float]) -> list[CollisionShape]:
         pin.updateGeometryPlacements(
@@ -302,8 +335,12 @@ def _object(entry: ObjectEntry, scene_dir: Path) -> SceneObject:
             raise SceneError(f"{name}.articulated.joint: no joint {a.joint!r} in {urdf.name}")
         if not model.existFrame(a.handle):
             raise SceneError(f"{name}.articulated.handle: no link {a.handle!r} in {urdf.name}")
+        try:
+            _, prismatic = obj.joint_axis(a.joint)
+        except SceneError as err:
+            raise SceneError(f"{name}.articulated.joint: {err}") from None
         obj.articulated = Articulation(
-            a.joint, a.handle, a.open, a.closed, a.open_above, a.closed_below
+            a.joint, a.handle, a.open, a.closed, a.open_above, a.closed_below, prismatic
         )
         obj.joints.setdefault(a.joint, a.closed)
     if (c := entry.container) is not None:
@@ -320,11 +357,14 @@ def _object(entry: ObjectEntry, scene_dir: Path) -> SceneObject:
                 for s in c.surfaces
             ),
             OPENINGS[c.opening].copy(),
+            c.link,
         )
+        if c.link is not None and not model.existFrame(c.link):
+            raise SceneError(f"{name}.container.link: no link {c.link!r} in {urdf.name}")
     if (sp := entry.support) is not None:
         obj.support = Support(sp.height, np.array(sp.min), np.array(sp.max))
     if (m := entry.movable) is not None:
-        obj.movable = Movable(m.half_height, m.radius)
+        obj.movable = Movable.box(m.box) if m.box is not None else Movable(m.half_height, m.radius)
     return obj
 
 

@@ -86,8 +86,9 @@ class PoseEntry(_Entry):
 
 
 class ArticulatedEntry(_Entry):
-    """An articulated object: its joint, the link the gripper takes, the joint values the place
-    targets ``open`` and ``closed`` name (rad), and the thresholds of the facts."""
+    """An articulated object: its joint (revolute: a door, prismatic: a drawer), the link the
+    gripper takes, the joint values the place targets ``open`` and ``closed`` name (rad, or m
+    for a drawer), and the thresholds of the facts."""
 
     joint: str
     handle: str
@@ -123,14 +124,19 @@ class SurfaceEntry(_Entry):
 
 
 class ContainerEntry(_Entry):
-    """A container's interior volume (object frame, m), its shelves, and the side its opening
-    faces in the object's frame. A container that is not also articulated has no door: it is
-    always open (an open shelf, a bin)."""
+    """A container's interior volume (object frame, or ``link``'s frame, m), its shelves, and
+    the side its opening faces in that frame (+z: open at the top, as a drawer). A container
+    that is not also articulated has no door: it is always open (an open shelf, a bin)."""
 
     min: Vec3
     max: Vec3
     surfaces: list[SurfaceEntry] = Field(default_factory=list, max_length=16)
-    opening: Literal["+x", "-x", "+y", "-y"] = "+x"
+    opening: Literal["+x", "-x", "+y", "-y", "+z"] = "+x"
+    link: str | None = Field(
+        default=None,
+        description="the link whose frame the volume is in (a drawer's box); the object's own "
+        "frame when left out",
+    )
 
     @model_validator(mode="after")
     def _inside(self) -> ContainerEntry:
@@ -155,10 +161,21 @@ class SupportEntry(_Entry):
 
 
 class MovableEntry(_Entry):
-    """A movable upright cylinder: half its height and its radius (m)."""
+    """A movable object standing upright: a cylinder (``radius`` and ``half_height``, m) or a
+    box (``box``: its full sizes along the object's x, y, z, m)."""
 
-    half_height: Length
-    radius: Length
+    half_height: Length | None = None
+    radius: Length | None = None
+    box: Annotated[list[Length], Field(min_length=3, max_length=3)] | None = None
+
+    @model_validator(mode="after")
+    def _one_shape(self) -> MovableEntry:
+        if self.box is not None:
+            if self.radius is not None or self.half_height is not None:
+                raise ValueError("a box gives its sizes only (no radius, no half_height)")
+        elif self.radius is None or self.half_height is None:
+            raise ValueError("a movable is a cylinder (radius and half_height) or a box (box)")
+        return self
 
 
 class ObjectEntry(_Entry):

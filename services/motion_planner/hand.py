@@ -65,6 +65,15 @@ class HandModel:
             raise ValueError(f"{robot.urdf}: the gripper body must be a box")
         # m from the TCP back to the gripper body's face: how deep the fingers reach
         self.finger_reach = float(-body.in_tcp.translation[2] - body.shape.halfSide[2])
+        # m between the fingers' inner faces, the gripper open
+        self.finger_gap = float(
+            min(
+                abs(s.in_tcp.translation[1]) - s.shape.halfSide[1]
+                for s in shapes
+                if s.link.startswith("finger")
+            )
+            * 2
+        )
 
     def clearance(self, tcp: pin.SE3, scene: list[CollisionShape]) -> tuple[float, str]:
         """Smallest signed distance (m) from the hand at world pose ``tcp`` to ``scene`` (the

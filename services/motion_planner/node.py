@@ -52,7 +52,13 @@ class MotionPlannerNode(Node):
         deadline = received + req.timeout
         try:
             out = self.planner.plan(
-                req.action, req.object, req.target, req.world, deadline=deadline, rng_seed=req.seed
+                req.action,
+                req.object,
+                req.target,
+                req.world,
+                deadline=deadline,
+                rng_seed=req.seed,
+                then_target=req.then_target,
             )
             reply = MotionPlanReply(
                 request_id=req.request_id,

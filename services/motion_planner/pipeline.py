@@ -184,6 +184,8 @@ def _fastest_clear_timing(
     """The spline through the waypoints, and PCHIP: the faster of those that pass the dense
     check (toppra can crawl along a spline that bends sharply), or None and the contact."""
     limits = TimingLimits(base_speed=job.speed)
+    if vkc.nq > ROBOT_DOF:  # the object's joint no faster than its own URDF says (a drawer)
+        limits = replace(limits, object_speed=min(limits.object_speed, vkc.velocity_limit[-1]))
     steps = np.abs(np.diff(X, axis=0)).sum(axis=0)
     bound = float(np.max(steps / limits.velocity(X.shape[1])))
     bad, timed = "not checked", None

@@ -40,10 +40,16 @@ class MotionPlanner:
         self.options = options or PlannerOptions()
 
     def problem(
-        self, action: str, name: str, target: str | None, world: GroundTruth
+        self,
+        action: str,
+        name: str,
+        target: str | None,
+        world: GroundTruth,
+        then_target: str | None = None,
     ) -> PlanProblem:
         """The planning problem of ``action`` on ``name`` (to ``target``) from ``world``, built by
-        the action's builder; raises :class:`PlanFailure` for a request that cannot be one."""
+        the action's builder (a pick's grasps suited to its place at ``then_target`` first);
+        raises :class:`PlanFailure` for a request that cannot be one."""
         if name not in self.scene.objects:
             raise PlanFailure(
                 "unknown_object",
@@ -52,7 +58,7 @@ class MotionPlanner:
         snap = WorldSnapshot.of(world)
         scene, robot, options = self.scene, self.robot, self.options
         if action == "pick":
-            return pick_problem(scene, robot, options, name, snap)
+            return pick_problem(scene, robot, options, name, snap, then_target)
         if action == "place" and scene.objects[name].articulated is not None:
             return articulated_place_problem(scene, robot, options, name, target, snap)
         if action == "place":
@@ -67,17 +73,19 @@ class MotionPlanner:
         world: GroundTruth,
         deadline: float | None = None,
         rng_seed: int = 0,
+        then_target: str | None = None,
     ) -> PlanOutcome:
         """Plan ``action`` (``pick`` or ``place``) of object ``name`` (to ``target`` for a place: a
         support, a container, or ``open``/``closed`` for an articulated object) from the tracked
         ``world``.
 
         ``deadline`` is a ``time.monotonic()`` by which to give up; ``rng_seed`` fixes the random
-        base placements. Returns the :class:`PlanOutcome` of the first candidate whose trajectory
-        passes the dense check; raises :class:`PlanFailure` with its kind (unknown object,
-        invalid request, infeasible, timed out) otherwise."""
+        base placements; ``then_target``: for a pick, where the object is placed next. Returns
+        the :class:`PlanOutcome` of the first candidate whose trajectory passes the dense check;
+        raises :class:`PlanFailure` with its kind (unknown object, invalid request, infeasible,
+        timed out) otherwise."""
         start = time.monotonic()
-        problem = self.problem(action, name, target, world)
+        problem = self.problem(action, name, target, world, then_target)
         bounds = (self.scene.bounds_min, self.scene.bounds_max)
         rng = np.random.default_rng(rng_seed)
         outcome = run_pipeline(problem, bounds, self.options, rng, deadline)

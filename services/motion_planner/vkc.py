@@ -3,8 +3,9 @@
 One serial pinocchio model: virtual planar base (x, y, theta) -> UR5e -> end effector ->
 virtual attachment (a fixed transform from the TCP to the object's attachable link) -> the
 object's kinematics. A rigid object adds a fixed body. An articulated object's chain is
-inverted so the whole stays serial: handle -> door -> hinge (the inverted joint, value q_O)
--> the object's root body, which the closure keeps at its world pose.
+inverted so the whole stays serial: handle -> door -> hinge (the inverted joint, value q_O;
+a drawer's prismatic rail inverts the same way) -> the object's root body, which the closure
+keeps at its world pose.
 State: x = [q_B (3), q_M (6), q_O (0 or 1)].
 """
 
@@ -79,6 +80,11 @@ class Vkc:
         return self.model.nq
 
     @property
+    def velocity_limit(self) -> np.ndarray:
+        """Speed limits of the chain's coordinates (m/s, rad/s), as the URDFs give them."""
+        return self.model.velocityLimit
+
+    @property
     def lower(self) -> np.ndarray:
         """Lower position limits of the chain's coordinates (m, rad)."""
         return self.model.lowerPositionLimit
@@ -148,13 +154,15 @@ def build_vkc(
     obj: SceneObject | None = None,
     grasp: pin.SE3 | None = None,
     object_pose: pin.SE3 | None = None,
+    riders: list[tuple[SceneObject, pin.SE3]] = (),  # type: ignore[assignment]
 ) -> Vkc:
     """The VKC for an action.
 
     - no object: the robot alone (pick);
     - a rigid ``obj`` with ``grasp`` = the object's pose in the TCP frame (place);
     - an articulated ``obj`` with ``grasp`` = the handle's pose in the TCP frame and
-      ``object_pose`` = its root's world pose (place: open or close).
+      ``object_pose`` = its root's world pose (place: open or close); ``riders``: the objects
+      that move with its door link (what stands in a drawer), each with its pose in that link.
     """
     model, geom, spheres = _robot_part(robot)
     robot_geoms = list(range(len(geom.geometryObjects)))
@@ -170,7 +178,8 @@ def build_vkc(
     if obj.articulated is None:
         placement = tcp_in_wrist * grasp
         frame = _add_body_frame(model, f"{obj.name}/{obj.name}", wrist, placement)
-        _add_object_geometry(geom, obj, {obj.name: (wrist, frame, placement)}, object_geoms)
+        # the URDF's own link name: two cans may share one URDF
+        _add_object_geometry(geom, obj, {obj.root_link: (wrist, frame, placement)}, object_geoms)
         return Vkc(
             VkcKind.rigid,
             model,
@@ -204,11 +213,15 @@ def build_vkc(
     door_in_wrist = handle_in_wrist * handle_in_door.inverse()
     handle_frame = _add_body_frame(model, f"{obj.name}/{spec.handle}", wrist, handle_in_wrist)
     door_frame = _add_body_frame(model, f"{obj.name}/{door_link}", wrist, door_in_wrist)
-    # the inverted hinge: same axis, opposite sense, so its value is the door's q_O
-    axis = obj.hinge_axis(spec.joint)
-    inverted = model.addJoint(
-        wrist, pin.JointModelRevoluteUnaligned(-axis), door_in_wrist, f"{obj.name}/{spec.joint}"
+    # the inverted joint: same axis, opposite sense, so its value is the object's q_O (a
+    # door's hinge turns, a drawer's rail slides)
+    axis, prismatic = obj.joint_axis(spec.joint)
+    joint_model = (
+        pin.JointModelPrismaticUnaligned(-axis)
+        if prismatic
+        else pin.JointModelRevoluteUnaligned(-axis)
     )
+    inverted = model.addJoint(wrist, joint_model, door_in_wrist, f"{obj.name}/{spec.joint}")
     lo, hi = obj.joint_limits(spec.joint)
     model.lowerPositionLimit[-1], model.upperPositionLimit[-1] = lo, hi
     model.velocityLimit[-1] = omodel.velocityLimit[omodel.joints[hinge].idx_v]
@@ -224,6 +237,12 @@ def build_vkc(
         },
         object_geoms,
     )
+    for rider, in_door in riders:
+        placement = door_in_wrist * in_door
+        frame = _add_body_frame(model, f"{rider.name}/{rider.name}", wrist, placement)
+        _add_object_geometry(
+            geom, rider, {rider.root_link: (wrist, frame, placement)}, object_geoms
+        )
     return Vkc(
         VkcKind.articulated,
         model,

@@ -1,5 +1,6 @@
 """What the gripper holds: a rigid object follows it; a door held at its handle turns about its
-hinge as far as its joint allows; a released object settles on the surface below it."""
+hinge, a drawer slides along its rail, as far as the joint allows; a released object settles on
+the surface below it."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import pinocchio as pin
 
 from services.core.scene import Scene, SceneObject
 
-__all__ = ["Attachment", "door_angle_for", "settle_height"]
+__all__ = ["Attachment", "joint_value_for", "settle_height"]
 
 
 @dataclass
@@ -27,36 +28,42 @@ class Attachment:
         return f"{self.object}/{self.link}"
 
 
-def door_angle_for(
-    obj: SceneObject, joint: str, handle: str, target: np.ndarray, current: float
+def joint_value_for(
+    obj: SceneObject, pose: pin.SE3, joint: str, handle: str, target: np.ndarray, current: float
 ) -> tuple[float, bool]:
-    """The joint value that brings ``handle`` closest to the world point ``target``.
+    """The value of ``joint`` that brings ``handle`` closest to the world point ``target``, the
+    object's root at ``pose``.
 
-    The handle moves on a circle about the hinge axis, so the answer is the angle of the
-    target about the axis minus the handle's own; it is unwrapped near ``current`` and clamped
-    to the joint's limits. Returns (value, clamped).
+    A door's handle moves on a circle about the hinge axis, so the answer is the angle of the
+    target about the axis minus the handle's own, unwrapped near ``current``; a drawer's handle
+    slides along the joint's axis, so it is the target's offset along the axis from where the
+    handle is at 0. Clamped to the joint's limits. Returns (value, clamped).
     """
     model = obj.model
     jid = model.getJointId(joint)
     if model.parents[jid] != 0:
-        raise ValueError(f"{obj.name}.{joint}: doors must hang from the object's root")
-    hinge = obj.pose * model.jointPlacements[jid]
+        raise ValueError(f"{obj.name}.{joint}: doors and drawers must hang from the root")
+    hinge = pose * model.jointPlacements[jid]
     h = model.frames[model.getFrameId(handle)].placement.translation
     p = hinge.actInv(np.asarray(target, dtype=float))
-    axis = obj.hinge_axis(joint)
-    u = np.cross(axis, [1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.cross(axis, [0, 1.0, 0])
-    u /= np.linalg.norm(u)
-    v = np.cross(axis, u)
-    angle = np.arctan2(p @ v, p @ u) - np.arctan2(h @ v, h @ u)
-    angle = current + (angle - current + np.pi) % (2 * np.pi) - np.pi
+    axis, prismatic = obj.joint_axis(joint)
+    if prismatic:
+        value = float(axis @ (p - h))
+    else:
+        u = np.cross(axis, [1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.cross(axis, [0, 1.0, 0])
+        u /= np.linalg.norm(u)
+        v = np.cross(axis, u)
+        angle = np.arctan2(p @ v, p @ u) - np.arctan2(h @ v, h @ u)
+        value = current + (angle - current + np.pi) % (2 * np.pi) - np.pi
     lo, hi = obj.joint_limits(joint)
-    clipped = float(np.clip(angle, lo, hi))
-    return clipped, clipped != angle
+    clipped = float(np.clip(value, lo, hi))
+    return clipped, clipped != value
 
 
 def settle_height(
     scene: Scene,
     poses: dict[str, pin.SE3],
+    joints: dict[str, dict[str, float]],
     name: str,
     xy: np.ndarray,
     bottom: float,
@@ -68,27 +75,23 @@ def settle_height(
         if other == name:
             continue
         pose = poses[other]
-        local = pose.actInv(np.array([xy[0], xy[1], pose.translation[2]]))
-        surfaces: list[float] = []
-        if (
-            obj.support is not None
-            and np.all(local[:2] >= obj.support.min)
-            and np.all(local[:2] <= obj.support.max)
-        ):
-            surfaces.append(obj.support.height)
-        if (
-            obj.container is not None
-            and np.all(local[:2] >= obj.container.min[:2])
-            and np.all(local[:2] <= obj.container.max[:2])
-        ):
-            surfaces.append(float(obj.container.min[2]))
-            surfaces.extend(
-                shelf.height
-                for shelf in obj.container.surfaces
-                if np.all(local[:2] >= shelf.min) and np.all(local[:2] <= shelf.max)
-            )
-        for height in surfaces:
-            world = pose.translation[2] + height
+        surfaces: list[float] = []  # world heights
+        if obj.support is not None:
+            local = pose.actInv(np.array([xy[0], xy[1], pose.translation[2]]))
+            if np.all(local[:2] >= obj.support.min) and np.all(local[:2] <= obj.support.max):
+                surfaces.append(pose.translation[2] + obj.support.height)
+        if obj.container is not None:
+            frame = obj.container_frame(pose, joints.get(other, {}))
+            local = frame.actInv(np.array([xy[0], xy[1], frame.translation[2]]))
+            c = obj.container
+            if np.all(local[:2] >= c.min[:2]) and np.all(local[:2] <= c.max[:2]):
+                surfaces.append(frame.translation[2] + float(c.min[2]))
+                surfaces.extend(
+                    frame.translation[2] + shelf.height
+                    for shelf in c.surfaces
+                    if np.all(local[:2] >= shelf.min) and np.all(local[:2] <= shelf.max)
+                )
+        for world in surfaces:
             if best < world <= bottom + slack:
                 best = world
     return best

@@ -66,7 +66,7 @@ def _move_object(world: World, cmd: MoveObject) -> str:
         if settle:  # where the person let go, it falls onto the surface below
             bottom = pose.translation[2] - obj.movable.half_height
             surface = settle_height(
-                world.scene, world.poses, cmd.object, pose.translation[:2], bottom
+                world.scene, world.poses, world.joints, cmd.object, pose.translation[:2], bottom
             )
             pose.translation[2] = max(pose.translation[2], surface + obj.movable.half_height)
             if bottom - surface > 0.002:
@@ -97,14 +97,13 @@ def _set_joint(world: World, cmd: SetJoint) -> str:
     if not lo - 1e-9 <= cmd.value <= hi + 1e-9:
         raise Refused(f"{cmd.object}.{joint} = {cmd.value} is outside its limits [{lo}, {hi}]")
     old = world.joints[cmd.object][joint]
-    world.joints[cmd.object][joint] = float(cmd.value)
-    world._moved(cmd.object)
+    world.set_joint(cmd.object, joint, cmd.value)
     overlap = _first_overlap(world, cmd.object)
     if overlap is not None:
-        world.joints[cmd.object][joint] = old
-        world._moved(cmd.object)
+        world.set_joint(cmd.object, joint, old)
         raise Refused(overlap)
-    return f"set {cmd.object}.{joint} to {cmd.value:.3f} rad"
+    unit = "m" if obj.articulated.prismatic and joint == obj.articulated.joint else "rad"
+    return f"set {cmd.object}.{joint} to {cmd.value:.3f} {unit}"
 
 
 def _add_pedestrian(world: World, cmd: AddPedestrian) -> str:

@@ -18,7 +18,7 @@ from services.core.robot_model import RobotModel, load_robot
 from services.core.scene import CollisionShape, Scene, SceneObject
 from services.core.se3 import se3_to_pose_lists
 from services.core.table1 import TABLE_I
-from services.sim.attachments import Attachment, door_angle_for, settle_height
+from services.sim.attachments import Attachment, joint_value_for, settle_height
 from services.sim.contacts import ContactChecker, ContactPair
 from services.sim.kinematics import CommandLimits, clamp_command, integrate_base, ramp_towards
 from services.sim.pedestrians import Pedestrian
@@ -110,6 +110,30 @@ class World:
     def _moved(self, name: str) -> None:
         self._shape_cache.pop(name, None)
 
+    def set_joint(self, name: str, joint: str, value: float) -> None:
+        """Set ``name``'s ``joint`` (rad or m); what stands in a container that moves with the
+        joint (a drawer's box) moves with it."""
+        obj = self.object(name)
+        before = obj.container_frame(self.poses[name], self.joints[name])
+        carried = [o for o in self.scene.movables if self._contained(o, name, before)]
+        self.joints[name][joint] = float(value)
+        self._moved(name)
+        if carried:
+            after = obj.container_frame(self.poses[name], self.joints[name])
+            for other in carried:
+                self.poses[other] = after * before.actInv(self.poses[other])
+                self._moved(other)
+
+    def _contained(self, movable: str, name: str, frame: pin.SE3) -> bool:
+        """Whether ``movable`` (not held) stands in ``name``'s container at ``frame``."""
+        container = self.object(name).container
+        if container is None or container.link is None:
+            return False
+        if self.attachment is not None and self.attachment.object == movable:
+            return False
+        local = frame.actInv(self.poses[movable].translation)
+        return bool(np.all(local >= container.min) and np.all(local <= container.max))
+
     # --- commands ------------------------------------------------------------------------
     def set_command(self, base: np.ndarray | list[float], arm: np.ndarray | list[float]) -> None:
         """The velocity command applied from the next step on (clamped to Table I there).
@@ -171,10 +195,11 @@ class World:
         spec = obj.articulated
         assert spec is not None
         current = self.joints[att.object][spec.joint]
-        value, _ = door_angle_for(obj, spec.joint, spec.handle, target.translation, current)
+        value, _ = joint_value_for(
+            obj, self.poses[att.object], spec.joint, spec.handle, target.translation, current
+        )
         if value != current:
-            self.joints[att.object][spec.joint] = value
-            self._moved(att.object)
+            self.set_joint(att.object, spec.joint, value)
         gap = float(
             np.linalg.norm(self.link_pose(att.object, spec.handle).translation - target.translation)
         )
@@ -220,7 +245,9 @@ class World:
         if obj.movable is not None:
             pose = self.poses[name]
             bottom = pose.translation[2] - obj.movable.half_height
-            surface = settle_height(self.scene, self.poses, name, pose.translation[:2], bottom)
+            surface = settle_height(
+                self.scene, self.poses, self.joints, name, pose.translation[:2], bottom
+            )
             rotation = pin.rpy.rpyToMatrix(0.0, 0.0, pin.rpy.matrixToRpy(pose.rotation)[2])
             translation = pose.translation.copy()
             translation[2] = surface + obj.movable.half_height

@@ -190,7 +190,8 @@ class Executive:
             status.progress = done / (done + len(remaining))
             self._update(status)
             try:
-                self.run_action(status, action, attempt=failures)
+                following = remaining[1] if len(remaining) > 1 else None
+                self.run_action(status, action, attempt=failures, following=following)
             except ActionFailed as err:
                 failures += 1
                 self.ports.emit("warning", f"{action} failed: {err}", status.id)
@@ -240,11 +241,19 @@ class Executive:
         self._adopt(status, plan, "replan")
         return list(plan.actions)
 
-    def run_action(self, status: GoalStatus, action: Action, attempt: int = 0) -> None:
+    def run_action(
+        self,
+        status: GoalStatus,
+        action: Action,
+        attempt: int = 0,
+        following: Action | None = None,
+    ) -> None:
         """Run one action of the goal: plan its motion from the tracked world, execute it on the
         MPC, and close or open the gripper at its end. Raises :class:`ActionFailed` saying which
         step failed and why. ``attempt`` (0 the first time) seeds the motion planner's random
-        base placements, so that a retry samples other ones instead of the same again."""
+        base placements, so that a retry samples other ones instead of the same again.
+        ``following``: the plan's next action; a pick whose object it places tells the motion
+        planner where to, so that the grasp suits that place."""
         name = action.args[0]
         target = action.args[1] if len(action.args) > 1 else None
         target = POSE_TARGETS.get(target, target) if target else None
@@ -258,6 +267,7 @@ class Executive:
             action=action.name,
             object=name,
             target=target,
+            then_target=_place_target_after(action, following),
             world=self.ports.world(self.changed_at + 0.01),
             timeout=self.options.motion_timeout,
             seed=attempt,
@@ -326,3 +336,12 @@ class Executive:
     def _update(self, status: GoalStatus) -> None:
         status.updated = time.time()
         self.ports.publish_status(status)
+
+
+def _place_target_after(action: Action, following: Action | None) -> str | None:
+    """The target of ``following`` if ``action`` picks what it places, else None."""
+    if action.name != "pick" or following is None or following.name != "place":
+        return None
+    if following.args[:1] != action.args[:1] or len(following.args) < 2:
+        return None
+    return POSE_TARGETS.get(following.args[1], following.args[1])

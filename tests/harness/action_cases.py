@@ -1,7 +1,9 @@
-"""Start states of the household's standard actions, from a seeded random base pose.
+"""Start states of actions, from a seeded random base pose.
 
-Used by the tests and by ``make bench``: pick-handle, open-door, close-door, pick-can (from
-the open cabinet) and place-can-on-table (the can in the gripper).
+Used by the tests and by ``make bench``: the household's pick-handle, open-door, close-door,
+pick-can (from the open cabinet) and place-can-on-table (the can in the gripper); in any scene,
+a movable picked from a spot of a class (a support's centre, edge or corner; a shelf; a
+drawer), and placed from where that pick ends.
 """
 
 from __future__ import annotations
@@ -19,10 +21,12 @@ from services.sim.world import World
 
 __all__ = [
     "ACTIONS",
+    "HOLDER_CLASSES",
     "PLACE_TARGETS",
     "SPOT_CLASSES",
     "ActionCase",
     "make_case",
+    "make_pick_from",
     "make_pick_from_support",
     "make_place_after_pick",
     "spot",
@@ -130,17 +134,20 @@ def make_case(scene: Scene, name: str, seed: int) -> ActionCase:
     raise ValueError(f"unknown action case {name!r}; choose from {ACTIONS}")
 
 
-SPOT_CLASSES = ("centre", "edge", "corner")
-EDGE_INSET = 0.02  # m between the can's side and the support's edge at an edge or a corner
+SPOT_CLASSES = ("centre", "edge", "corner")  # on a support's top
+HOLDER_CLASSES = ("shelf", "drawer")  # in a container open at a side, in one open at the top
+EDGE_INSET = 0.02  # m between the object's side and the support's edge at an edge or a corner
 
 
-def spot(scene: Scene, support: str, kind: str, rng: np.random.Generator) -> np.ndarray:
-    """A point (support frame, m) of class ``kind`` on ``support``'s top for the household's
-    can: the centre, the middle of one of its sides, or one of its corners (drawn by ``rng``),
-    the can ``EDGE_INSET`` inside the edge."""
+def spot(
+    scene: Scene, support: str, kind: str, rng: np.random.Generator, movable: str = "tea_can"
+) -> np.ndarray:
+    """A point (support frame, m) of class ``kind`` on ``support``'s top for ``movable``: the
+    centre, the middle of one of its sides, or one of its corners (drawn by ``rng``), the
+    object ``EDGE_INSET`` inside the edge."""
     top = scene.object(support).support
     assert top is not None, f"{support} is not a support"
-    radius = scene.object("tea_can").movable.radius
+    radius = scene.object(movable).movable.radius
     lo, hi = top.min + radius + EDGE_INSET, top.max - radius - EDGE_INSET
     mid = (lo + hi) / 2
     if kind == "centre":
@@ -153,38 +160,86 @@ def spot(scene: Scene, support: str, kind: str, rng: np.random.Generator) -> np.
     raise ValueError(f"unknown spot class {kind!r}; choose from {SPOT_CLASSES}")
 
 
-def make_pick_from_support(scene: Scene, support: str, kind: str, seed: int) -> ActionCase:
-    """The can standing on ``support`` at a spot of class ``kind``, the cabinet open, the robot
-    at a seeded random free base pose: pick it."""
-    rng = np.random.default_rng(seed)
+def _opened(scene: Scene) -> World:
+    """The scene with every articulated object open."""
     world = World(scene, check_contacts=True)
-    cabinet = scene.object("cabinet").articulated
-    world.joints["cabinet"]["door_joint"] = cabinet.open
-    world._moved("cabinet")
-    top = scene.object(support)
-    local = spot(scene, support, kind, rng)
-    height = top.support.height + scene.object("tea_can").movable.half_height
-    world.poses["tea_can"] = pin.SE3(np.eye(3), top.pose.act(np.array([*local, height])))
-    world._moved("tea_can")
+    for name in scene.articulated:
+        spec = scene.object(name).articulated
+        world.set_joint(name, spec.joint, spec.open)
+    return world
+
+
+def _stand(world: World, movable: str, holder: str, kind: str, rng: np.random.Generator) -> None:
+    """Put ``movable`` upright at a random spot of class ``kind`` on or in ``holder``: a
+    support's centre, edge or corner, or a free spot a place could choose in a container."""
+    from services.motion_planner.placements import RELEASE_HEIGHT, placement_candidates
+
+    scene = world.scene
+    obj, where = scene.object(movable), scene.object(holder)
+    others = [world.poses[o].translation for o in scene.movables if o != movable]
+    if kind in SPOT_CLASSES:
+        local = spot(scene, holder, kind, rng, movable)
+        height = where.support.height + obj.movable.half_height
+        pose = pin.SE3(np.eye(3), where.pose.act(np.array([*local, height])))
+    else:
+        spots = placement_candidates(
+            where,
+            world.poses[holder],
+            world.joints[holder],
+            obj.movable.half_height,
+            obj.movable.radius,
+            np.zeros(3),
+            others,
+            limit=200,
+        )
+        if where.support is not None:  # a container's inside only, not its top
+            top = world.poses[holder].translation[2] + where.support.height
+            spots = [p for p in spots if p.translation[2] < top]
+        if not spots:
+            raise RuntimeError(f"no free spot for {movable} in {holder}")
+        pose = spots[int(rng.integers(0, len(spots)))]
+        pose.translation[2] -= RELEASE_HEIGHT  # standing on it, not about to be released
+    yaw = rng.uniform(-np.pi, np.pi) if obj.movable.half_box is not None else 0.0
+    pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), pose.translation.copy())
+    world.poses[movable] = pose
+    world._moved(movable)
+
+
+def make_pick_from(scene: Scene, movable: str, holder: str, kind: str, seed: int) -> ActionCase:
+    """``movable`` at a spot of class ``kind`` on or in ``holder`` (a support's centre, edge or
+    corner; a shelf or a drawer), every door and drawer open, the robot at a seeded random free
+    base pose: pick it."""
+    rng = np.random.default_rng(seed)
+    world = _opened(scene)
+    _stand(world, movable, holder, kind, rng)
     _free_base(world, rng)
-    name = f"pick-from-{support}-{kind}"
-    return ActionCase(name, "pick", "tea_can", None, world.ground_truth())
+    return ActionCase(f"pick-from-{holder}-{kind}", "pick", movable, None, world.ground_truth())
+
+
+def make_pick_from_support(scene: Scene, support: str, kind: str, seed: int) -> ActionCase:
+    """The household's can on ``support`` at a spot of class ``kind``, the cabinet open."""
+    return make_pick_from(scene, "tea_can", support, kind, seed)
 
 
 PLACE_TARGETS = ("tea_table", "desk", "cabinet")  # two supports' tops, the cabinet's inside
 
 
 def make_place_after_pick(
-    scene: Scene, support: str, kind: str, seed: int, planner
+    scene: Scene,
+    support: str,
+    kind: str,
+    seed: int,
+    planner,
+    movable: str = "tea_can",
+    then_target: str | None = None,
 ) -> GroundTruth | None:
-    """The world at the end of the pick of :func:`make_pick_from_support` (the can in the
-    gripper, as the executive leaves it before a place), or None if that pick fails."""
+    """The world at the end of the pick of :func:`make_pick_from` (the object in the gripper,
+    as the executive leaves it before a place; the pick told ``then_target``), or None if that
+    pick fails."""
     from services.motion_planner import PlanFailure
 
-    case = make_pick_from_support(scene, support, kind, seed)
-    world = World(scene, check_contacts=True)
-    world.joints["cabinet"]["door_joint"] = scene.object("cabinet").articulated.open
-    world._moved("cabinet")
+    case = make_pick_from(scene, movable, support, kind, seed)
+    world = _opened(scene)
     for obj in case.world.objects:
         world.poses[obj.name] = pin.SE3(
             pin.Quaternion(np.array(obj.pose.orientation)).toRotationMatrix(),
@@ -192,10 +247,12 @@ def make_place_after_pick(
         )
         world._moved(obj.name)
     try:
-        pick = planner.plan("pick", "tea_can", None, case.world, rng_seed=seed)
+        pick = planner.plan(
+            "pick", movable, None, case.world, rng_seed=seed, then_target=then_target
+        )
     except PlanFailure:
         return None
     x = np.asarray(pick.trajectory.positions[-1])
     world.set_configuration(x[:3], x[3:9])
-    world.attach("tea_can", None, tolerance=0.01)
+    world.attach(movable, None, tolerance=0.03)
     return world.ground_truth()

@@ -4,9 +4,10 @@ last coordinate, the closure keeping the object's root where it stands."""
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 
 from services.core.robot_model import RobotModel
-from services.core.scene import Scene
+from services.core.scene import Scene, SceneObject
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.failures import PlanFailure
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
@@ -47,10 +48,13 @@ def articulated_place_problem(
     value = spec.open if DOOR_TARGETS[target] == "open" else spec.closed
     handle = obj.link_pose(spec.handle, snap.poses[name], snap.joints[name])
     grasp = robot.tcp_pose(snap.x0).actInv(handle)
-    vkc = build_vkc(robot, obj, grasp, snap.poses[name])
-    # the moving links of the object ride on the chain; its body stays an obstacle
+    riders = _riders(scene, name, snap)
+    vkc = build_vkc(robot, obj, grasp, snap.poses[name], [(scene.objects[r], p) for r, p in riders])
+    # the moving links of the object ride on the chain, and what stands in a drawer; its body
+    # stays an obstacle
     door_links = {f.name for f in obj.model.frames if f.parentJoint != 0}
-    collisions = CollisionModel(vkc, obstacles(scene, snap, {name: door_links}), options.collision)
+    skip: dict[str, set[str] | None] = {name: door_links, **{r: None for r, _ in riders}}
+    collisions = CollisionModel(vkc, obstacles(scene, snap, skip), options.collision)
     x0 = np.append(snap.x0, snap.joints[name][spec.joint])
     closure = FrameGoal(vkc.object_frame, vkc.closure_target)
     goal = GoalSet([JointGoal(vkc.nq - 1, value)], [], closure=closure)
@@ -63,4 +67,35 @@ def articulated_place_problem(
     job = PlanJob("place", name, spec.handle, DOOR_TARGETS[target], options.place_speed)
     return PlanProblem(
         job, vkc, collisions, x0, [goal], [np.zeros(3)], retreat_lift=None, seed_path=seed
+    )
+
+
+def _riders(scene: Scene, name: str, snap: WorldSnapshot) -> list[tuple[str, pin.SE3]]:
+    """The movables standing in ``name``'s container if it moves with the joint (a drawer's
+    box), each with its pose in the moving link's frame."""
+    obj = scene.objects[name]
+    container = obj.container
+    if container is None or container.link is None:
+        return []
+    frame = obj.container_frame(snap.poses[name], snap.joints[name])
+    door = _moving_body(obj)
+    door_pose = obj.link_pose(door, snap.poses[name], snap.joints[name])
+    out = []
+    for other in scene.movables:
+        if snap.holding is not None and snap.holding.split("/", 1)[0] == other:
+            continue
+        local = frame.actInv(snap.poses[other].translation)
+        if np.all(local >= container.min) and np.all(local <= container.max):
+            out.append((other, door_pose.actInv(snap.poses[other])))
+    return out
+
+
+def _moving_body(obj: SceneObject) -> str:
+    """The body the articulated joint moves directly (the door, the drawer's box)."""
+    assert obj.articulated is not None
+    joint = obj.model.getJointId(obj.articulated.joint)
+    return next(
+        f.name
+        for f in obj.model.frames
+        if f.parentJoint == joint and f.type == pin.FrameType.BODY and f.placement.isIdentity()
     )

@@ -3,12 +3,15 @@ handle, through a pre-grasp on the approach line."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
+import coal
 import numpy as np
 import pinocchio as pin
 
 from services.core.collision import bounding_radius
 from services.core.robot_model import RobotModel
-from services.core.scene import CollisionShape, Scene
+from services.core.scene import CollisionShape, Scene, SceneObject
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.failures import PlanFailure
 from services.motion_planner.goal_ik import VERTICAL, arm_base
@@ -16,6 +19,7 @@ from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.grasps import (
     APPROACH_DISTANCE,
     SIDE_PITCHES,
+    box_grasps,
     handle_grasps,
     side_grasps,
     top_grasps,
@@ -27,7 +31,13 @@ from services.motion_planner.reachability import reachability_of
 from services.motion_planner.vkc import build_vkc
 from services.motion_planner.world import WorldSnapshot, obstacles
 
-__all__ = ["PRE_GRASP_WAYPOINTS", "pick_problem"]
+__all__ = [
+    "PRE_GRASP_WAYPOINTS",
+    "bar_axis",
+    "container_inward",
+    "pick_problem",
+    "place_suitability",
+]
 
 PRE_GRASP_WAYPOINTS = 4  # waypoints from the pre-grasp to the grasp
 
@@ -38,10 +48,12 @@ def pick_problem(
     options: PlannerOptions,
     name: str,
     snap: WorldSnapshot,
+    then_target: str | None = None,
 ) -> PlanProblem:
-    """The pick of ``name``: ``max_candidates`` of its grasps, those that leave the hand room
-    (at the grasp and the pre-grasp) first, then by how well they face the robot (and, inside a
-    container, how squarely they come in through its opening)."""
+    """The pick of ``name``: ``max_candidates`` of its grasps, those that suit its next place
+    at ``then_target`` (if given) first, then those that leave the hand room (at the grasp and
+    the pre-grasp), then by how well they face the robot (and, inside a container, how squarely
+    they come in through its opening)."""
     if snap.holding is not None:
         raise PlanFailure("invalid_request", f"the gripper already holds {snap.holding}")
     obj = scene.objects[name]
@@ -49,7 +61,15 @@ def pick_problem(
     if obj.articulated is not None:
         link = obj.articulated.handle
         link_pose = obj.link_pose(link, snap.poses[name], snap.joints[name])
-        grasps = handle_grasps()
+        grasps = handle_grasps(bar_axis(obj, link))
+    elif obj.movable is not None and obj.movable.half_box is not None:
+        link, link_pose = name, snap.poses[name]
+        width = hand.finger_gap - 2 * options.collision.gripper_margin
+        grasps = box_grasps(obj.movable.half_box, hand.finger_reach, width, SIDE_PITCHES)
+        if not grasps:
+            raise PlanFailure(
+                "infeasible", f"{name} is wider than the gripper opens on every pair of faces"
+            )
     elif obj.movable is not None:
         link, link_pose = name, snap.poses[name]
         grasps = side_grasps(pitches=SIDE_PITCHES)
@@ -69,17 +89,20 @@ def pick_problem(
     # only the shapes near the object can touch the hand at its grasps
     near = [s for s in shapes if _near(s, link_pose.translation, HAND_RANGE)]
 
-    def rank(g: pin.SE3) -> tuple[int, float]:
+    suits = place_suitability(scene, then_target)
+
+    def rank(g: pin.SE3) -> tuple[int, int, float]:
         tcp = link_pose * g
         pre = tcp * pin.SE3(np.eye(3), np.array([0, 0, -APPROACH_DISTANCE]))
         clear = min(hand.clearance(tcp, near)[0], hand.clearance(pre, near)[0])
         tier = 0 if clear >= room else 1 if clear >= 0.0 else 2
+        unsuited = 0 if suits(tcp.rotation[:, 2]) else 1
         horizontal = _horizontal(tcp.rotation[:, 2])
         if horizontal is None:  # from above: the robot may stand anywhere around it
-            return tier, 0.0
+            return unsuited, tier, 0.0
         if into is not None:  # in a cabinet, come in through its opening
-            return tier, -float(horizontal @ into) * 10 - float(horizontal @ toward)
-        return tier, -float(horizontal @ toward)
+            return unsuited, tier, -float(horizontal @ into) * 10 - float(horizontal @ toward)
+        return unsuited, tier, -float(horizontal @ toward)
 
     goals, approach = [], []
     for grasp in sorted(grasps, key=rank)[: options.max_candidates]:
@@ -109,6 +132,41 @@ def pick_problem(
 HAND_RANGE = 0.6  # m: farther from the grasped point than this, nothing reaches the hand
 
 
+# the steepest approach that still counts as from the side, and the least steep from above:
+# sin of the angle below horizontal (SIDE_PITCHES' 0.45 rad is side, 0.9 rad is steep)
+SIDE_BELOW = 0.5
+STEEP_ABOVE = 0.7
+
+
+def place_suitability(scene: Scene, target: str | None) -> Callable[[np.ndarray], bool]:
+    """Whether a grasp's approach (world unit vector, the TCP's z) suits placing the object in
+    or on ``target``: into a container open at the top (a drawer, a bin) the hand comes from
+    above, or steeply; into one open at a side, from that side (not from above, which the shelf
+    over it blocks); on a support or anywhere else, any grasp."""
+    dest = scene.objects.get(target) if target else None
+    if dest is None or dest.container is None or dest.support is not None:
+        return lambda approach: True
+    if abs(dest.container.opening[2]) > 0.5:
+        return lambda approach: float(approach[2]) < -STEEP_ABOVE
+    return lambda approach: float(approach[2]) > -SIDE_BELOW
+
+
+def bar_axis(obj: SceneObject, link: str) -> np.ndarray:
+    """The long axis of ``link``'s first collision shape (a box or a cylinder), in the link's
+    frame: the bar the fingers close across."""
+    frame = obj.model.getFrameId(link)
+    shape = next((g for g in obj.geom.geometryObjects if g.parentFrame == frame), None)
+    if shape is None:
+        raise PlanFailure("invalid_request", f"{obj.name}/{link} has no collision shape to grasp")
+    in_link = obj.model.frames[frame].placement.inverse() * shape.placement
+    geometry = shape.geometry
+    if isinstance(geometry, coal.Box):
+        local = np.eye(3)[int(np.argmax(geometry.halfSide))]
+    else:  # a cylinder or a capsule: its axis
+        local = np.array([0.0, 0.0, 1.0])
+    return in_link.rotation @ local
+
+
 def _horizontal(axis: np.ndarray) -> np.ndarray | None:
     """The unit horizontal part of ``axis``; None for an axis from above."""
     h = np.asarray(axis[:2], float)
@@ -125,12 +183,14 @@ def container_inward(
     scene: Scene, name: str, point: np.ndarray, snap: WorldSnapshot
 ) -> np.ndarray | None:
     """The horizontal direction into the container ``point`` is in (against its opening), if
-    any."""
+    any; None also for a container open at the top (a drawer: come from above or any side)."""
     for other, obj in scene.objects.items():
         if other == name or obj.container is None:
             continue
-        local = snap.poses[other].actInv(point)
+        frame = obj.container_frame(snap.poses[other], snap.joints.get(other, {}))
+        local = frame.actInv(point)
         if np.all(local >= obj.container.min) and np.all(local <= obj.container.max):
-            inward = -(snap.poses[other].rotation @ obj.container.opening)[:2]
-            return inward / np.linalg.norm(inward)
+            inward = -(frame.rotation @ obj.container.opening)[:2]
+            norm = float(np.linalg.norm(inward))
+            return inward / norm if norm > 0.5 else None
     return None

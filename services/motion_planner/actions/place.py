@@ -55,7 +55,13 @@ def place_problem(
     base = arm_base(snap.x0)
     occupied = [snap.poses[o].translation for o in scene.movables if o != name]
     spots = placement_candidates(
-        dest, snap.poses[target], obj.movable.half_height, obj.movable.radius, base, occupied
+        dest,
+        snap.poses[target],
+        snap.joints.get(target, {}),
+        obj.movable.half_height,
+        obj.movable.radius,
+        base,
+        occupied,
     )
     if not spots:
         raise PlanFailure("infeasible", f"no free placement on {target}")

@@ -11,7 +11,13 @@ import numpy as np
 
 from services.mpc.terms.pedestrians import FAR
 
-__all__ = ["FAR_RECTANGLE", "box_distance", "clearance_weights", "rectangle_distance"]
+__all__ = [
+    "FAR_RECTANGLE",
+    "box_distance",
+    "clearance_weights",
+    "rectangle_distance",
+    "reference_sphere_weights",
+]
 
 FAR_RECTANGLE = np.array([FAR, FAR, 0.0, 0.1, 0.1])  # an empty slot: nothing within reach
 
@@ -61,3 +67,34 @@ def clearance_weights(
     points = np.stack(pts, axis=1)  # (T, n, 2)
     clearance = box_distance(boxes, points) - max(radii)
     return np.clip((clearance - near) / (full - near), 0.0, 1.0)
+
+
+def reference_sphere_weights(
+    boxes: np.ndarray,
+    robot,
+    z_ref: np.ndarray,
+    near: float,
+    full: float,
+    every: int = 10,
+) -> np.ndarray:
+    """(T, count) weights in [0, 1] as :func:`clearance_weights`, from all the robot's spheres
+    (arm and gripper too) at the reference's configurations ``z_ref`` (T, >= 9): 0 where any
+    comes within ``near`` (m) of a rectangle, less its radius. The spheres are placed at every
+    ``every``-th stage and each stage takes the least weight of the two placed around it (the
+    forward kinematics of every stage would cost more than the solve)."""
+    T = z_ref.shape[0]
+    sampled = sorted({*range(0, T, every), T - 1})
+    radii = robot.sphere_radii
+    points = np.stack([robot.sphere_centers(z_ref[k, :9])[:, :2] for k in sampled])
+    out = np.empty((len(sampled), boxes.shape[0]))
+    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
+        c, s = np.cos(yaw), np.sin(yaw)
+        dx, dy = points[..., 0] - cx, points[..., 1] - cy
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0)) - radii
+        out[:, j] = d.min(axis=1)
+    weights = np.clip((out - near) / (full - near), 0.0, 1.0)
+    index = np.searchsorted(sampled, np.arange(T))  # the sample at or after each stage
+    before = np.maximum(index - 1, 0)
+    at = np.minimum(index, len(sampled) - 1)
+    return np.minimum(weights[before], weights[at])

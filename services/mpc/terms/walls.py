@@ -6,9 +6,10 @@ room. Here each wall is its footprint, the rectangle of its length and thickness
 planner and the simulator collide with, and the distance of Eq. 8 is the distance from a
 sphere's centre to that rectangle (``rectangles.py``); along a straight wall it is the
 plane's distance exactly. The walls nearest the base fill the term's slots. As for
-furniture, a wall's weight fades where the reference's base itself runs close to it (a pick
-beside a partition): there the plan's clearance governs, and the barrier would only hold the
-robot off its goal (it held a pick 16 mm short)."""
+furniture, a wall's weight fades where the reference itself runs close to it (its base beside
+a partition, its arm into a shelf against a wall): there the plan's clearance governs, and the
+barrier would only hold the robot off its goal (it held a pick 16 mm short, and one from a
+shelf 48 mm)."""
 
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ from services.mpc.terms.rectangles import (
     box_distance,
     clearance_weights,
     rectangle_distance,
+    reference_sphere_weights,
 )
 
 __all__ = ["Walls", "wall_boxes"]
@@ -71,8 +73,11 @@ class Walls(BarrierSlots):
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = wall_boxes(w.scene, w.z, self.count)
         base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        weights = clearance_weights(
-            boxes, w.z_ref[:, :3], base_spheres, near=FADE_NEAR, full=FADE_FULL
+        weights = np.minimum(
+            clearance_weights(boxes, w.z_ref[:, :3], base_spheres, near=FADE_NEAR, full=FADE_FULL),
+            # the arm's spheres too: a pick from a shelf against a wall reaches within the
+            # barrier's range of the wall, which held the base 5 cm off its goal
+            reference_sphere_weights(boxes, w.robot, w.z_ref, FADE_NEAR, FADE_FULL),
         )
         rows = np.concatenate(
             [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
