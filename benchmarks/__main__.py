@@ -9,7 +9,7 @@ import time
 
 from benchmarks.common import RESULTS, show, write_results
 
-BENCHMARKS = ("bus", "sim", "motion", "spots", "task", "mpc", "encounters")
+BENCHMARKS = ("bus", "sim", "motion", "spots", "task", "mpc", "encounters", "households")
 
 
 def main(argv: list[str] | None = None) -> int:

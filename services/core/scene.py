@@ -40,6 +40,7 @@ __all__ = [
     "Support",
     "Surface",
     "Wall",
+    "build_scene",
     "load_scene",
 ]
 
@@ -388,6 +389,13 @@ def load_scene(scene: str | Path) -> Scene:
         return _scene(spec, path)
     except SceneError as err:
         raise SceneError(f"{path}: {err}") from None
+
+
+def build_scene(spec: SceneFile, path: Path | None = None) -> Scene:
+    """The scene of a validated scene file's model (e.g. a generated household); files it names
+    resolve beside ``path`` (default: the package's ``robots/scenes/<name>.yaml``), else in
+    ``robots/``. Raises :class:`SceneError` as :func:`load_scene` does."""
+    return _scene(spec, path or ROBOTS_DIR / "scenes" / f"{spec.name}.yaml")
 
 
 def _scene(spec: SceneFile, path: Path) -> Scene:

@@ -13,12 +13,12 @@ from services.sim.attachments import settle_height
 from services.sim.pedestrians import Pedestrian
 from services.sim.world import Refused, World
 
-__all__ = ["apply_intervention"]
+__all__ = ["apply_intervention", "first_overlap"]
 
 PENETRATION_TOLERANCE = 0.005  # m
 
 
-def _first_overlap(world: World, name: str) -> str | None:
+def first_overlap(world: World, name: str) -> str | None:
     """Describe the deepest overlap of ``name``'s shapes with anything else, if any."""
     obj = world.scene.objects[name]
     mine = obj.shapes(world.poses[name], world.joints[name])
@@ -73,7 +73,7 @@ def _move_object(world: World, cmd: MoveObject) -> str:
                 pose.translation[2] = surface + obj.movable.half_height
         world.poses[cmd.object] = pose
         world._moved(cmd.object)
-        overlap = _first_overlap(world, cmd.object)
+        overlap = first_overlap(world, cmd.object)
         if overlap is not None:
             world.poses[cmd.object] = old
             world._moved(cmd.object)
@@ -98,7 +98,7 @@ def _set_joint(world: World, cmd: SetJoint) -> str:
         raise Refused(f"{cmd.object}.{joint} = {cmd.value} is outside its limits [{lo}, {hi}]")
     old = world.joints[cmd.object][joint]
     world.set_joint(cmd.object, joint, cmd.value)
-    overlap = _first_overlap(world, cmd.object)
+    overlap = first_overlap(world, cmd.object)
     if overlap is not None:
         world.set_joint(cmd.object, joint, old)
         raise Refused(overlap)

@@ -8,6 +8,8 @@ the real perception tracker and state-validator rules over that world.
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from schemas import (
@@ -82,7 +84,13 @@ class ReplayPorts:
             )
         try:
             out = self.planner.plan(
-                request.action, request.object, request.target, request.world, rng_seed=request.seed
+                request.action,
+                request.object,
+                request.target,
+                request.world,
+                deadline=time.monotonic() + request.timeout,
+                rng_seed=request.seed,
+                then_target=request.then_target,
             )
         except PlanFailure as f:
             return MotionPlanReply(

@@ -1,0 +1,67 @@
+"""Generated households (``services.core.household_generator``), each with a random
+rearrangement goal of 2-4 objects, through the real executive (Fast Downward), motion planner
+and MPC in one process over the simulator (``tests.harness.in_process``): the goals' success
+rate, the wall time per goal, and the contacts the simulator reported."""
+
+from __future__ import annotations
+
+import os
+import time
+import uuid
+
+from benchmarks.common import Result, percentiles
+from schemas import GoalState, GoalStatus
+from services.core.household_generator import HouseholdOptions, generate_household
+from services.core.scene import build_scene
+from services.task_planner.domain import VkcDomain
+from services.task_planner.executive import Executive
+from services.task_planner.fast_downward import FastDownward
+from tests.harness.in_process import InProcessPorts
+
+HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "5"))  # 20 in `make bench-full`
+OPTIONS = HouseholdOptions(movables=(2, 4))
+
+
+def run_household(seed: int) -> tuple[GoalStatus, float, list[str], list[str]]:
+    """The goal of household ``seed`` run to its end: its status, the wall time (s), the
+    simulator's contacts, and the goal's facts."""
+    household = generate_household(seed, OPTIONS)
+    scene = build_scene(household.scene)
+    domain = VkcDomain(scene)
+    ports = InProcessPorts(scene)
+    now = time.time()
+    status = GoalStatus(
+        id=uuid.uuid4().hex[:12],
+        facts=household.goal,
+        status=GoalState.queued,
+        created=now,
+        updated=now,
+    )
+    start = time.perf_counter()
+    status = Executive(domain, FastDownward(domain.path), ports).run(status)
+    return status, time.perf_counter() - start, ports.contacts, household.goal
+
+
+def run() -> list[Result]:
+    succeeded, walls, contact_goals = 0, [], 0
+    for seed in range(HOUSEHOLDS):
+        status, wall, contacts, goal = run_household(seed)
+        ok = status.status is GoalState.succeeded
+        succeeded += ok
+        walls.append(wall)
+        contact_goals += bool(contacts)
+        why = "" if ok else f": {status.reason}"
+        print(
+            f"    household {seed}: {status.status.value} in {wall:.0f} s, {' '.join(goal)}, "
+            f"{len(status.plans)} plan(s), {len(contacts)} contact step(s){why}",
+            flush=True,
+        )
+    p50, p95 = percentiles(walls, 50, 95)
+    name = "households"
+    return [
+        Result(name, "success_rate", 100.0 * succeeded / HOUSEHOLDS, "%"),
+        Result(name, "wall_time_p50", p50, "s"),
+        Result(name, "wall_time_p95", p95, "s"),
+        Result(name, "goals_with_contacts", float(contact_goals), "1"),
+        Result(name, "households", float(HOUSEHOLDS), "1"),
+    ]

@@ -1,0 +1,74 @@
+"""The seeded household generator: valid by construction, deterministic, written and read
+back as any scene file, every movable standing free on or in a holder, the goal well-formed."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.core.goals import check_goal
+from services.core.household_generator import HouseholdOptions, generate_household
+from services.core.scene import build_scene, load_scene
+from services.perception.tracker import Tracker
+from services.sim.interventions import first_overlap
+from services.sim.world import World
+from services.state_validator.rules import facts_of
+
+SEEDS = range(20)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_generated_household_is_valid_and_reads_back_from_its_file(seed, tmp_path):
+    household = generate_household(seed)
+    path = household.write(tmp_path / "household.yaml")
+    scene = load_scene(path)  # every key validated again, the URDFs resolved from robots/
+    assert scene.name == household.scene.name
+    supports = [n for n, o in scene.objects.items() if o.support is not None]
+    assert 2 <= len(supports) <= 4
+    assert 1 <= len(scene.movables) <= 4
+    world = World(scene, check_contacts=True)
+    for name in scene.objects:
+        assert first_overlap(world, name) is None, (seed, name)
+    report = world.step(0.005)
+    assert not report.contacts and report.min_distance > 0.3  # the robot starts in the open
+    facts = facts_of(scene, Tracker().update(world.ground_truth()))
+    for movable in scene.movables:  # each stands on a support or in a container
+        assert any(
+            f.startswith(f"(on {movable} ") or f.startswith(f"(inside {movable} ") for f in facts
+        ), (seed, movable, facts)
+    assert check_goal(scene, household.goal) == household.goal
+    for fact in household.goal:  # a goal moves things: no object's wanted place is where it is
+        if fact.startswith(("(on ", "(inside ")):
+            assert fact not in facts
+
+
+def test_the_same_seed_gives_the_same_household_and_others_differ():
+    a, b = generate_household(7), generate_household(7)
+    assert a.scene == b.scene and a.goal == b.goal
+    layouts = {tuple(o.name for o in generate_household(s).scene.objects) for s in SEEDS}
+    assert len(layouts) > 5
+
+
+def test_every_piece_stands_against_a_wall_facing_the_room():
+    """Each piece's back is within a few cm of a wall and its front faces the room's inside, so
+    the robot can stand in front of it."""
+    for seed in SEEDS:
+        household = generate_household(seed)
+        scene = build_scene(household.scene)
+        lo, hi = scene.bounds_min, scene.bounds_max
+        for name, obj in scene.objects.items():
+            if obj.movable is not None:
+                continue
+            x, y = obj.pose.translation[:2]
+            gaps = [x - lo[0], hi[0] - x, y - lo[1], hi[1] - y]
+            assert min(gaps) < 0.36, (seed, name, gaps)
+
+
+def test_options_bound_the_draws():
+    options = HouseholdOptions(supports=(3, 3), movables=(2, 2), container_chance=1.0)
+    for seed in range(5):
+        scene = build_scene(generate_household(seed, options).scene)
+        assert len([o for o in scene.objects.values() if o.support is not None]) == 3
+        assert len(scene.movables) == 2
+        assert {"cabinet", "shelf", "drawer_unit"} <= set(scene.objects)
+        assert np.all(scene.bounds_max - scene.bounds_min >= 4.5)
