@@ -72,3 +72,40 @@ def test_options_bound_the_draws():
         assert len(scene.movables) == 2
         assert {"cabinet", "shelf", "drawer_unit"} <= set(scene.objects)
         assert np.all(scene.bounds_max - scene.bounds_min >= 4.5)
+
+
+def test_smmp_scene_generate_writes_a_scene_and_a_story_the_checks_accept(tmp_path):
+    from typer.testing import CliRunner
+
+    from services.cli.app import app
+    from services.core.story_file import load_story
+
+    path = tmp_path / "flat.yaml"
+    result = CliRunner().invoke(app, ["scene", "generate", "3", str(path)])
+    assert result.exit_code == 0, result.output
+    scene = load_scene(path)
+    story = load_story(scene)  # beside the scene file, validated against it
+    assert story.goal == generate_household(3).goal
+    assert CliRunner().invoke(app, ["scene", "check", str(path)]).exit_code == 0
+
+
+@pytest.mark.slow
+def test_a_box_picked_with_the_base_beside_a_wall_is_placed_on_the_desk():
+    """Generated household 0 (2-4 movables), as the in-process executive met it: the box just
+    taken from the tea table by an arm reaching along the south wall, the base 0.7 m from the
+    wall. Every seed path swung the arm through the wall on the way to its transit posture,
+    and the SCO spent the whole 30 s budget on the first candidate (three times over); the
+    seed that first steps the base away from the wall plans."""
+    from pathlib import Path
+
+    from schemas import MotionPlanRequest
+    from services.motion_planner import MotionPlanner
+
+    request = MotionPlanRequest.model_validate_json(
+        (Path(__file__).parent / "scenes" / "requests" / "place_box_beside_a_wall.json").read_text()
+    )
+    scene = build_scene(generate_household(0, HouseholdOptions(movables=(2, 4))).scene)
+    out = MotionPlanner(scene).plan(
+        request.action, request.object, request.target, request.world, rng_seed=request.seed
+    )
+    assert out.trajectory.target == "desk" and out.sco.success

@@ -212,15 +212,15 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, mon
     # a start whose candidates' seeds are both shallow and deep (the places' seeds are all
     # shallow since each spot is turned to the hand's side)
     case = make_case(scene, "pick-can", 6)
-    planner = MotionPlanner(scene, options=PlannerOptions(defer_violation=0.5))
+    planner = MotionPlanner(scene, options=PlannerOptions(defer_violation=0.3))
     with pytest.raises(PlanFailure):
         planner.plan(case.action, case.object, case.target, case.world)
-    shallow = [(a, v) for a, v in tried if v <= 0.5]
+    shallow = [(a, v) for a, v in tried if v <= 0.3]
     deep = tried[len(shallow) :]
     assert tried and deep, tried
-    assert all(v <= 0.5 for _, v in tried[: len(shallow)])  # the shallow ones first
+    assert all(v <= 0.3 for _, v in tried[: len(shallow)])  # the shallow ones first
     assert [a for a, _ in shallow] == sorted(a for a, _ in shallow)  # in candidate order
-    assert all(v > 0.5 for _, v in deep)
+    assert all(v > 0.3 for _, v in deep)
     assert [v for _, v in deep] == sorted(v for _, v in deep)  # then by depth
 
 

@@ -347,3 +347,30 @@ def test_a_pick_from_a_shelf_against_a_wall_reaches_its_goal():
     assert result.success, result.reason
     assert result.position_error < 0.008
     assert not result.contacts
+
+
+def test_an_open_door_is_its_own_footprint_beside_its_cabinets():
+    """The open cabinet is two rectangles: its body's, as tight as the closed cabinet's, and
+    its door's, thin and turned with it (their union reached 0.8 m out of the cabinet)."""
+    from services.mpc.terms.furniture import furniture_boxes
+
+    scene = load_scene("household")
+    cabinet = scene.object("cabinet")
+    poses = {n: o.pose for n, o in scene.objects.items()}
+    closed = {n: dict(o.joints) for n, o in scene.objects.items()}
+    opened = {**closed, "cabinet": {"door_joint": cabinet.articulated.open}}
+    base = np.array([3.4, 0.0, 0.0])
+    shut = furniture_boxes(scene, base, poses, closed, set(), 6)
+    ajar = furniture_boxes(scene, base, poses, opened, set(), 6)
+
+    def near_cabinet(boxes):
+        return [b for b in boxes if np.hypot(b[0] - 4.6, b[1]) < 1.0]
+
+    body_closed = min(near_cabinet(shut), key=lambda b: abs(b[0] - 4.6))
+    parts = near_cabinet(ajar)
+    assert len(parts) == 2
+    body = min(parts, key=lambda b: abs(b[0] - 4.6) + abs(b[1]))
+    door = next(b for b in parts if b is not body)
+    np.testing.assert_allclose(body, body_closed, atol=0.03)  # the door no longer widens it
+    assert min(door[3], door[4]) < 0.05  # a board and its handle
+    assert max(door[3], door[4]) == pytest.approx(0.4, abs=0.02)

@@ -1,4 +1,5 @@
-"""``smmp scene check FILE``: load a scene file as every service would, or say what is wrong."""
+"""``smmp scene check FILE``: load a scene file as every service would, or say what is wrong;
+``smmp scene generate SEED FILE``: write a generated household and its story."""
 
 from __future__ import annotations
 
@@ -11,7 +12,9 @@ from rich.table import Table
 
 __all__ = ["scene"]
 
-scene = typer.Typer(help="Scene files: check one before the stack runs it.", no_args_is_help=True)
+scene = typer.Typer(
+    help="Scene files: check one before the stack runs it, or generate one.", no_args_is_help=True
+)
 
 
 @scene.command("check")
@@ -39,3 +42,21 @@ def check(
         f"room [{lo[0]:.2f}, {hi[0]:.2f}] x [{lo[1]:.2f}, {hi[1]:.2f}] m, "
         f"{len(loaded.walls)} walls: ok"
     )
+
+
+@scene.command("generate")
+def generate(
+    seed: Annotated[int, typer.Argument(help="the household's seed")],
+    file: Annotated[Path, typer.Argument(help="the scene file to write (NAME.yaml)")],
+) -> None:
+    """Write the generated household of SEED to FILE, and its rearrangement goal beside it as
+    a story (NAME.story.yaml) that ``smmp demo --scene FILE`` runs."""
+    import yaml
+
+    from services.core.household_generator import generate_household
+
+    household = generate_household(seed)
+    household.write(file)
+    story = file.with_name(file.stem + ".story.yaml")
+    story.write_text(yaml.safe_dump({"goal": household.goal, "interventions": []}))
+    Console().print(f"{file}: {household.scene.name}; goal {' '.join(household.goal)} ({story})")

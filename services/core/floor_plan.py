@@ -138,9 +138,7 @@ def floor_plan(
     for name, obj in scene.objects.items():
         pose = poses.get(name, obj.pose)
         q = {**obj.joints, **joints.get(name, {})}
-        moving = set()
-        if obj.articulated is not None:
-            moving = _moving_links(obj, obj.articulated.joint)
+        moving = obj.moving_links()
         for s in obj.shapes(pose, q):
             role = "movable" if obj.movable else "articulated" if s.link in moving else "furniture"
             footprints.append(footprint(s.shape, s.placement, s.owner, s.link, role))
@@ -164,13 +162,6 @@ def floor_plan(
             )
     bounds = (*map(float, scene.bounds_min[:2]), *map(float, scene.bounds_max[:2]))
     return FloorPlan(bounds, footprints, surfaces, swings)  # type: ignore[arg-type]
-
-
-def _moving_links(obj, joint: str) -> set[str]:
-    """The links the articulated joint moves (its subtree)."""
-    jid = obj.model.getJointId(joint)
-    subtree = set(obj.model.subtrees[jid])
-    return {f.name for f in obj.model.frames if f.parentJoint in subtree}
 
 
 def _swing(name: str, obj, pose: pin.SE3, q: dict[str, float]) -> Swing:

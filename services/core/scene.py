@@ -216,6 +216,14 @@ class SceneObject:
         pin.framesForwardKinematics(self.model, self.data, self.q_of(joints))
         return pose * self.data.oMf[self.model.getFrameId(link)]
 
+    def moving_links(self) -> set[str]:
+        """The links the articulated joint moves (its subtree: a door and its handle, a drawer);
+        empty for an object that is not articulated."""
+        if self.articulated is None:
+            return set()
+        subtree = set(self.model.subtrees[self.model.getJointId(self.articulated.joint)])
+        return {f.name for f in self.model.frames if f.parentJoint in subtree}
+
     def container_frame(self, pose: pin.SE3, joints: dict[str, float]) -> pin.SE3:
         """World pose of the frame the container's volume and shelves are given in, the object's
         root at ``pose`` with ``joints`` (a drawer's box moves with its joint)."""

@@ -16,7 +16,8 @@ __all__ = ["PlannerOptions"]
 class PlannerOptions:
     """The motion planner's settings: the SCO's and the collision model's, Table I's base speeds
     (m/s), candidates per plan, the seed path's sampling, the retreat before transit (m), the
-    dense check's step (m or rad) and the trajectory's sample period (s)."""
+    dense check's step (m or rad), the trajectory's sample period (s) and how long one
+    candidate may be optimized (s)."""
 
     sco: ScoOptions = field(default_factory=ScoOptions)
     collision: CollisionOptions = field(default_factory=CollisionOptions)
@@ -31,3 +32,7 @@ class PlannerOptions:
     dense_step: float = 0.015  # m or rad between densely checked configurations
     dt: float = 0.05  # s between trajectory samples (the MPC's period)
     max_refinements: int = 3  # SCO runs per candidate, each with denser continuous checks
+    # s of optimization a candidate may take while others wait: one whose seed the SCO cannot
+    # get out of collision (an arm swung through a wall from a base beside it) took 25 s and
+    # the whole budget, and the candidates after it were never tried
+    candidate_budget: float = 10.0

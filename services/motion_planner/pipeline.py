@@ -84,13 +84,23 @@ def run_pipeline(
     for candidate in seeded_candidates(problem, bounds, options, rng, failures):
         if deadline is not None and time.monotonic() > deadline:
             raise PlanFailure("timed_out", "the planning budget ran out")
+        own = time.monotonic() + options.candidate_budget
         try:
-            return optimize_and_time(problem, candidate, options, deadline)
+            return optimize_and_time(problem, candidate, options, _earlier(deadline, own))
         except PlanFailure as failure:
+            if failure.kind == "timed_out" and (deadline is None or deadline > own):
+                failures.append(
+                    f"candidate {candidate.attempt}: not done in {options.candidate_budget:.0f} s"
+                )
+                continue
             if failure.kind == "timed_out":
                 raise
             failures.append(f"candidate {candidate.attempt}: {failure.reason}")
     raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
+
+
+def _earlier(a: float | None, b: float) -> float:
+    return b if a is None else min(a, b)
 
 
 def seeded_candidates(
@@ -108,10 +118,17 @@ def seeded_candidates(
         return
     keys0, counts0 = [problem.x0], []
     if problem.retreat_lift is not None:
-        back = _retreat(problem.vkc, problem.x0, options.retreat, problem.retreat_lift)
-        if back is not None and problem.collisions.clearance(back)[0] > RETREAT_MIN_CLEARANCE:
-            keys0.append(back)
-            counts0.append(RETREAT_WAYPOINTS)
+        # backed off along the approach and raised; else straight up (what stands beside the
+        # object, e.g. another box on the same table, may be in the way back)
+        for distance, lift in (
+            (options.retreat, problem.retreat_lift),
+            (0.0, problem.retreat_lift + options.retreat / 2),
+        ):
+            back = _retreat(problem.vkc, problem.x0, distance, lift)
+            if back is not None and problem.collisions.clearance(back)[0] > RETREAT_MIN_CLEARANCE:
+                keys0.append(back)
+                counts0.append(RETREAT_WAYPOINTS)
+                break
     deferred = []
     for attempt, (goal, approach) in enumerate(
         zip(problem.goals, problem.approach, strict=True), start=1

@@ -54,6 +54,7 @@ class SeedOptions:
     tuck_above: float = 0.05  # m of summed violation past which the tucked seed is tried
     door_step: float = 0.06  # rad of door per waypoint
     door_waypoints: tuple[int, int] = (8, 40)  # at least, at most along the door's arc
+    wall_backoff: float = 0.3  # m the base steps away from the nearest wall before tucking
 
 
 @dataclass(frozen=True)
@@ -124,11 +125,71 @@ def seed_path(
     seed = interpolate(keys, counts, path, base_segment=len(counts0))
     violation = seed_violation(collisions, seed)
     if violation > options.tuck_above:
-        tucked = _tucked(keys0, counts0, found.x_pre, found.x_goal, path, length, goal, options)
-        tucked_violation = seed_violation(collisions, tucked)
-        if tucked_violation < violation:
-            seed, violation = tucked, tucked_violation
+        # the arm tucked before the transit, or kept as it is until the base has arrived (an
+        # arm reaching along a wall swings through it on the way to either posture, and the
+        # SCO cannot take it back out of the wall with the base standing beside it)
+        variants = [
+            _tucked(keys0, counts0, found.x_pre, found.x_goal, path, length, goal, options),
+            _base_first(keys0, counts0, found.x_pre, found.x_goal, path, n_transit, goal),
+        ]
+        away = _away_from_walls(collisions, keys0[-1], options.wall_backoff)
+        if away is not None:  # the base first steps away from the nearest wall, then tucks
+            keys, counts = [*keys0, away], [*counts0, 3]
+            variants.append(
+                _tucked(keys, counts, found.x_pre, found.x_goal, path, length, goal, options)
+            )
+        for other in variants:
+            other_violation = seed_violation(collisions, other)
+            if other_violation < violation:
+                seed, violation = other, other_violation
     return SeedPath(seed, violation)
+
+
+def _away_from_walls(
+    collisions: CollisionModel, x: np.ndarray, distance: float
+) -> np.ndarray | None:
+    """``x`` with its base moved ``distance`` (m) straight away from the nearest wall, the arm
+    as it is; None without walls."""
+    import coal
+
+    from services.core.collision import pair_distance
+
+    probe = coal.Sphere(0.01)
+    at = pin.SE3(np.eye(3), np.array([x[0], x[1], 0.3]))
+    nearest = None
+    for shape in collisions.scene:
+        if shape.owner != "walls":
+            continue
+        res = pair_distance(probe, at, shape.shape, shape.placement)
+        if nearest is None or res.distance < nearest.distance:
+            nearest = res
+    if nearest is None:
+        return None
+    away = np.asarray(at.translation - nearest.point_b)[:2]
+    norm = float(np.linalg.norm(away))
+    if norm < 1e-9:
+        return None
+    out = x.copy()
+    out[:2] += distance * away / norm
+    return out
+
+
+def _base_first(
+    keys0: list[np.ndarray],
+    counts0: list[int],
+    x_pre: np.ndarray,
+    x_goal: np.ndarray,
+    path: list[np.ndarray],
+    n_transit: int,
+    goal: GoalSet,
+) -> np.ndarray:
+    """The base to the pre-goal's pose with the arm as it starts, then the arm to the
+    pre-goal's posture, then the goal."""
+    arrived = keys0[-1].copy()
+    arrived[:BASE_DOF] = x_pre[:BASE_DOF]
+    keys = [*keys0, arrived, x_pre, x_goal]
+    counts = [*counts0, n_transit, max(4, n_transit // 3), goal.pre_index]
+    return interpolate(keys, counts, path, base_segment=len(counts0))
 
 
 def _tucked(

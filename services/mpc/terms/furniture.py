@@ -3,9 +3,11 @@
 A single separating plane (Eq. 8 taken literally) would forbid the whole half-plane beside a
 cabinet, where the planner may well have put the base; the rectangle forbids only itself.
 Its weight fades where the reference itself runs close to the piece: there the plan's own
-clearance governs, and a barrier would only hold the robot off its goal. A held door's
-footprint moves with it, stage by stage, along the door's planned angle: it sweeps towards
-the robot, and a base that leaves its plan must not walk into it.
+clearance governs, and a barrier would only hold the robot off its goal. An articulated
+piece is two rectangles, its body and its door (or drawer), each in its own frame: the union
+of an open cabinet and its door reached out to where the robot stands to pick from it, and
+faded there. A held door's footprint moves with it, stage by stage, along the door's planned
+angle: it sweeps towards the robot, and a base that leaves its plan must not walk into it.
 """
 
 from __future__ import annotations
@@ -24,10 +26,10 @@ from services.mpc.terms.rectangles import clearance_weights, rectangle_distance
 __all__ = ["Furniture", "door_footprints", "furniture_boxes"]
 
 
-def _footprint(scene: Scene, name: str, poses: dict, joints: dict) -> tuple | None:
-    obj = scene.objects[name]
+def _rectangle(shapes: list, frame: pin.SE3) -> tuple | None:
+    """The rectangle, in ``frame``'s x-y, that holds every one of ``shapes`` (their AABBs)."""
     pts = []
-    for shape in obj.shapes(poses[name], joints.get(name, {})):
+    for shape in shapes:
         shape.shape.computeLocalAABB()
         lo, hi = np.array(shape.shape.aabb_local.min_), np.array(shape.shape.aabb_local.max_)
         corners = np.array(
@@ -36,30 +38,44 @@ def _footprint(scene: Scene, name: str, poses: dict, joints: dict) -> tuple | No
         pts.append(corners @ shape.placement.rotation.T + shape.placement.translation)
     if not pts:
         return None
-    pts = np.vstack(pts)
-    # the footprint in the object's own frame, where it is a rectangle
-    local = (pts - poses[name].translation) @ poses[name].rotation
-    return poses[name], local[:, :2].min(axis=0), local[:, :2].max(axis=0)
+    local = (np.vstack(pts) - frame.translation) @ frame.rotation
+    return frame, local[:, :2].min(axis=0), local[:, :2].max(axis=0)
+
+
+def _footprints(scene: Scene, name: str, poses: dict, joints: dict) -> list[tuple]:
+    """The object's footprint rectangles: one for its body, in its own frame; an articulated
+    object's moving part (a door, a drawer) its own, in that part's frame, so that an open
+    door does not widen the cabinet's box to where the robot stands to reach into it."""
+    obj = scene.objects[name]
+    q = joints.get(name, {})
+    shapes = obj.shapes(poses[name], q)
+    if obj.articulated is None:
+        box = _rectangle(shapes, poses[name])
+        return [box] if box is not None else []
+    door, _, _ = _door_box(obj)
+    moving = obj.moving_links()
+    out = [
+        _rectangle([s for s in shapes if s.link not in moving], poses[name]),
+        _rectangle([s for s in shapes if s.link in moving], obj.link_pose(door, poses[name], q)),
+    ]
+    return [box for box in out if box is not None]
 
 
 def furniture_boxes(
     scene: Scene, base: np.ndarray, poses: dict, joints: dict, skip: set[str], count: int
 ) -> np.ndarray:
     """(count, 5): cx, cy (m), yaw (rad), half x, half y (m) of the footprints nearest the
-    base (the rectangle, in the object's frame, that holds all its collision shapes)."""
+    base (each the rectangle, in its part's frame, that holds the part's collision shapes)."""
     boxes = []
     for name, obj in scene.objects.items():
         if obj.movable is not None or name in skip:
             continue
-        fp = _footprint(scene, name, poses, joints)
-        if fp is None:
-            continue
-        pose, lo, hi = fp
-        yaw = float(np.arctan2(pose.rotation[1, 0], pose.rotation[0, 0]))
-        centre = pose.act(np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0]))
-        half = (hi - lo) / 2
-        dist = float(np.linalg.norm(centre[:2] - base[:2])) - float(np.linalg.norm(half))
-        boxes.append((dist, [centre[0], centre[1], yaw, half[0], half[1]]))
+        for frame, lo, hi in _footprints(scene, name, poses, joints):
+            yaw = float(np.arctan2(frame.rotation[1, 0], frame.rotation[0, 0]))
+            centre = frame.act(np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0]))
+            half = (hi - lo) / 2
+            dist = float(np.linalg.norm(centre[:2] - base[:2])) - float(np.linalg.norm(half))
+            boxes.append((dist, [centre[0], centre[1], yaw, half[0], half[1]]))
     boxes.sort(key=lambda b: b[0])
     out = np.tile(np.array([FAR, FAR, 0.0, 0.1, 0.1]), (count, 1))
     for j, (_, box) in enumerate(boxes[:count]):
