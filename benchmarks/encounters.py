@@ -5,8 +5,9 @@ a person's cylinder, as the simulator's contact check finds it) and the nearest 
 sphere came to a person.
 
 Each person walks straight at 0.3-0.7 m/s through the point where the planned base will be at
-a random time of the plan's transit (20-70 % of its duration), from a start that puts them
-there at that time, and on for 3 m (the path kept inside the room). People do not avoid the
+a random time of the plan (from when the robot could have stepped aside, see below, to 90 % of
+its duration), from a start that puts them there at that time, and on for 3 m (the path kept
+inside the room). People do not avoid the
 robot. An encounter is **set aside** as one no robot within Table I's limits could avoid when
 a person comes within reach of the robot before it could have stepped out of the way: for
 some person, the first time t their path comes within R (the robot's footprint radius, the
@@ -53,10 +54,14 @@ def _crowd(world: World, base_path: np.ndarray, times: np.ndarray, rng: np.rando
     people, avoidable = [], True
     for k in range(int(rng.integers(1, 7))):
         for _ in range(50):
-            tc = rng.uniform(0.2, 0.7) * times[-1]
+            speed = rng.uniform(0.3, 0.7)
+            # late enough that the robot has the time to step aside before the person arrives
+            earliest = max(0.2 * times[-1], escape + reach / speed)
+            if earliest >= 0.9 * times[-1]:
+                continue
+            tc = rng.uniform(earliest, 0.9 * times[-1])
             crossing = base_path[np.searchsorted(times, tc)]
             heading = rng.uniform(-np.pi, np.pi)
-            speed = rng.uniform(0.3, 0.7)
             velocity = speed * np.array([np.cos(heading), np.sin(heading)])
             start = crossing - velocity * tc
             end = crossing + velocity / speed * 3.0
