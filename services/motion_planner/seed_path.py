@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import pinocchio as pin
@@ -128,20 +129,22 @@ def seed_path(
         # the arm tucked before the transit, or kept as it is until the base has arrived (an
         # arm reaching along a wall swings through it on the way to either posture, and the
         # SCO cannot take it back out of the wall with the base standing beside it)
-        variants = [
-            _tucked(keys0, counts0, found.x_pre, found.x_goal, path, length, goal, options),
-            _base_first(keys0, counts0, found.x_pre, found.x_goal, path, n_transit, goal),
-        ]
+        x_pre, x_goal = found.x_pre, found.x_goal
+        variants = [partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options)]
         away = _away_from_walls(collisions, keys0[-1], options.wall_backoff)
         if away is not None:  # the base first steps away from the nearest wall, then tucks
             keys, counts = [*keys0, away], [*counts0, 3]
             variants.append(
-                _tucked(keys, counts, found.x_pre, found.x_goal, path, length, goal, options)
+                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options)
             )
-        for other in variants:
+        variants.append(partial(_base_first, keys0, counts0, x_pre, x_goal, path, n_transit, goal))
+        for make in variants:  # in order, until one is clear enough
+            other = make()
             other_violation = seed_violation(collisions, other)
             if other_violation < violation:
                 seed, violation = other, other_violation
+            if violation <= options.tuck_above:
+                break
     return SeedPath(seed, violation)
 
 
