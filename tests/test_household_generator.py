@@ -109,3 +109,37 @@ def test_a_box_picked_with_the_base_beside_a_wall_is_placed_on_the_desk():
         request.action, request.object, request.target, request.world, rng_seed=request.seed
     )
     assert out.trajectory.target == "desk" and out.sco.success
+
+
+@pytest.mark.slow
+def test_the_plan_does_not_depend_on_how_fast_the_machine_is(monkeypatch):
+    """The same request gives the same plan on a machine twenty times slower (its clock run
+    twenty times fast here): how long a candidate may be optimized is counted in QP solves, not
+    seconds. With a 10 s budget per candidate, the household cabinet's pick (candidate 1:
+    10.4 s of SCO here) went to another grasp on a slower machine, and the MPC then tracked a
+    plan never seen in testing."""
+    import time
+    from pathlib import Path
+
+    from schemas import MotionPlanRequest
+    from services.motion_planner import MotionPlanner
+
+    request = MotionPlanRequest.model_validate_json(
+        (Path(__file__).parent / "scenes" / "requests" / "place_box_beside_a_wall.json").read_text()
+    )
+    scene = build_scene(generate_household(0, HouseholdOptions(movables=(2, 4))).scene)
+    planner = MotionPlanner(scene)
+
+    def plan():
+        return planner.plan(
+            request.action, request.object, request.target, request.world, rng_seed=request.seed
+        )
+
+    here = plan()
+    real = time.monotonic
+    origin = real()
+    monkeypatch.setattr(time, "monotonic", lambda: origin + 20.0 * (real() - origin))
+    slow = plan()
+    assert slow.attempts == here.attempts
+    assert slow.sco.qp_solves == here.sco.qp_solves
+    np.testing.assert_allclose(slow.waypoints, here.waypoints)

@@ -318,3 +318,24 @@ def test_an_open_shelf_is_filled_and_emptied_through_the_side_it_opens_on():
             assert np.all(local >= shelf.container.min) and np.all(local <= shelf.container.max)
             resting = [shelf.container.min[2], *shelf.container.surface_heights]
             assert min(abs(local[2] - 0.06 - h) for h in resting) < 1e-6  # on a board
+
+
+def test_the_timing_does_not_crawl_where_the_grid_meets_a_sharp_end():
+    """The household's handle pick (rng seed 1): toppra's grid of 100 points put its
+    second-to-last point where the clamped spline turns sharply into its end, the speed there
+    came out near 0 and the last 1 % of the path took 112 s (188 s in all, against 11.4 s for
+    seed 0's nearly identical path)."""
+    import json
+    from pathlib import Path
+
+    from services.motion_planner.timing import TimingLimits, time_parameterize
+
+    stored = Path(__file__).parent / "scenes" / "requests" / "handle_pick_waypoints.json"
+    X = np.array(json.loads(stored.read_text())["waypoints"])
+    limits = TimingLimits()
+    # the time the slowest coordinate needs at its speed limit alone: a floor on any timing
+    floor = float((np.abs(np.diff(X, axis=0)) / limits.velocity(X.shape[1])).max(axis=1).sum())
+    for shape_preserving in (False, True):
+        timed = time_parameterize(X, limits, shape_preserving=shape_preserving)
+        assert timed.duration < 3.0 * floor, (shape_preserving, timed.duration, floor)
+        np.testing.assert_allclose(timed.positions[-1], X[-1])

@@ -374,3 +374,33 @@ def test_an_open_door_is_its_own_footprint_beside_its_cabinets():
     np.testing.assert_allclose(body, body_closed, atol=0.03)  # the door no longer widens it
     assert min(door[3], door[4]) < 0.05  # a board and its handle
     assert max(door[3], door[4]) == pytest.approx(0.4, abs=0.02)
+
+
+def test_a_robot_held_off_its_goal_says_what_holds_it(controller):
+    """A person stands 0.9 m beyond where the first 3 s of the Fig. 5 pick lead: the action
+    fails, and its reason gives each term's cost at the robot's state, the pedestrians' barrier
+    the largest beside the tracking (a pick 51 mm short in CI said only how far it was)."""
+    import re
+
+    from tests.harness.closed_loop import track
+
+    world, trajectory = setup("pick")
+    keep = [k for k, t in enumerate(trajectory.times) if t <= 3.0]
+    short = trajectory.model_copy(
+        update={
+            field: [getattr(trajectory, field)[k] for k in keep]
+            for field in ("times", "positions", "velocities", "accelerations")
+        }
+    )
+    end = np.array(short.positions[-1][:2])
+    heading = end - np.array(short.positions[0][:2])
+    person = end + 0.9 * heading / np.linalg.norm(heading)
+    apply_intervention(
+        world, AddPedestrian(kind="add_pedestrian", id="p0", position=person.tolist())
+    )
+    out = track(world, controller, short, limit_s=60.0)
+    assert not out.success and "did not reach the goal" in out.reason
+    costs = {k: float(v) for k, v in re.findall(r"(\w+) ([0-9.e+-]+)(?=,|;)", out.reason)}
+    assert set(costs) >= {"tracking", "pedestrians", "walls", "furniture"}, out.reason
+    assert costs["pedestrians"] > 1e-3, out.reason
+    assert costs["pedestrians"] > 100 * max(costs["walls"], costs["furniture"]), out.reason

@@ -198,6 +198,16 @@ def stack(tmp_path_factory) -> Iterator[tuple[Hosts, Bus, Path]]:
         hosts.tear_down()
 
 
+def _service_logs(base: Path) -> str:
+    """Every service's log on every host, without its DEBUG lines, in time order."""
+    lines = []
+    for path in sorted(base.glob("*/logs/*.log")):
+        host = path.parent.parent.name
+        logged = path.read_text().splitlines()
+        lines += [f"{host} {line}" for line in logged if " DEBUG " not in line]
+    return "\n".join(sorted(lines, key=lambda line: line.split(" ", 1)[1]))
+
+
 def test_a_session_without_the_credentials_cannot_join_so_cannot_command(stack):
     hosts, client, _ = stack
     for user, password in ((None, None), (USER, "guessed")):
@@ -246,7 +256,9 @@ def test_a_5_s_link_cut_mid_action_brakes_the_robot_and_the_goal_still_succeeds(
         return status if status.status in ("succeeded", "failed", "cancelled") else None
 
     final = wait_for(done, 600, "the goal to end")
-    assert final.status == "succeeded", (final.reason, (base / "b.log").read_text()[-3000:])
+    if final.status != "succeeded":
+        print(_service_logs(base))  # pytest shows a failed test's output whole
+    assert final.status == "succeeded", final.reason
     after = [t for t in truths if t.stamp > restored_at + 1.0]
     assert max(speed(t) for t in after) > 0.02, "the robot never moved again"
     assert moving_action in {p.action_id for p in progress if p.stamp > restored_at}

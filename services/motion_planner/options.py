@@ -16,8 +16,8 @@ __all__ = ["PlannerOptions"]
 class PlannerOptions:
     """The motion planner's settings: the SCO's and the collision model's, Table I's base speeds
     (m/s), candidates per plan, the seed path's sampling, the retreat before transit (m), the
-    dense check's step (m or rad), the trajectory's sample period (s) and how long one
-    candidate may be optimized (s)."""
+    dense check's step (m or rad), the trajectory's sample period (s) and how many QP solves
+    one candidate's optimization may take."""
 
     sco: ScoOptions = field(default_factory=ScoOptions)
     collision: CollisionOptions = field(default_factory=CollisionOptions)
@@ -32,7 +32,9 @@ class PlannerOptions:
     dense_step: float = 0.015  # m or rad between densely checked configurations
     dt: float = 0.05  # s between trajectory samples (the MPC's period)
     max_refinements: int = 3  # SCO runs per candidate, each with denser continuous checks
-    # s of optimization a candidate may take while others wait: one whose seed the SCO cannot
-    # get out of collision (an arm swung through a wall from a base beside it) took 25 s and
-    # the whole budget, and the candidates after it were never tried
-    candidate_budget: float = 10.0
+    # QP solves a candidate's optimization may take while others wait: one whose seed the SCO
+    # cannot get out of collision (an arm swung through a wall from a base beside it) took 25 s
+    # and the whole budget, and the candidates after it were never tried. A count, not seconds
+    # (a 10 s budget made a slower machine plan another grasp); the stories' plans that
+    # converged took at most 38 (household, kitchen, studio, closet; 2026-12-18)
+    candidate_qp_solves: int = 50

@@ -84,23 +84,13 @@ def run_pipeline(
     for candidate in seeded_candidates(problem, bounds, options, rng, failures):
         if deadline is not None and time.monotonic() > deadline:
             raise PlanFailure("timed_out", "the planning budget ran out")
-        own = time.monotonic() + options.candidate_budget
         try:
-            return optimize_and_time(problem, candidate, options, _earlier(deadline, own))
+            return optimize_and_time(problem, candidate, options, deadline)
         except PlanFailure as failure:
-            if failure.kind == "timed_out" and (deadline is None or deadline > own):
-                failures.append(
-                    f"candidate {candidate.attempt}: not done in {options.candidate_budget:.0f} s"
-                )
-                continue
             if failure.kind == "timed_out":
                 raise
             failures.append(f"candidate {candidate.attempt}: {failure.reason}")
     raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
-
-
-def _earlier(a: float | None, b: float) -> float:
-    return b if a is None else min(a, b)
 
 
 def seeded_candidates(
@@ -173,11 +163,14 @@ def optimize_and_time(
     """SCO from the candidate's seed, then timing and the dense check; a contact between the
     SCO's samples re-optimizes from that solution with twice as dense continuous checks."""
     vkc, collisions, job = problem.vkc, problem.collisions, problem.job
-    X, sco, bad = candidate.seed, options.sco, "not checked"
+    X, bad = candidate.seed, "not checked"
+    sco = replace(options.sco, max_qp_solves=options.candidate_qp_solves)
     for _refine in range(options.max_refinements):
         result = optimize(vkc, collisions, candidate.goal, X, sco, deadline)
         if result.status is ScoStatus.timed_out:
             raise PlanFailure("timed_out", "the planning budget ran out while optimizing")
+        if result.status is ScoStatus.over_budget and not result.success:
+            raise PlanFailure("infeasible", f"not done in {sco.max_qp_solves} QP solves")
         if not result.success:
             raise PlanFailure("infeasible", f"trajectory optimization: {result.describe()}")
         timed, problem_found = _fastest_clear_timing(result.X, job, vkc, collisions, options)

@@ -71,6 +71,9 @@ class ScoOptions:
     solver: str = "proxsuite"
     sweep_step: float = 0.03  # m a point may move between continuous-collision samples
     max_interior: int = 4  # samples inside one segment at most
+    # QP solves after which the optimization gives up (None: no cap); a count, not seconds,
+    # so that the plan does not depend on the machine's speed or load
+    max_qp_solves: int | None = None
 
 
 class ScoStatus(StrEnum):
@@ -79,6 +82,7 @@ class ScoStatus(StrEnum):
     converged = "converged"  # every constraint within its tolerance
     unmet = "constraints unmet"  # the penalty reached its limit with constraints violated
     timed_out = "timed out"  # the deadline passed first
+    over_budget = "over budget"  # ScoOptions.max_qp_solves spent first
     iteration_limit = "iteration limit"
 
 
@@ -417,6 +421,9 @@ def optimize(
             if deadline is not None and time.monotonic() > deadline:
                 result.status = ScoStatus.timed_out
                 break
+            if opts.max_qp_solves is not None and result.qp_solves >= opts.max_qp_solves:
+                result.status = ScoStatus.over_budget
+                break
             result.iterations += 1
             t0 = time.perf_counter()
             lin = p.linearize(X)
@@ -453,7 +460,8 @@ def optimize(
             if not improved or trust < opts.trust_min:
                 break
         satisfied = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
-        if satisfied or mu >= opts.mu_max or result.status is ScoStatus.timed_out:
+        stopped = result.status in (ScoStatus.timed_out, ScoStatus.over_budget)
+        if satisfied or mu >= opts.mu_max or stopped:
             break
         mu *= opts.mu_factor
         trust = max(trust, opts.trust_init / 2)
@@ -462,7 +470,7 @@ def optimize(
     result.success = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
     if result.success:
         result.status = ScoStatus.converged
-    elif result.status is not ScoStatus.timed_out:
+    elif result.status not in (ScoStatus.timed_out, ScoStatus.over_budget):
         result.status = ScoStatus.unmet
         result.detail = f"collision {viol:.4f} m, goal {eq:.2e}"
     result.qp_time, result.linearize_time = qp_time, lin_time

@@ -118,6 +118,23 @@ class PchipPath(AbstractGeometricPath):
         return self._ss, self._q
 
 
+def _toppra(cons: list, path: AbstractGeometricPath, count: int):
+    """toppra's time-optimal trajectory on ``count`` evenly spaced grid points, or None."""
+    grid = np.linspace(0, 1, count)
+    instance = algo.TOPPRA(cons, path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
+    return instance.compute_trajectory(0.0, 0.0)
+
+
+def _duration_floor(X: np.ndarray, vlim: np.ndarray, alim: np.ndarray) -> float:
+    """A lower bound (s) on any timing of the waypoints ``X`` within the limits: the slowest
+    coordinate of each segment at its speed limit, or the largest displacement at its
+    acceleration limit from rest to rest (2 sqrt(d / a))."""
+    steps = np.abs(np.diff(X, axis=0))
+    by_speed = float((steps / vlim).max(axis=1).sum())
+    by_acceleration = float((2.0 * np.sqrt(np.abs(X[-1] - X[0]) / alim)).max())
+    return max(by_speed, by_acceleration)
+
+
 def time_parameterize(
     X: np.ndarray,
     limits: TimingLimits,
@@ -137,9 +154,18 @@ def time_parameterize(
         constraint.JointVelocityConstraint(np.column_stack([-vlim, vlim])),
         constraint.JointAccelerationConstraint(np.column_stack([-alim, alim])),
     ]
-    grid = np.linspace(0, 1, int(np.clip(2 * X.shape[0], 100, 400)))
-    instance = algo.TOPPRA(cons, path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
-    traj = instance.compute_trajectory(0.0, 0.0)
+    count = int(np.clip(2 * X.shape[0], 100, 400))
+    traj = _toppra(cons, path, count)
+    # toppra's grid can put a point where the path turns sharply into its end, its speed
+    # there near 0, and the last stretch crawl (112 s for the last 1 % of a handle pick):
+    # far past what the limits allow, other grids are tried and the fastest kept
+    floor = _duration_floor(X, vlim, alim)
+    for other in (count + count // 2, 2 * count):
+        if traj is not None and traj.duration <= 2.0 * floor:
+            break
+        retry = _toppra(cons, path, other)
+        if retry is not None and (traj is None or retry.duration < traj.duration):
+            traj = retry
     if traj is None:
         raise RuntimeError("toppra found no feasible parameterization")
     duration = float(traj.duration)

@@ -202,7 +202,7 @@ class Controller:
         act.t_ref += o.dt * min(rate, arm_headroom)
         out.tracking_error = float(np.linalg.norm(z - z_ref[0, :ROBOT_DOF]))
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
-        self._check_end(out, z, now)
+        self._check_end(out, z, now, world)
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
@@ -337,7 +337,7 @@ class Controller:
         out.prediction = pred
         return out, arm.headroom
 
-    def _check_end(self, out: TickOutput, z: np.ndarray, now: float) -> None:
+    def _check_end(self, out: TickOutput, z: np.ndarray, now: float, world: StageWorld) -> None:
         act = self.action
         assert act is not None and act.final_tcp is not None
         if act.t_ref < act.reference.duration:
@@ -355,6 +355,20 @@ class Controller:
             out.done, out.success = True, False
             out.reason = (
                 f"did not reach the goal within {SETTLE_TIME:.0f} s of the reference's "
-                f"end: {err * 1000:.1f} mm, {np.degrees(ang):.2f} deg"
+                f"end: {err * 1000:.1f} mm, {np.degrees(ang):.2f} deg; {self._held_by(world)}"
             )
             self.action = None
+
+    def _held_by(self, world: StageWorld) -> str:
+        """What holds the robot off its goal, in words: each term's cost at the robot's state
+        and last command (the barriers beside the tracking), and how fast it was commanded."""
+        act = self.action
+        assert act is not None
+        solver = self.base if act.articulated else self.whole
+        nz = solver.ocp.layout.nz
+        u = self.last_command[:nz]
+        params = self._stage_parameters(solver, world)[: solver.ocp.layout.np]
+        costs = solver.ocp.term_costs(np.concatenate([world.z[:nz], u]), u, params)
+        terms = ", ".join(f"{name} {cost:.3g}" for name, cost in costs.items())
+        speed = float(np.abs(self.last_command).max())
+        return f"costs at the end: {terms}; commanded at most {speed:.3f} m/s or rad/s"

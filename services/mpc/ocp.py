@@ -117,7 +117,11 @@ class Ocp:
             params = p[L.slice(term.name)]
             return StageSymbols(z, u_now, u_before, centres, self.radii, base_cols, params)
 
-        stage_r = ca.vertcat(*[r for t in self.terms for r in t.stage(symbols(t, u, u_prev))])
+        stage_parts = [t.stage(symbols(t, u, u_prev)) for t in self.terms]
+        # (term name, residual rows) in the stage residual's order: what term_costs reads
+        pairs = zip(self.terms, stage_parts, strict=True)
+        self.stage_rows = tuple((t.name, len(r)) for t, r in pairs)
+        stage_r = ca.vertcat(*[r for part in stage_parts for r in part])
         term_r = ca.vertcat(*[r for t in self.terms for r in t.terminal(symbols(t, None, None))])
         theta_mid = z[2] + 0.5 * o.dt * u[2]
         c, s = ca.cos(theta_mid), ca.sin(theta_mid)
@@ -152,6 +156,17 @@ class Ocp:
             ["H", "g", "A", "gaps", "cost"],
         )
         self.W_sym, self.P_sym, self.R_sym, self.gaps_sym = W, P, R, gaps
+
+    def term_costs(self, xi: np.ndarray, u: np.ndarray, p: np.ndarray) -> dict[str, float]:
+        """Each term's stage cost 1/2 |r|^2 at state ``xi``, input ``u`` and stage parameters
+        ``p``: which of them a robot held off its goal is held by."""
+        r = np.asarray(self.stage(xi, u, p)).ravel()
+        out, start = {}, 0
+        for name, rows in self.stage_rows:
+            part = r[start : start + rows]
+            out[name] = out.get(name, 0.0) + 0.5 * float(part @ part)
+            start += rows
+        return out
 
     # --- compiled linearization, QP solver, NLP solver ------------------------------------
     def _hash(self) -> str:
