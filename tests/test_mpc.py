@@ -404,3 +404,37 @@ def test_a_robot_held_off_its_goal_says_what_holds_it(controller):
     assert set(costs) >= {"tracking", "pedestrians", "walls", "furniture"}, out.reason
     assert costs["pedestrians"] > 1e-3, out.reason
     assert costs["pedestrians"] > 100 * max(costs["walls"], costs["furniture"]), out.reason
+
+
+@pytest.mark.slow
+def test_the_arm_follows_a_door_without_chatter():
+    """Alg. 1 opening the household's cabinet, from the handle just grasped (a stored world),
+    perception without noise: the arm's command changes within its acceleration bound and
+    does not reverse its change from one tick to the next. With one Gauss-Newton step per tick
+    the base OCP's command alternated, and the follower's arm with it: up to 63 reversals per
+    joint in 129 ticks, steps of 0.14 rad/s."""
+    from pathlib import Path
+
+    from services.motion_planner import MotionPlanner
+    from services.perception.tracker import TrackerOptions
+    from services.sim.checkpoint import WorldCheckpoint, restore
+    from services.sim.world import World
+    from tests.harness.closed_loop import track
+
+    scene = load_scene("household")
+    stored = Path(__file__).parent / "scenes" / "requests" / "household_door_held_closed.json"
+    world = World(scene, check_contacts=True)
+    restore(world, WorldCheckpoint.model_validate_json(stored.read_text()))
+    plan = MotionPlanner(scene).plan("place", "cabinet", "open", world.ground_truth())
+    controller = Controller(load_robot(), scene)
+    quiet = Tracker(TrackerOptions(position_noise=0, yaw_noise=0, joint_noise=0))
+    out = track(world, controller, plan.trajectory, limit_s=60.0, tracker=quiet)
+    assert out.success, out.reason
+    assert not out.contacts
+    arm = np.array(out.commands)[:, 3:]
+    change = np.diff(arm, axis=0)
+    bound = controller.opts.arm_acceleration * controller.opts.dt
+    assert np.abs(change).max() <= bound + 1e-9
+    reversals = np.sum(change[1:] * change[:-1] < -1e-4, axis=0)
+    assert reversals.max() <= 15, reversals
+    assert np.abs(change).max() < 0.08

@@ -114,7 +114,9 @@ class Controller:
         self.robot, self.scene = robot, scene
         self.opts = options or MpcOptions()
         self.whole = HorizonSolver(Ocp(robot, self.opts), method)
-        self.base = HorizonSolver(Ocp(robot, self.opts, base_only=True), method)
+        self.base = HorizonSolver(
+            Ocp(robot, self.opts, base_only=True), method, iterations=self.opts.base_iterations
+        )
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
         # the last good plan's inputs from this tick on (n, 9): what a failed or late solve

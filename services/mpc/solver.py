@@ -37,7 +37,12 @@ class HorizonSolver:
     step with HPIPM (a cold start iterates to convergence), or by Ipopt."""
 
     def __init__(
-        self, ocp: Ocp, method: str = "rti", converge_tol: float = 1e-6, first_iterations: int = 30
+        self,
+        ocp: Ocp,
+        method: str = "rti",
+        converge_tol: float = 1e-6,
+        first_iterations: int = 30,
+        iterations: int = 1,
     ) -> None:
         self.ocp, self.method = ocp, method
         L = ocp.layout
@@ -46,6 +51,7 @@ class HorizonSolver:
         self.qp = ocp.qp_solver(self.data) if method == "rti" else None
         self.nlp = ocp.nlp_solver() if method == "ipopt" else None
         self.converge_tol, self.first_iterations = converge_tol, first_iterations
+        self.iterations = iterations  # Gauss-Newton steps per warm-started solve
         stride = L.nx + L.nu
         self.x_idx = np.array([k * stride + i for k in range(L.N + 1) for i in range(L.nx)])
         self.u_idx = np.array([k * stride + L.nx + i for k in range(L.N) for i in range(L.nu)])
@@ -128,7 +134,7 @@ class HorizonSolver:
             )
         else:
             iterations, status, ok, cost = 0, "ok", True, float("nan")
-            for _ in range(self.first_iterations if cold else 1):
+            for _ in range(self.first_iterations if cold else self.iterations):
                 W_new, ok, status, cost = self._rti_step(W, P, lo, hi)
                 iterations += 1
                 step = np.abs(W_new - W).max()

@@ -31,10 +31,17 @@ class Tracked:
     commands: list[np.ndarray] = field(default_factory=list)
 
 
-def track(world: World, controller: Controller, trajectory: Trajectory, limit_s: float = 90.0):
+def track(
+    world: World,
+    controller: Controller,
+    trajectory: Trajectory,
+    limit_s: float = 90.0,
+    tracker: Tracker | None = None,
+):
     """Track ``trajectory`` from the world's state until the controller ends the action or
-    ``limit_s`` (s of simulated time) pass; the world is left where the robot stopped."""
-    tracker, state, out = Tracker(), None, Tracked()
+    ``limit_s`` (s of simulated time) pass; the world is left where the robot stopped.
+    ``tracker``: perception (its default noise if not given)."""
+    tracker, state, out = tracker or Tracker(), None, Tracked()
     controller.start("tracked", trajectory)
     dt = controller.opts.dt
     for _ in range(int(limit_s / dt)):
