@@ -283,3 +283,22 @@ def test_the_kitchens_drawer_is_opened_filled_with_the_box_and_closed(kitchen):
             assert approach[2] < -0.7, "into a drawer the box is taken from above"
     facts = _facts(kitchen, world)
     assert {"(inside tea_box drawer_unit)", "(closed drawer_unit)"} <= facts
+
+
+def test_a_drawers_volume_slides_out_with_it():
+    """``SceneObject.contains`` (the simulator's, the planner's and the validator's one test of
+    "inside"): the drawer's volume is in its link's frame, so a point at its centre with the
+    drawer shut is outside it once the drawer is 0.38 m out, and the new centre is inside;
+    ``moving_body`` names the drawer; an object that is no container contains nothing."""
+    scene = load_scene("kitchen")
+    chest = scene.objects["drawer_unit"]
+    shut, out = {"drawer_joint": 0.0}, {"drawer_joint": 0.38}
+    middle = (chest.container.min + chest.container.max) / 2
+    centre_shut = chest.container_frame(chest.pose, shut).act(middle)
+    centre_out = chest.container_frame(chest.pose, out).act(middle)
+    assert chest.contains(centre_shut, chest.pose, shut)
+    assert not chest.contains(centre_shut, chest.pose, out)
+    assert chest.contains(centre_out, chest.pose, out)
+    assert np.linalg.norm(centre_out - centre_shut) == pytest.approx(0.38)
+    assert chest.moving_body == "drawer"
+    assert not scene.objects["desk"].contains(centre_shut, chest.pose, {})

@@ -224,6 +224,28 @@ class SceneObject:
         subtree = set(self.model.subtrees[self.model.getJointId(self.articulated.joint)])
         return {f.name for f in self.model.frames if f.parentJoint in subtree}
 
+    @property
+    def moving_body(self) -> str:
+        """The body the articulated joint moves directly (the door, the drawer's box), in the
+        joint's own frame; raises SceneError for an object that is not articulated."""
+        if self.articulated is None:
+            raise SceneError(f"{self.name} is not articulated")
+        joint = self.model.getJointId(self.articulated.joint)
+        return next(
+            f.name
+            for f in self.model.frames
+            if f.parentJoint == joint and f.type == pin.FrameType.BODY and f.placement.isIdentity()
+        )
+
+    def contains(self, point: np.ndarray, pose: pin.SE3, joints: dict[str, float]) -> bool:
+        """Whether the world ``point`` (m) lies in the container's volume, the object's root at
+        ``pose`` with ``joints`` (a drawer's volume slides with it); False for an object that
+        is no container."""
+        if self.container is None:
+            return False
+        local = self.container_frame(pose, joints).actInv(np.asarray(point, dtype=float))
+        return bool(np.all(local >= self.container.min) and np.all(local <= self.container.max))
+
     def container_frame(self, pose: pin.SE3, joints: dict[str, float]) -> pin.SE3:
         """World pose of the frame the container's volume and shelves are given in, the object's
         root at ``pose`` with ``joints`` (a drawer's box moves with its joint)."""

@@ -201,11 +201,7 @@ def build_vkc(
     handle_f = omodel.getFrameId(spec.handle)
     if omodel.frames[handle_f].parentJoint != hinge:
         raise ValueError(f"{obj.name}: the handle must be rigid on the door")
-    door_link = next(
-        f.name
-        for f in omodel.frames
-        if f.parentJoint == hinge and f.type == pin.FrameType.BODY and f.placement.isIdentity()
-    )
+    door_link = obj.moving_body
     root_link = omodel.frames[1].name
     # handle and door ride on the wrist, behind the virtual attachment
     handle_in_wrist = tcp_in_wrist * grasp

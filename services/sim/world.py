@@ -115,7 +115,7 @@ class World:
         joint (a drawer's box) moves with it."""
         obj = self.object(name)
         before = obj.container_frame(self.poses[name], self.joints[name])
-        carried = [o for o in self.scene.movables if self._contained(o, name, before)]
+        carried = [o for o in self.scene.movables if self._rides(o, name)]
         self.joints[name][joint] = float(value)
         self._moved(name)
         if carried:
@@ -124,15 +124,15 @@ class World:
                 self.poses[other] = after * before.actInv(self.poses[other])
                 self._moved(other)
 
-    def _contained(self, movable: str, name: str, frame: pin.SE3) -> bool:
-        """Whether ``movable`` (not held) stands in ``name``'s container at ``frame``."""
-        container = self.object(name).container
-        if container is None or container.link is None:
+    def _rides(self, movable: str, name: str) -> bool:
+        """Whether ``movable`` (not held) stands in ``name``'s container and that container
+        moves with the joint (a drawer's box)."""
+        obj = self.object(name)
+        if obj.container is None or obj.container.link is None:
             return False
         if self.attachment is not None and self.attachment.object == movable:
             return False
-        local = frame.actInv(self.poses[movable].translation)
-        return bool(np.all(local >= container.min) and np.all(local <= container.max))
+        return obj.contains(self.poses[movable].translation, self.poses[name], self.joints[name])
 
     # --- commands ------------------------------------------------------------------------
     def set_command(self, base: np.ndarray | list[float], arm: np.ndarray | list[float]) -> None:

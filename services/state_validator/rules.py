@@ -60,11 +60,8 @@ def facts_of(scene: Scene, state: TrackedState, options: RuleOptions | None = No
             if other == name or other not in poses:
                 continue
             local = poses[other].actInv(center)
-            if target.container is not None:
-                frame = target.container_frame(poses[other], joints.get(other, {}))
-                inner = frame.actInv(center)
-                if np.all(inner >= target.container.min) and np.all(inner <= target.container.max):
-                    facts.add(f"(inside {name} {other})")
+            if target.contains(center, poses[other], joints.get(other, {})):
+                facts.add(f"(inside {name} {other})")
             s = target.support
             if s is None:
                 continue

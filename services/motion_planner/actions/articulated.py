@@ -7,7 +7,7 @@ import numpy as np
 import pinocchio as pin
 
 from services.core.robot_model import RobotModel
-from services.core.scene import Scene, SceneObject
+from services.core.scene import Scene
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.failures import PlanFailure
 from services.motion_planner.goals import FrameGoal, GoalSet, JointGoal
@@ -77,25 +77,12 @@ def _riders(scene: Scene, name: str, snap: WorldSnapshot) -> list[tuple[str, pin
     container = obj.container
     if container is None or container.link is None:
         return []
-    frame = obj.container_frame(snap.poses[name], snap.joints[name])
-    door = _moving_body(obj)
-    door_pose = obj.link_pose(door, snap.poses[name], snap.joints[name])
+    pose, joints = snap.poses[name], snap.joints[name]
+    door_pose = obj.link_pose(obj.moving_body, pose, joints)
     out = []
     for other in scene.movables:
         if snap.holding is not None and snap.holding.split("/", 1)[0] == other:
             continue
-        local = frame.actInv(snap.poses[other].translation)
-        if np.all(local >= container.min) and np.all(local <= container.max):
+        if obj.contains(snap.poses[other].translation, pose, joints):
             out.append((other, door_pose.actInv(snap.poses[other])))
     return out
-
-
-def _moving_body(obj: SceneObject) -> str:
-    """The body the articulated joint moves directly (the door, the drawer's box)."""
-    assert obj.articulated is not None
-    joint = obj.model.getJointId(obj.articulated.joint)
-    return next(
-        f.name
-        for f in obj.model.frames
-        if f.parentJoint == joint and f.type == pin.FrameType.BODY and f.placement.isIdentity()
-    )

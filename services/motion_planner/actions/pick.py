@@ -187,9 +187,9 @@ def container_inward(
     for other, obj in scene.objects.items():
         if other == name or obj.container is None:
             continue
-        frame = obj.container_frame(snap.poses[other], snap.joints.get(other, {}))
-        local = frame.actInv(point)
-        if np.all(local >= obj.container.min) and np.all(local <= obj.container.max):
+        joints = snap.joints.get(other, {})
+        if obj.contains(point, snap.poses[other], joints):
+            frame = obj.container_frame(snap.poses[other], joints)
             inward = -(frame.rotation @ obj.container.opening)[:2]
             norm = float(np.linalg.norm(inward))
             return inward / norm if norm > 0.5 else None

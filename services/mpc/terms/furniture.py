@@ -97,11 +97,7 @@ def _door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
 
 
 def _find_door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
-    assert obj.articulated is not None
-    hinge = obj.model.getJointId(obj.articulated.joint)
-    door = next(
-        f.name for f in obj.model.frames if f.parentJoint == hinge and f.type == pin.FrameType.BODY
-    )
+    door = obj.moving_body
     shape = next(
         g for g in obj.geom.geometryObjects if obj.model.frames[g.parentFrame].name == door
     )
