@@ -406,29 +406,37 @@ def test_a_robot_held_off_its_goal_says_what_holds_it(controller):
     assert costs["pedestrians"] > 100 * max(costs["walls"], costs["furniture"]), out.reason
 
 
-@pytest.mark.slow
-def test_the_arm_follows_a_door_without_chatter():
-    """Alg. 1 opening the household's cabinet, from the handle just grasped (a stored world),
-    perception without noise: the arm's command changes within its acceleration bound and
-    does not reverse its change from one tick to the next. With one Gauss-Newton step per tick
-    the base OCP's command alternated, and the follower's arm with it: up to 63 reversals per
-    joint in 129 ticks, steps of 0.14 rad/s."""
+def _door_held_closed():
+    """The household's world with the cabinet's handle just grasped (stored), and the plan
+    that opens the door from there."""
     from pathlib import Path
 
     from services.motion_planner import MotionPlanner
-    from services.perception.tracker import TrackerOptions
     from services.sim.checkpoint import WorldCheckpoint, restore
     from services.sim.world import World
-    from tests.harness.closed_loop import track
 
     scene = load_scene("household")
     stored = Path(__file__).parent / "scenes" / "requests" / "household_door_held_closed.json"
     world = World(scene, check_contacts=True)
     restore(world, WorldCheckpoint.model_validate_json(stored.read_text()))
     plan = MotionPlanner(scene).plan("place", "cabinet", "open", world.ground_truth())
+    return scene, world, plan.trajectory
+
+
+@pytest.mark.slow
+def test_the_arm_follows_a_door_without_chatter():
+    """Alg. 1 opening the household's cabinet, from the handle just grasped (a stored world),
+    perception without noise: the arm's command changes within its acceleration bound and
+    does not reverse its change from one tick to the next. With a full Gauss-Newton step a tick
+    the base OCP's command alternated, and the follower's arm with it: up to 63 reversals per
+    joint in 129 ticks, steps of 0.14 rad/s."""
+    from services.perception.tracker import TrackerOptions
+    from tests.harness.closed_loop import track
+
+    scene, world, trajectory = _door_held_closed()
     controller = Controller(load_robot(), scene)
     quiet = Tracker(TrackerOptions(position_noise=0, yaw_noise=0, joint_noise=0))
-    out = track(world, controller, plan.trajectory, limit_s=60.0, tracker=quiet)
+    out = track(world, controller, trajectory, limit_s=60.0, tracker=quiet)
     assert out.success, out.reason
     assert not out.contacts
     arm = np.array(out.commands)[:, 3:]
@@ -438,3 +446,22 @@ def test_the_arm_follows_a_door_without_chatter():
     reversals = np.sum(change[1:] * change[:-1] < -1e-4, axis=0)
     assert reversals.max() <= 15, reversals
     assert np.abs(change).max() < 0.08
+
+
+@pytest.mark.slow
+def test_a_late_tick_while_a_door_is_led_keeps_the_arm_moving():
+    """Realtime, a solve that misses its deadline is replaced by the last plan's next input.
+    In Alg. 1 that plan is the base's alone: its arm columns were zeros, so a late tick
+    stopped the arm (within a tick's acceleration) while the base went on, and the hand left
+    the handle's arc (in the stack across hosts the door was dropped half shut and the goal
+    failed). The replay keeps the follower's last arm rate."""
+    from tests.harness.closed_loop import track
+
+    scene, world, trajectory = _door_held_closed()
+    controller = Controller(load_robot(), scene)
+    out = track(world, controller, trajectory, limit_s=2.0)  # 40 ticks into the door's arc
+    assert controller.action is not None, "the door action ended within 2 s"
+    arm = out.commands[-1][3:]
+    assert np.abs(arm).max() > 0.05, arm
+    late = controller.replay().next()
+    np.testing.assert_allclose(late.arm, arm, atol=1e-9)

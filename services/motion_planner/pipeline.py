@@ -89,6 +89,7 @@ def run_pipeline(
         except PlanFailure as failure:
             if failure.kind == "timed_out":
                 raise
+            log.info("candidate %d failed: %s", candidate.attempt, failure.reason)
             failures.append(f"candidate {candidate.attempt}: {failure.reason}")
     raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
 

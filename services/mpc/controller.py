@@ -115,7 +115,9 @@ class Controller:
         self.opts = options or MpcOptions()
         self.whole = HorizonSolver(Ocp(robot, self.opts), method)
         self.base = HorizonSolver(
-            Ocp(robot, self.opts, base_only=True), method, iterations=self.opts.base_iterations
+            Ocp(robot, self.opts, base_only=True),
+            method,
+            step_fraction=self.opts.base_step_fraction,
         )
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
@@ -334,6 +336,10 @@ class Controller:
             self.opts.dt,
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
+        if self.plan_inputs is not None:
+            # what a late tick replays: the base's plan, and the arm at its last rate (the
+            # base's plan has no arm; replayed as zeros, the hand left the handle's arc)
+            self.plan_inputs[:, 3:] = arm.rate
         pred = np.tile(np.concatenate([world.z[:3], world.state.robot.arm]), (len(res.states), 1))
         pred[:, :3] = res.states
         out.prediction = pred

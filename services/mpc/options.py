@@ -50,11 +50,13 @@ class MpcOptions:
     angular_acceleration: float = 4.0  # rad/s^2, base heading
     arm_acceleration: float = 8.0  # rad/s^2, each arm joint
     stale_after: float = 0.2  # s without a fresh tracked state: safe stop
-    # Gauss-Newton steps per tick of Alg. 1's base OCP (the whole-body OCP takes one, the
-    # real-time iteration): with one, the base's command alternated from tick to tick while
-    # it led a door, and the follower's arm with it (63 reversals in 129 ticks, steps of
-    # 0.14 rad/s); five cost 17 ms a tick against 4 and leave 10 at most
-    base_iterations: int = 5
+    # the fraction of its Gauss-Newton step Alg. 1's base OCP takes each tick (the
+    # whole-body OCP takes the full step of the real-time iteration): with full steps the
+    # base's command alternated from tick to tick while it led a door, and the follower's arm
+    # with it (63 reversals in 129 ticks, steps of 0.14 rad/s; odd counts of full steps per
+    # tick ended on the far side each time, 4 full steps left 2). Half a step, at the cost of
+    # one (4 ms), leaves 2 over the same door places (2026-12-18)
+    base_step_fraction: float = 0.5
 
     @property
     def steps(self) -> int:

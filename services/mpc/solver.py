@@ -43,6 +43,7 @@ class HorizonSolver:
         converge_tol: float = 1e-6,
         first_iterations: int = 30,
         iterations: int = 1,
+        step_fraction: float = 1.0,
     ) -> None:
         self.ocp, self.method = ocp, method
         L = ocp.layout
@@ -52,6 +53,7 @@ class HorizonSolver:
         self.nlp = ocp.nlp_solver() if method == "ipopt" else None
         self.converge_tol, self.first_iterations = converge_tol, first_iterations
         self.iterations = iterations  # Gauss-Newton steps per warm-started solve
+        self.step_fraction = step_fraction  # of each warm-started step taken (1: full steps)
         stride = L.nx + L.nu
         self.x_idx = np.array([k * stride + i for k in range(L.N + 1) for i in range(L.nx)])
         self.u_idx = np.array([k * stride + L.nx + i for k in range(L.N) for i in range(L.nu)])
@@ -136,6 +138,8 @@ class HorizonSolver:
             iterations, status, ok, cost = 0, "ok", True, float("nan")
             for _ in range(self.first_iterations if cold else self.iterations):
                 W_new, ok, status, cost = self._rti_step(W, P, lo, hi)
+                if not cold:
+                    W_new = W + self.step_fraction * (W_new - W)
                 iterations += 1
                 step = np.abs(W_new - W).max()
                 W = W_new
