@@ -122,7 +122,8 @@ class Controller:
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
         # the last good plan's inputs from this tick on (n, 9): what a failed or late solve
-        # replays (an articulated place's plan moves the base only: its arm columns are 0)
+        # replays (an articulated place's plan moves the base only: its arm columns hold the
+        # follower's last rate)
         self.plan_inputs: np.ndarray | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
 

@@ -51,12 +51,13 @@ class MpcOptions:
     arm_acceleration: float = 8.0  # rad/s^2, each arm joint
     stale_after: float = 0.2  # s without a fresh tracked state: safe stop
     # the fraction of its Gauss-Newton step Alg. 1's base OCP takes each tick (the
-    # whole-body OCP takes the full step of the real-time iteration): with full steps the
-    # base's command alternated from tick to tick while it led a door, and the follower's arm
-    # with it (63 reversals in 129 ticks, steps of 0.14 rad/s; odd counts of full steps per
-    # tick ended on the far side each time, 4 full steps left 2). Half a step, at the cost of
-    # one (4 ms), leaves 2 over the same door places (2026-12-18)
-    base_step_fraction: float = 0.5
+    # whole-body OCP takes the full step of the real-time iteration). With full steps the
+    # base's command alternates from tick to tick while it leads a door, and the follower's
+    # arm with it (63 reversals in 129 ticks, steps of 0.14 rad/s, in closed loop in-process);
+    # half a step leaves 2 (test_mpc). It stays at 1 until the realtime stack is understood:
+    # with half steps, CI's run across hosts dropped the door from the hand within 2 s of
+    # two door openings (runs here did not), and the goal failed (see the closing note)
+    base_step_fraction: float = 1.0
 
     @property
     def steps(self) -> int:
