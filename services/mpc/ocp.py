@@ -120,7 +120,7 @@ class Ocp:
         stage_parts = [t.stage(symbols(t, u, u_prev)) for t in self.terms]
         # (term name, residual rows) in the stage residual's order: what term_costs reads
         pairs = zip(self.terms, stage_parts, strict=True)
-        self.stage_rows = tuple((t.name, len(r)) for t, r in pairs)
+        self.stage_rows = tuple((t.name, sum(int(r.numel()) for r in part)) for t, part in pairs)
         stage_r = ca.vertcat(*[r for part in stage_parts for r in part])
         term_r = ca.vertcat(*[r for t in self.terms for r in t.terminal(symbols(t, None, None))])
         theta_mid = z[2] + 0.5 * o.dt * u[2]
@@ -131,6 +131,7 @@ class Ocp:
         self.term = ca.Function("term", [xi, p], [term_r])
         self.dyn = ca.Function("dyn", [xi, u], [xi_next])
         self.nr = stage_r.numel()
+        assert sum(rows for _, rows in self.stage_rows) == self.nr
         # the whole horizon, in MX, with the stage mapped
         W = ca.MX.sym("W", L.nw)
         P = ca.MX.sym("P", L.np * (L.N + 1))
