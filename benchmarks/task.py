@@ -33,20 +33,23 @@ from services.task_planner.domain import DOMAIN_PATH
 from services.task_planner.fast_downward import FastDownward
 
 
-def _rearrangement(n: int, seed: int) -> str:
-    """n cans on n + 2 tables and in a closed cabinet; each must go to another table."""
-    rng = np.random.default_rng(seed)
+def _rearrangement(n: int, seed: int, state_seed: int | None = None) -> str:
+    """n cans on n + 2 tables and in a closed cabinet; each must go to another table.
+    ``state_seed`` (default ``seed``) places the cans: the same goal from other states is what
+    a replan sees after people moved things."""
+    goal_rng = np.random.default_rng(seed)
+    state_rng = np.random.default_rng(seed if state_seed is None else 1000 + state_seed)
     cans = [f"can{i}" for i in range(n)]
     tables = [f"table{i}" for i in range(n + 2)]
     init = ["(handempty)", "(articulated cabinet)", "(container cabinet)", "(closed cabinet)"]
     init += [f"(movable {c})" for c in cans] + [f"(support {t})" for t in tables]
     goal = []
     for c in cans:
-        if rng.random() < 0.25:
+        if state_rng.random() < 0.25:
             init.append(f"(inside {c} cabinet)")
         else:
-            init.append(f"(on {c} {tables[int(rng.integers(len(tables)))]})")
-        goal.append(f"(on {c} {tables[int(rng.integers(len(tables)))]})")
+            init.append(f"(on {c} {tables[int(state_rng.integers(len(tables)))]})")
+        goal.append(f"(on {c} {tables[int(goal_rng.integers(len(tables)))]})")
     goal.append("(closed cabinet)")
     objects = " ".join(["cabinet", *cans, *tables])
     return (
@@ -55,22 +58,63 @@ def _rearrangement(n: int, seed: int) -> str:
     )
 
 
-def _scaling() -> list[Result]:
-    fd = FastDownward(DOMAIN_PATH, timeout=120)
+def _unified_planning(problem: str) -> float:
+    """unified-planning's own Fast Downward on the same task (its driver, translator and
+    search, satisficing): the reference for the replan figures. Seconds from text to plan."""
+    import tempfile
+
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner, get_environment
+
+    get_environment().credits_stream = None
+    with tempfile.TemporaryDirectory() as tmp:
+        path = f"{tmp}/problem.pddl"
+        with open(path, "w") as f:
+            f.write(problem)
+        t0 = time.perf_counter()
+        parsed = PDDLReader().parse_problem(str(DOMAIN_PATH), path)
+        with OneshotPlanner(name="fast-downward") as planner:
+            result = planner.solve(parsed)
+        elapsed = time.perf_counter() - t0
+    assert result.plan is not None, result.status
+    return elapsed
+
+
+def _scaling(goals: int = 3, replans: int = 5) -> list[Result]:
+    """Per size: the first plan of a goal (translated), its replans from other states (the
+    grounding reused), and unified-planning's Fast Downward on the first problem."""
     out = []
     for n in (2, 4, 8, 16):
-        times = []
-        for seed in range(5):
+        first, again, reference = [], [], []
+        for seed in range(goals):
+            fd = FastDownward(DOMAIN_PATH, timeout=120)
             t0 = time.perf_counter()
             result = fd.plan(_rearrangement(n, seed))
-            times.append(time.perf_counter() - t0)
+            first.append(time.perf_counter() - t0)
             assert result.solved, result.reason
-        p50, p95 = percentiles(times, 50, 95)
+            for k in range(replans):
+                t0 = time.perf_counter()
+                result = fd.plan(_rearrangement(n, seed, state_seed=k))
+                again.append(time.perf_counter() - t0)
+                assert result.solved and result.reused_grounding, result.reason
+            reference.append(_unified_planning(_rearrangement(n, seed)))
+        (f50, f95), (r50, r95) = percentiles(first, 50, 95), percentiles(again, 50, 95)
+        u50 = percentiles(reference, 50)[0]
+        name = f"task_planner.rearrange_{n}"
         out += [
-            Result(f"task_planner.rearrange_{n}", "planning_time_p50", p50, "s"),
-            Result(f"task_planner.rearrange_{n}", "planning_time_p95", p95, "s"),
+            Result(name, "planning_time_p50", f50, "s"),
+            Result(name, "planning_time_p95", f95, "s"),
+            Result(name, "replan_time_p50", r50, "s"),
+            Result(name, "replan_time_p95", r95, "s"),
+            Result(name, "unified_planning_p50", u50, "s"),
+            Result(name, "replan_over_unified_planning", r50 / u50, "1"),
         ]
-        print(f"    rearrange {n}: p50 {p50 * 1e3:.1f} ms", flush=True)
+        print(
+            f"    rearrange {n}: first plan p50 {f50 * 1e3:.1f} ms, replan p50 {r50 * 1e3:.1f}"
+            f" p95 {r95 * 1e3:.1f} ms; unified-planning's Fast Downward p50 {u50 * 1e3:.0f} ms"
+            f" ({r50 / u50:.3f}x)",
+            flush=True,
+        )
     return out
 
 
