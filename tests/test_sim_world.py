@@ -350,3 +350,58 @@ def test_a_checkpoint_restores_the_world_exactly(tmp_path):
         w.set_command([0.1, 0.0, 0.0], [0.0] * 6)
         w.step(0.005)
     assert np.allclose(resumed.poses["tea_can"].translation, world.poses["tea_can"].translation)
+
+
+@pytest.mark.parametrize("scene_name", ["household", "kitchen", "studio"])
+def test_the_contact_check_finds_what_checking_every_pair_finds(scene_name):
+    """The pruned check against coal on every pair within the horizon, at random
+    configurations of the robot, some touching furniture, some near a pedestrian."""
+    from services.core.collision import pair_distance
+    from services.sim.contacts import GRIPPER_LINKS
+
+    world = World(load_scene(scene_name))
+    checker = world.contacts
+    geoms = world.robot.geom.geometryObjects
+    rng = np.random.default_rng(7)
+    lo, hi = np.maximum(world.robot.lower[3:], -3.0), np.minimum(world.robot.upper[3:], 3.0)
+    touching = 0
+    for _ in range(60):
+        q = world.q.copy()
+        q[:2] += rng.normal(0.0, 1.0, 2)
+        q[2] = rng.uniform(-np.pi, np.pi)
+        q[3:] = rng.uniform(lo, hi)
+        held = frozenset({"tea_can"}) if rng.random() < 0.3 else frozenset()
+        contacts, smallest = checker.check(q, world.shapes(), [], held)
+        gdata = world.robot.update_geometry(q)
+        expected, nearest = set(), checker.horizon
+        for shape in world.shapes():
+            for i, geom in enumerate(geoms):
+                link = world.robot.model.frames[geom.parentFrame].name
+                if shape.owner in held and link in GRIPPER_LINKS:
+                    continue
+                d = pair_distance(geom.geometry, gdata.oMg[i], shape.shape, shape.placement)
+                nearest = min(nearest, d.distance)
+                if d.distance < checker.threshold:
+                    expected.add((link, f"{shape.owner}/{shape.link}"))
+        assert {(c.a, c.b) for c in contacts} == expected
+        assert smallest == pytest.approx(nearest, abs=1e-9)
+        touching += bool(expected)
+    assert touching >= 3, "the sample should include configurations in contact"
+
+
+def test_an_unchanged_world_is_not_checked_again(scene, monkeypatch):
+    """While the robot waits for a plan nothing moves: the steps reuse the last answer."""
+    import services.sim.contacts as contacts
+
+    world = World(scene)
+    world.step(0.005)
+    calls = []
+    real = contacts._distance_bounds
+    monkeypatch.setattr(contacts, "_distance_bounds", lambda *a: calls.append(1) or real(*a))
+    for _ in range(20):
+        world.step(0.005)
+    assert calls == []
+    world.set_command(np.array([0.1, 0.0, 0.0]), np.zeros(6))
+    world.step(0.005)
+    world.step(0.005)
+    assert calls, "a moving robot is checked"

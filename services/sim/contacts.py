@@ -41,6 +41,7 @@ class ContactChecker:
         self._radius = np.array([bounding_radius(g.geometry) for g in robot.geom.geometryObjects])
         self._sphere_shapes = [coal.Sphere(s.radius) for s in robot.spheres]
         self._cyl_cache: dict[tuple[float, float], coal.Cylinder] = {}
+        self._last: tuple[tuple, list[ContactPair], float] | None = None
 
     def _cylinder(self, radius: float, height: float) -> coal.Cylinder:
         key = (radius, height)
@@ -59,47 +60,105 @@ class ContactChecker:
 
         ``shapes`` are the scene's shapes in the world; ``pedestrians`` are (id, xy, r, h);
         ``ignore_for_gripper`` names objects the gripper may touch (what it holds).
+
+        The answer is exact, and most pairs are never given to coal: each pair's distance has a
+        cheap lower bound (the link's bounding sphere against the shape's box, cylinder or
+        bounding sphere), the pairs are taken in the order of their bounds, and the search
+        stops at the first bound that can neither be a contact (below ``threshold``) nor lower
+        the smallest distance found so far. A world that has not changed since the last call
+        (the robot waiting for a plan) gets the last answer.
         """
-        contacts: list[ContactPair] = []
+        inputs = self._inputs(q, shapes, pedestrians, ignore_for_gripper)
+        if self._last is not None and self._last[0] == inputs:
+            return list(self._last[1]), self._last[2]
+        contacts: list[tuple[tuple[int, int], ContactPair]] = []
         smallest = self.horizon
+        if pedestrians:
+            smallest = self._pedestrians(q, pedestrians, contacts, smallest)
         gdata = self.robot.update_geometry(q)
         centers = np.array([gdata.oMg[i].translation for i in range(len(self._link_of))])
-        for shape in shapes:
-            shape_r = bounding_radius(shape.shape)
-            gaps = np.linalg.norm(centers - shape.placement.translation, axis=1)
-            gaps -= self._radius + shape_r
-            for i in map(int, np.flatnonzero(gaps < self.horizon)):
-                link = self._link_of[i]
-                if shape.owner in ignore_for_gripper and link in GRIPPER_LINKS:
-                    continue
+        bounds = _distance_bounds(centers, shapes) - self._radius  # (shapes, links)
+        candidates = []
+        for s, i in zip(*np.nonzero(bounds < self.horizon), strict=True):
+            if shapes[s].owner in ignore_for_gripper and self._link_of[i] in GRIPPER_LINKS:
+                continue
+            candidates.append((float(bounds[s, i]), int(s), int(i)))
+        candidates.sort()
+        for bound, s, i in candidates:
+            if bound >= max(smallest, self.threshold):
+                break  # the bounds only grow from here
+            shape = shapes[s]
+            res = pair_distance(
+                self.robot.geom.geometryObjects[i].geometry,
+                gdata.oMg[i],
+                shape.shape,
+                shape.placement,
+            )
+            smallest = min(smallest, res.distance)
+            if res.distance < self.threshold:
+                pair = ContactPair(self._link_of[i], f"{shape.owner}/{shape.link}", res.distance)
+                contacts.append(((1, s * len(self._link_of) + i), pair))
+        found = [pair for _, pair in sorted(contacts, key=lambda c: c[0])]
+        self._last = (inputs, found, smallest)
+        return list(found), smallest
+
+    def _pedestrians(
+        self,
+        q: np.ndarray,
+        pedestrians: list[tuple[str, np.ndarray, float, float]],
+        contacts: list[tuple[tuple[int, int], ContactPair]],
+        smallest: float,
+    ) -> float:
+        sphere_centers = self.robot.sphere_centers(q)
+        for p, (pid, xy, radius, height) in enumerate(pedestrians):
+            cyl = self._cylinder(radius, height)
+            placement = pin.SE3(np.eye(3), np.array([xy[0], xy[1], height / 2]))
+            planar = np.linalg.norm(sphere_centers[:, :2] - xy, axis=1)
+            for k in map(
+                int, np.flatnonzero(planar - self.robot.sphere_radii - radius < self.horizon)
+            ):
+                sphere = self.robot.spheres[k]
                 res = pair_distance(
-                    self.robot.geom.geometryObjects[i].geometry,
-                    gdata.oMg[i],
-                    shape.shape,
-                    shape.placement,
+                    self._sphere_shapes[k],
+                    pin.SE3(np.eye(3), sphere_centers[k]),
+                    cyl,
+                    placement,
                 )
                 smallest = min(smallest, res.distance)
                 if res.distance < self.threshold:
-                    contacts.append(ContactPair(link, f"{shape.owner}/{shape.link}", res.distance))
-        if pedestrians:
-            sphere_centers = self.robot.sphere_centers(q)
-            for pid, xy, radius, height in pedestrians:
-                cyl = self._cylinder(radius, height)
-                placement = pin.SE3(np.eye(3), np.array([xy[0], xy[1], height / 2]))
-                planar = np.linalg.norm(sphere_centers[:, :2] - xy, axis=1)
-                for k in map(
-                    int, np.flatnonzero(planar - self.robot.sphere_radii - radius < self.horizon)
-                ):
-                    sphere = self.robot.spheres[k]
-                    res = pair_distance(
-                        self._sphere_shapes[k],
-                        pin.SE3(np.eye(3), sphere_centers[k]),
-                        cyl,
-                        placement,
-                    )
-                    smallest = min(smallest, res.distance)
-                    if res.distance < self.threshold:
-                        contacts.append(
-                            ContactPair(f"{sphere.link}#{k}", f"pedestrian:{pid}", res.distance)
-                        )
-        return contacts, smallest
+                    pair = ContactPair(f"{sphere.link}#{k}", f"pedestrian:{pid}", res.distance)
+                    contacts.append(((2, p * len(self.robot.spheres) + k), pair))
+        return smallest
+
+    @staticmethod
+    def _inputs(q, shapes, pedestrians, ignore_for_gripper) -> tuple:
+        """What the answer depends on, comparable by value."""
+        return (
+            np.asarray(q, dtype=float).tobytes(),
+            tuple((id(s.shape), s.placement.homogeneous.tobytes()) for s in shapes),
+            tuple((pid, np.asarray(xy).tobytes(), r, h) for pid, xy, r, h in pedestrians),
+            ignore_for_gripper,
+        )
+
+
+def _distance_bounds(points: np.ndarray, shapes: list[CollisionShape]) -> np.ndarray:
+    """Lower bounds (m) of the distance from each point to each shape, shapes x points: exact
+    for a box or a cylinder, the shape's bounding sphere's for anything else."""
+    out = np.empty((len(shapes), len(points)))
+    if not shapes:
+        return out
+    origins = np.array([s.placement.translation for s in shapes])
+    rotations = np.array([s.placement.rotation for s in shapes])
+    local = np.einsum("sji,spj->spi", rotations, points[None, :, :] - origins[:, None, :])
+    for k, shape in enumerate(shapes):
+        geometry = shape.shape
+        if isinstance(geometry, coal.Box):
+            outside = np.maximum(np.abs(local[k]) - geometry.halfSide, 0.0)
+            out[k] = np.sqrt(np.einsum("pi,pi->p", outside, outside))
+        elif isinstance(geometry, coal.Cylinder):
+            radial = np.maximum(np.hypot(local[k, :, 0], local[k, :, 1]) - geometry.radius, 0)
+            axial = np.maximum(np.abs(local[k, :, 2]) - geometry.halfLength, 0.0)
+            out[k] = np.hypot(radial, axial)
+        else:
+            out[k] = np.linalg.norm(local[k], axis=1) - bounding_radius(geometry)
+    return out
