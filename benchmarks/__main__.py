@@ -9,7 +9,17 @@ import time
 
 from benchmarks.common import RESULTS, show, write_results
 
-BENCHMARKS = ("bus", "sim", "motion", "spots", "task", "mpc", "encounters", "households")
+BENCHMARKS = (
+    "bus",
+    "sim",
+    "motion",
+    "spots",
+    "task",
+    "mpc",
+    "encounters",
+    "households",
+    "story",
+)
 
 
 def main(argv: list[str] | None = None) -> int:

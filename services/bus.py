@@ -324,12 +324,22 @@ class Bus:
                 found.append(str(reply.ok.key_expr).removeprefix(prefix))
         return sorted(found)
 
+    def token(self, key: str) -> zenoh.LivelinessToken:
+        """A liveliness token at ``key`` (e.g. :func:`services.topics.clock_hold`), up until its
+        ``undeclare()`` or the end of this session."""
+        return self.session.liveliness().declare_token(self.key(key))
+
     def watch_liveliness(
-        self, service: str, callback: Callable[[str, bool], None]
+        self,
+        service: str,
+        callback: Callable[[str, bool], None],
+        keys: Callable[[str], str] | None = None,
     ) -> zenoh.Subscriber:
         """``callback(name, alive)`` when a matching service's token appears (True) or
-        vanishes (False); the tokens already up are reported at once."""
-        prefix = self.key(alive(""))
+        vanishes (False); the tokens already up are reported at once. ``keys`` maps a name to
+        its token's key: a service's liveliness by default."""
+        keys = keys or alive
+        prefix = self.key(keys(""))
 
         def on_sample(sample: zenoh.Sample) -> None:
             try:
@@ -339,7 +349,7 @@ class Bus:
                 log.exception("liveliness callback failed")
 
         sub = self.session.liveliness().declare_subscriber(
-            self.key(alive(service)), on_sample, history=True
+            self.key(keys(service)), on_sample, history=True
         )
         self._entities.append(sub)
         return sub

@@ -72,6 +72,7 @@ __all__ = [
     "Service",
     "Topic",
     "alive",
+    "clock_hold",
     "delivery_table",
     "health",
 ]
@@ -199,6 +200,17 @@ def health(service: str = "*") -> Topic[Health]:
 def alive(service: str = "*") -> str:
     """The key of a service's liveliness token (``*``: of every service's)."""
     return f"health/{service}"
+
+
+def clock_hold(holder: str = "*") -> str:
+    """The key of a liveliness token that holds the lockstep clock (``*``: any such token).
+
+    While one is up, a lockstep simulator does not step past its next control tick: a motion
+    planner holds the clock while it plans, so simulated time (and the pedestrians) wait for
+    the plan, the stack idles instead of simulating a robot that stands still, and the plan's
+    wall time does not change what happens in the world. A token vanishes with its session,
+    so a planner that dies releases the clock."""
+    return f"clock/hold/{holder}"
 
 
 def delivery_table() -> str:

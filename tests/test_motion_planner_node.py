@@ -53,3 +53,25 @@ def test_plans_over_the_bus_and_a_long_plan_does_not_block_others(router, client
         timeout=30,
     )
     assert not late.ok and late.error.kind == "timed_out"
+
+
+@pytest.mark.service
+def test_in_lockstep_a_plan_holds_the_clock_until_its_reply(router, client, spawn):
+    """Each plan's hold token is up while it plans and gone once the reply is out."""
+    spawn("services.motion_planner", "--scene", "household", "--clock", "lockstep")
+    wait_for(lambda: client.alive("motion_planner"), 60, "the motion planner")
+    holds: list[tuple[float, str, bool]] = []
+    client.watch_liveliness(
+        "*", lambda name, up: holds.append((time.monotonic(), name, up)), topics.clock_hold
+    )
+    case = make_case(load_scene("household"), "open-door", 0)
+    request = MotionPlanRequest(
+        request_id="door", action="place", object="cabinet", target="open", world=case.world
+    )
+    reply = client.query(topics.MOTION_PLAN, request, timeout=60)
+    answered = time.monotonic()
+    assert reply.ok
+    wait_for(lambda: len(holds) >= 2, 10, "the hold to be released")
+    (up_at, name, up), (_, same, down) = holds[:2]
+    assert up and not down and name == same and name.startswith("motion_planner")
+    assert up_at < answered - 0.5 * reply.planning_time, "the hold was up while it planned"

@@ -63,6 +63,32 @@ def test_lockstep_is_deterministic(router, client, spawn):
 
 
 @pytest.mark.service
+def test_a_clock_hold_stops_the_lockstep_world_at_a_control_tick_until_released(
+    router, client, spawn
+):
+    """What a motion planner does while it plans: the world waits, at a control tick."""
+    ticks: list[ClockTick] = []
+    client.subscribe(topics.CLOCK, ticks.append)
+    spawn("services.sim", "--clock", "lockstep")
+    wait_for(lambda: client.alive("sim"), 30, "the sim")
+    spawn("tests.nodes.ticker")
+    wait_for(lambda: ticks and ticks[-1].step >= 100, 60, "100 lockstep steps")
+    hold = client.token(topics.clock_hold("test-planner"))
+
+    def standing() -> ClockTick | None:
+        last = ticks[-1]
+        time.sleep(0.3)
+        return last if ticks[-1].step == last.step else None
+
+    held = wait_for(standing, 10, "the world to stop for the hold")
+    assert held.step % 10 == 0 and held.control, "a hold stops the world at a control tick"
+    time.sleep(0.5)
+    assert ticks[-1].step == held.step, "the world moved during the hold"
+    hold.undeclare()
+    wait_for(lambda: ticks[-1].step >= held.step + 100, 30, "the world to go on")
+
+
+@pytest.mark.service
 def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, spawn):
     ticks: list[ClockTick] = []
     client.subscribe(topics.CLOCK, ticks.append)

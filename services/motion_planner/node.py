@@ -2,12 +2,14 @@
 
 The queryable's callback only hands the request to a worker thread, so a long plan blocks
 neither the bus nor the requests behind it; the reply goes back through the query's
-responder when the plan is done (a trajectory, or a typed error).
+responder when the plan is done (a trajectory, or a typed error). In lockstep, each plan
+holds the clock (:func:`services.topics.clock_hold`) until its reply is sent.
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -39,6 +41,7 @@ class MotionPlannerNode(Node):
             max_workers=getattr(self.options, "workers", 2), thread_name_prefix="plan"
         )
         self.detail.update(requests=0, planned=0, failed=0, last_planning_time=None)
+        self._holds = itertools.count()
         self.queryable(topics.MOTION_PLAN, self.on_request)
 
     @on_bus_thread  # hands the plan to the pool; planning must not block the loop or the bus
@@ -49,6 +52,17 @@ class MotionPlannerNode(Node):
         self.pool.submit(self._plan, request, responder, time.monotonic())
 
     def _plan(self, req: MotionPlanRequest, responder: Responder, received: float) -> None:
+        assert self.bus is not None
+        hold = None
+        if self.lockstep:  # the world waits for the plan
+            hold = self.bus.token(topics.clock_hold(f"{self.name}-{next(self._holds)}"))
+        try:
+            self._answer(req, responder, received)
+        finally:
+            if hold is not None:
+                hold.undeclare()
+
+    def _answer(self, req: MotionPlanRequest, responder: Responder, received: float) -> None:
         deadline = received + req.timeout
         try:
             out = self.planner.plan(

@@ -3,7 +3,9 @@
 Lockstep: every ``control_every``-th step is a control tick; the sim publishes it and waits
 until the controller answers with a command for that tick (or ``lockstep_timeout`` passes, in
 which case it applies zero velocity). While no controller is alive the world stands still, so
-the same commands always give the same world, step for step.
+the same commands always give the same world, step for step. While a clock hold is up
+(:func:`services.topics.clock_hold`: a motion planner planning) the world stands still at
+the control tick it reached.
 """
 
 from __future__ import annotations
@@ -88,12 +90,24 @@ class SimNode(Node):
         self.queryable(topics.INTERVENE, self.on_intervention)
         self.controller_alive = False
         self.bus.watch_liveliness("mpc", lambda _name, up: self.call_soon(self._controller, up))
+        self.holds: set[str] = set()
+        self.held_since: float | None = None  # wall time the world stopped for a hold
+        if self.lockstep:
+            self.bus.watch_liveliness(
+                "*", lambda name, up: self.call_soon(self._hold, name, up), topics.clock_hold
+            )
         self.awaiting: int | None = 0 if self.lockstep else None
         self.deadline = float("inf")
         self.last_command_wall = 0.0
         self.in_contact: set[tuple[str, str]] = set()
         self.detail.update(
-            steps=0, tick_timeouts=0, clamped_commands=0, contacts=0, foreign_commands=0
+            steps=0,
+            tick_timeouts=0,
+            clamped_commands=0,
+            contacts=0,
+            foreign_commands=0,
+            holds=0,
+            held_s=0.0,
         )
         self._resume(scene_name=self.world.scene.name)
         self.wall_start = time.monotonic()
@@ -215,8 +229,25 @@ class SimNode(Node):
                 )
             )
 
+    def _hold(self, name: str, up: bool) -> None:
+        """A clock hold appeared or vanished; the last one gone, the world goes on."""
+        if up and name not in self.holds:
+            self.holds.add(name)
+            self.detail["holds"] += 1
+        elif not up:
+            self.holds.discard(name)
+        if not self.holds and self.held_since is not None:
+            self.detail["held_s"] = round(
+                self.detail["held_s"] + time.monotonic() - self.held_since, 3
+            )
+            self.held_since = None
+            self.call_soon(self._advance_lockstep)
+
     def _advance_lockstep(self) -> None:
-        if self.awaiting is not None:
+        if self.awaiting is not None or self.held_since is not None:
+            return
+        if self.holds and self.world.step_index % self.control_every == 0:
+            self.held_since = time.monotonic()  # the tick is answered; _hold resumes
             return
         self._step()
         if self.world.step_index % self.control_every == 0:
