@@ -57,9 +57,10 @@ def _summary(name: str, times: list[float], iterations: list[int], cases: int) -
     ]
 
 
-def _run(scene, solver: str, seeds: int, prefix: str) -> list[Result]:
+def _run(scene, solver: str, seeds: int, prefix: str) -> tuple[list[Result], dict]:
+    """Each action from ``seeds`` seeded starts: the figures, and the times (s) per action."""
     planner = MotionPlanner(scene, options=PlannerOptions(sco=ScoOptions(solver=solver)))
-    results = []
+    results, times_of = [], {}
     for action in ACTIONS:
         times, iterations = [], []
         for seed in range(seeds):
@@ -68,7 +69,8 @@ def _run(scene, solver: str, seeds: int, prefix: str) -> list[Result]:
             if its is not None:
                 iterations.append(its)
         results += _summary(f"{prefix}.{action}", times, iterations, seeds)
-    return results
+        times_of[action] = times
+    return results, times_of
 
 
 def _run_spots(scene, seeds: int) -> list[Result]:
@@ -117,10 +119,23 @@ def _run_places(scene, seeds: int) -> list[Result]:
     return results
 
 
+def _ratios(ours: dict, reference: dict, prefix: str, tag: str) -> list[Result]:
+    """Per action, our planning time p50 over the reference's on the same starts (the
+    reference's, the first of ours), both from this run."""
+    out = []
+    for action, times in reference.items():
+        ratio = float(np.median(ours[action][: len(times)]) / np.median(times))
+        out.append(Result(f"{prefix}.{action}", f"planning_time_over_{tag}", ratio, "ratio"))
+        print(f"    {action}: {ratio:.2f}x the time with {tag[3:]}", flush=True)
+    return out
+
+
 def run() -> list[Result]:
     scene = load_scene("household")
-    results = _run(scene, "proxsuite", SEEDS, "motion_planner")
-    results += _run(scene, "osqp", SOLVER_SEEDS, "motion_planner.qp_osqp")
+    results, ours = _run(scene, ScoOptions().solver, SEEDS, "motion_planner")
+    for solver, tag in (("osqp", "qp_osqp"), ("osqp-proxsuite", "qp_osqp-proxsuite")):
+        other, times = _run(scene, solver, SOLVER_SEEDS, f"motion_planner.{tag}")
+        results += other + _ratios(ours, times, "motion_planner", tag)
     results += _run_spots(scene, SPOT_SEEDS)
     results += _run_places(scene, PLACE_SEEDS)
     return results

@@ -4,6 +4,8 @@ the same problems, sampled along the loop."""
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from benchmarks.common import Result, percentiles
@@ -17,8 +19,9 @@ from tests.harness.fig5 import run_scenario
 GAP_EVERY = 20  # ticks between cost-gap samples
 
 
-def _cost_gaps(controller: Controller, action: str) -> list[float]:
-    """Record (xi0, P) along the RTI loop, then solve each sample with Ipopt to convergence."""
+def _cost_gaps(controller: Controller, action: str) -> tuple[list[float], list[float]]:
+    """Record (xi0, P) along the RTI loop, then solve each sample with Ipopt to convergence:
+    the RTI's relative cost gaps, and Ipopt's solve times (ms, its first warm-started solve)."""
     samples: list[tuple[HorizonSolver, np.ndarray, np.ndarray, float]] = []
     for solver in (controller.whole, controller.base):
         original = solver.solve
@@ -35,7 +38,7 @@ def _cost_gaps(controller: Controller, action: str) -> list[float]:
     finally:
         for solver in (controller.whole, controller.base):
             del solver.solve
-    gaps = []
+    gaps, ipopt_ms = [], []
     references = {}
     for i, (solver, xi0, P, rti_cost) in enumerate(samples):
         if i % GAP_EVERY:
@@ -50,11 +53,14 @@ def _cost_gaps(controller: Controller, action: str) -> list[float]:
         ref = references[key]
         ref.reset()
         best = np.inf
-        for _ in range(3):  # warm-started re-solves until Ipopt settles
+        for k in range(3):  # warm-started re-solves until Ipopt settles
+            start = time.perf_counter()
             out = ref.solve(xi0, P)
+            if k == 0:
+                ipopt_ms.append(1e3 * (time.perf_counter() - start))
             best = min(best, out.cost)
         gaps.append((rti_cost - best) / max(abs(best), 1e-9))
-    return gaps
+    return gaps, ipopt_ms
 
 
 def run() -> list[Result]:
@@ -76,16 +82,19 @@ def run() -> list[Result]:
             Result(name, "min_pedestrian_distance", run_.min_distance, "m"),
             Result(name, "final_grasp_error", run_.position_error or float("nan"), "m"),
         ]
-        gaps = _cost_gaps(controller, action)
+        gaps, ipopt_ms = _cost_gaps(controller, action)
         g50, gmax = percentiles(np.abs(gaps), 50, 100)
+        i50 = percentiles(ipopt_ms, 50)[0]
         results += [
             Result(name, "rti_vs_ipopt_cost_gap_median", g50, "ratio"),
             Result(name, "rti_vs_ipopt_cost_gap_max", gmax, "ratio"),
             Result(name, "cost_gap_samples", float(len(gaps)), "1"),
+            Result(name, "ipopt_solve_time_p50", i50, "ms"),
+            Result(name, "rti_over_ipopt_time", p50 / i50, "ratio"),
         ]
         print(
             f"    {action}: p50 {p50:.1f} ms p99 {p99:.1f} ms max {t.max():.1f} ms, "
-            f"gap median {g50:.2e}",
+            f"gap median {g50:.2e}; converged Ipopt p50 {i50:.1f} ms ({p50 / i50:.3f}x)",
             flush=True,
         )
     return results

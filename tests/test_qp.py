@@ -69,3 +69,50 @@ def test_fallback_stops_asking_a_solver_that_keeps_missing():
     assert all(r.ok for r in results)
     assert first.calls == 2
     assert solver.fallbacks == 5
+
+
+def _cabinet_pick_qp() -> QpProblem:
+    """One SCO QP of the household's can pick from inside the open cabinet (316 variables,
+    629 rows), the slowest of that plan for dense ProxQP (recorded 2026-12-18)."""
+    from pathlib import Path
+
+    import scipy.sparse as sp
+
+    data = np.load(Path(__file__).parent / "scenes" / "requests" / "cabinet_pick_qp.npz")
+
+    def matrix(k: str) -> np.ndarray:
+        shape = tuple(data[f"{k}_shape"])
+        return sp.coo_matrix((data[f"{k}_val"], (data[f"{k}_row"], data[f"{k}_col"])), shape)
+
+    n = int(data["H_shape"][0])
+    return QpProblem(
+        H=matrix("H").toarray(),
+        g=data["g"],
+        A=np.zeros((0, n)),
+        b=np.zeros(0),
+        C=matrix("C").toarray(),
+        l=data["l"],
+        u=data["u"],
+        lb=data["lb"],
+        ub=data["ub"],
+    )
+
+
+def test_the_fast_osqp_path_solves_a_cabinet_pick_qp_as_proxqp_does():
+    """``osqp-proxsuite``, OSQP to 1e-4 first: it gets at least 98 % of the decrease ProxQP
+    (to 1e-6) gets from z = 0 (the SCO's predicted merit reduction, which its trust-region
+    test compares with the actual one), and its rows hold to 0.5 mm."""
+    p = _cabinet_pick_qp()
+    solver = make_solver("osqp-proxsuite")
+    fast = solver.solve(p)
+    exact = make_solver("proxsuite-only").solve(p)
+    assert fast.ok and exact.ok
+    assert solver.fallbacks == 0, "OSQP converged by itself"
+
+    def cost(z: np.ndarray) -> float:
+        return float(0.5 * z @ p.H @ z + p.g @ z)
+
+    assert cost(exact.z) < 0.0
+    assert cost(fast.z) <= 0.98 * cost(exact.z)
+    assert _row_violation(p, fast.z) < 5e-4
+    assert np.all(fast.z >= p.lb - 5e-4) and np.all(fast.z <= p.ub + 5e-4)

@@ -2,8 +2,8 @@
 
     min 1/2 z'Hz + g'z   s.t.  A z = b,  l <= C z <= u,  lb <= z <= ub
 
-Backends: proxsuite (dense, with box constraints, warm-started) and OSQP (sparse ADMM). The
-README gives the measurements behind the default.
+Backends: proxsuite (dense, with box constraints, warm-started) and OSQP (sparse ADMM).
+:func:`make_solver` and the README give the measurements behind the default.
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ class QpSolver(Protocol):
 
 
 class ProxsuiteDense:
-    """Dense proxsuite (ProxQP), the default: the SCO's QPs are small and dense."""
+    """Dense proxsuite (ProxQP): interior-free proximal ALM, accurate, its iterations dense."""
 
     name = "proxsuite-dense"
 
@@ -106,16 +106,19 @@ class ProxsuiteDense:
 
 
 class Osqp:
-    """OSQP, the fallback where ProxQP does not converge."""
+    """OSQP (ADMM on the sparse problem) to ``eps`` absolute and relative."""
 
     name = "osqp"
 
-    def __init__(self, eps: float = 1e-6, max_iter: int = 4000) -> None:
+    def __init__(self, eps: float = 1e-6, max_iter: int = 4000, inaccurate_ok: bool = True) -> None:
+        """``inaccurate_ok``: whether "solved inaccurate" (the iteration cap reached with the
+        residuals near ``eps``) counts as converged."""
         # an iteration cap, not a time limit: the answer must not depend on the machine's load
         import osqp
 
         self._osqp = osqp
-        self.eps, self.max_iter = eps, max_iter
+        self.eps, self.max_iter, self.inaccurate_ok = eps, max_iter, inaccurate_ok
+        self.name = f"osqp({eps:g})"
 
     def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
         """Solve ``p`` with OSQP, the three constraint blocks stacked as one, warm-started at
@@ -143,7 +146,7 @@ class Osqp:
             solver.warm_start(x=z0)
         res = solver.solve(raise_error=False)
         status = str(res.info.status)
-        ok = res.info.status_val in (1, 2)  # solved, solved inaccurate
+        ok = res.info.status_val in ((1, 2) if self.inaccurate_ok else (1,))  # 2: inaccurate
         z = np.array(res.x) if res.x is not None else np.zeros(n)
         return QpResult(z, ok and np.all(np.isfinite(z)), status, int(res.info.iter))
 
@@ -172,12 +175,31 @@ class WithFallback:
         return self.second.solve(problem, z0)
 
 
+FAST_OSQP_EPS = 1e-4  # m or rad in the SCO's steps; see make_solver
+
+
 def make_solver(name: str) -> QpSolver:
-    """The solver named ``name``: ``proxsuite`` (with OSQP as its fallback) or ``osqp``."""
+    """The solver named ``name``:
+
+    - ``proxsuite`` (the default): dense ProxQP to 1e-6, OSQP to 1e-6 where it does not
+      converge (after two such QPs, for the rest of the optimization);
+    - ``osqp-proxsuite``: OSQP to 1e-4 (its "inaccurate" answers refused), ProxQP where it
+      does not converge. On the QPs of one household cabinet pick (410 variables, 619 rows,
+      40 QPs) it took 1.3 s against dense ProxQP's 12.2 s, and that plan 5.0 s against
+      19.8 s, its objective within 1.1e-4 of ProxQP's (about 1 % of a QP's predicted
+      decrease) and its rows within 0.12 mm. Not the default: on the bench's actions it is no
+      faster (0.91-1.17x), and of 10 places into the cabinet it planned 9 where ProxQP
+      planned 10 (the SCO's path from the same seed went elsewhere; 2026-12-18);
+    - ``proxsuite-only``, ``osqp`` (to 1e-6): each alone.
+    """
+    if name == "osqp-proxsuite":
+        return WithFallback(Osqp(eps=FAST_OSQP_EPS, inaccurate_ok=False), ProxsuiteDense())
     if name == "proxsuite":
         return WithFallback(ProxsuiteDense(), Osqp())
     if name == "proxsuite-only":
         return ProxsuiteDense()
     if name == "osqp":
         return Osqp()
-    raise ValueError(f"unknown QP solver {name!r}; choose proxsuite, proxsuite-only or osqp")
+    raise ValueError(
+        f"unknown QP solver {name!r}; choose osqp-proxsuite, proxsuite, proxsuite-only or osqp"
+    )
