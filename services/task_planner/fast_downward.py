@@ -60,13 +60,14 @@ class _Search:
     def __init__(self, search: str, work: Path, tag: str):
         self.search = search
         self.plan_file = work / f"plan.{tag}"
-        with (work / "output.sas").open() as sas:
+        # its log to a file: a long search's progress lines would fill a pipe and stall it
+        self.log_file = work / f"log.{tag}"
+        with (work / "output.sas").open() as sas, self.log_file.open("w") as log:
             self.process = subprocess.Popen(
                 [str(BINARY), "--search", search, "--internal-plan-file", str(self.plan_file)],
                 stdin=sas,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
+                stdout=log,
+                stderr=subprocess.STDOUT,
                 cwd=work,
             )
 
@@ -81,13 +82,12 @@ class _Search:
     def stop(self) -> None:
         if self.process.poll() is None:
             self.process.kill()
-        self.process.communicate()
+        self.process.wait()
 
     def failure(self) -> PlannerError:
-        out, err = self.process.communicate()
         return PlannerError(
             f"Fast Downward ({self.search}) exited with {self.process.returncode}: "
-            f"{out[-400:]}{err[-400:]}"
+            f"{self.log_file.read_text()[-800:]}"
         )
 
     def actions(self) -> list[tuple[str, tuple[str, ...]]]:
