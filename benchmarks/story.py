@@ -16,7 +16,8 @@ from services.core.scene import load_scene
 from services.core.story_file import load_story
 from services.demo.run import triggers
 from services.demo.story import Story
-from services.launcher import SERVICES, Launcher, free_endpoint
+from services.launcher import Launcher
+from tests.harness.stack import running_stack
 
 _TICK = os.sysconf("SC_CLK_TCK")
 
@@ -70,41 +71,26 @@ class _CpuWhileHeld:
 
 
 def run(scene: str = "household", timeout: float = 600.0) -> list[Result]:
-    loaded = load_scene(scene)
-    told = load_story(loaded, None)
-    with tempfile.TemporaryDirectory(prefix="smmp-story-") as tmp:
-        port = int(free_endpoint().rsplit(":", 1)[1])
-        launcher = Launcher(
-            services=SERVICES,
-            scene=scene,
-            clock="lockstep",
-            endpoint=free_endpoint(),
-            log_dir=Path(tmp) / "logs",
-            env={"SMMP_DATA_DIR": f"{tmp}/data", "SMMP_GATEWAY_PORT": str(port)},
-            extra_args={"recorder": ["--output", f"{tmp}/{scene}.mcap"]},
-        )
-        start = time.monotonic()
-        launcher.start()
-        story = sampler = None
+    told = load_story(load_scene(scene), None)
+    start = time.monotonic()
+    with (
+        tempfile.TemporaryDirectory(prefix="smmp-story-") as tmp,
+        running_stack(Path(tmp), scene) as (launcher, url),
+    ):
+        startup = time.monotonic() - start
+        sampler = _CpuWhileHeld(launcher)
+        story = Story(url, printer=lambda _s: None)
         try:
-            missing = launcher.wait_healthy(240)
-            assert not missing, f"not healthy: {missing}"
-            startup = time.monotonic() - start
-            sampler = _CpuWhileHeld(launcher)
-            story = Story(f"http://127.0.0.1:{port}", printer=lambda _s: None)
             story.triggers = triggers(told)
             submitted = time.monotonic()
             goal = story.wait(story.submit(told.goal).id, timeout)
             wall = time.monotonic() - submitted
-            stamps = [e.stamp for e in story.events if getattr(e, "stamp", None) is not None]
-            simulated = max(stamps) - min(stamps) if stamps else float("nan")
             cpu = sampler.cpu()
         finally:
-            if sampler is not None:
-                sampler.stop()
-            if story is not None:
-                story.close()
-            launcher.shutdown()
+            sampler.stop()
+            story.close()
+    stamps = [e.stamp for e in story.events if getattr(e, "stamp", None) is not None]
+    simulated = max(stamps) - min(stamps) if stamps else float("nan")
     total = time.monotonic() - start
     others = [n for n in sampler.held_cpu if n != "motion_planner"]
     held_share = (
