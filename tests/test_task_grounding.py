@@ -3,6 +3,7 @@ a fresh translation gives, and translate afresh where the grounding does not cov
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from benchmarks.task import _rearrangement
@@ -86,3 +87,35 @@ def test_short_tasks_get_the_shortest_plan_and_long_ones_ffs_at_once(domain):
     long = planner.plan(_rearrangement(8, 0))
     assert long.solved and long.search == SATISFICING
     assert len(long.actions) > planner.optimal_length
+
+
+@pytest.mark.parametrize("scene_name", ["kitchen", "studio"])
+def test_replans_in_other_households_plan_as_a_fresh_translation(scene_name):
+    """Drawers, an open shelf, boxes, two doors: random states of the scene's movables and
+    doors, each replanned on the goal's kept grounding and translated afresh."""
+    scene = load_scene(scene_name)
+    domain = VkcDomain(scene)
+    of = {
+        kind: sorted(n for n, o in scene.objects.items() if getattr(o, kind) is not None)
+        for kind in ("movable", "support", "container", "articulated")
+    }
+    goal = [f"(on {of['movable'][0]} {of['support'][-1]})", f"(closed {of['articulated'][0]})"]
+    rng = np.random.default_rng(0)
+    kept = FastDownward(domain.path)
+    reused = 0
+    for k in range(10):
+        facts = [f"(open {c})" for c in of["container"] if c not in of["articulated"]]
+        facts += [f"({rng.choice(['open', 'closed'])} {a})" for a in of["articulated"]]
+        held = rng.choice([*of["movable"], None, None])
+        facts.append(f"(holding {held})" if held else "(handempty)")
+        for m in of["movable"]:
+            if m != held:
+                spots = [f"(on {m} {s})" for s in of["support"]]
+                spots += [f"(inside {m} {c})" for c in of["container"]]
+                facts.append(spots[int(rng.integers(len(spots)))])
+        replan = kept.plan(domain.problem(facts, goal, name=f"goal_{k}"))
+        fresh = FastDownward(domain.path).plan(domain.problem(facts, goal))
+        assert replan.solved == fresh.solved, facts
+        assert len(replan.actions) == len(fresh.actions), (facts, replan.actions, fresh.actions)
+        reused += replan.reused_grounding
+    assert reused >= 8

@@ -68,6 +68,7 @@ class GroundedTask:
     variables: tuple[_Variable, ...]
     initial_values: tuple[int, ...]
     grounded_from: frozenset[str]  # the initial state's atoms it was translated with
+    represented: frozenset[str]  # the atoms its state variables' values assert
 
     @classmethod
     def parse(cls, sas: str, grounded_from: frozenset[str]) -> GroundedTask:
@@ -90,23 +91,20 @@ class GroundedTask:
                 i += 1
         start = i + 1
         end = lines.index("end_state", start)
+        represented = frozenset(a for v in variables if v.axiom_layer < 0 for a in v.atoms if a)
         return cls(
             head="\n".join(lines[:start]),
             tail="\n".join(lines[end:]),
             variables=tuple(variables),
             initial_values=tuple(int(v) for v in lines[start:end]),
             grounded_from=grounded_from,
+            represented=represented,
         )
-
-    @property
-    def represented(self) -> frozenset[str]:
-        return frozenset(a for v in self.variables if v.axiom_layer < 0 for a in v.atoms if a)
 
     def rewrite(self, state: frozenset[str]) -> str | None:
         """The SAS task with ``state`` (atoms as in :func:`problem_key`) as its initial state;
         ``None`` if the grounding does not cover it."""
-        represented = self.represented
-        if (state ^ self.grounded_from) - represented:
+        if (state ^ self.grounded_from) - self.represented:
             return None  # a constant atom changed, or an atom the grounding pruned holds now
         values = []
         for variable, initial in zip(self.variables, self.initial_values, strict=True):
