@@ -46,6 +46,23 @@ def test_barrier_falls_with_distance():
     assert b(0.15) == pytest.approx(1 / 1.1)  # at the margin
 
 
+def test_the_barriers_root_is_exact_near_and_finite_with_a_finite_slope_far():
+    import casadi as ca
+
+    b = Barrier(0.1, 30.0, 0.15)
+    x = ca.SX.sym("x")
+    root = ca.Function("root", [x], [b.sqrt_of(x), ca.jacobian(b.sqrt_of(x), x)])
+    for d in np.linspace(-0.5, 1.5, 41):
+        value, slope = (float(v) for v in root(d))
+        assert value == pytest.approx(np.sqrt(b(d)), rel=1e-12)
+        assert slope == pytest.approx(
+            -0.5 * b.alpha2 * np.sqrt(b(d)) * (1 - b.alpha1 * b(d)), rel=1e-7
+        )
+    for d in (30.0, 1e3, 1e6):  # an empty slot sits 1000 m off
+        value, slope = (float(v) for v in root(d))
+        assert np.isfinite(value) and np.isfinite(slope) and 0 <= value < 1e-100 and slope <= 0
+
+
 def test_symbolic_sphere_kinematics_match_pinocchio():
     robot = load_robot()
     f = sphere_function(robot)

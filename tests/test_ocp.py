@@ -105,3 +105,27 @@ def test_the_attachment_term_keeps_the_base_within_its_band(robot):
     inside = np.sqrt(o.q_attachment) * _f(o.attachment_barrier, [0.8 - da, da - 0.6])
     outside = np.sqrt(o.q_attachment) * _f(o.attachment_barrier, [0.5 - da, da - 0.3])
     assert np.sum(outside**2) > 10 * np.sum(inside**2)
+
+
+@pytest.mark.parametrize("base_only", [False, True])
+def test_the_linearization_is_the_gauss_newton_model_of_the_horizon(robot, base_only):
+    """H = J'J, g = J'R and the cost 1/2 |R|^2 of the residuals over the whole horizon, and A
+    the dynamics' Jacobian, as the stage-wise blocks assemble them."""
+    import casadi as ca
+
+    ocp = Ocp(robot, OPTS, base_only=base_only)
+    L = ocp.layout
+    rng = np.random.default_rng(7)
+    W = rng.uniform(-0.5, 0.5, L.nw)
+    P = rng.uniform(0.0, 2.0, L.np * (L.N + 1))  # pedestrians, walls and furniture nearby
+    R = ca.Function("R", [ocp.W_sym, ocp.P_sym], [ocp.R_sym, ca.jacobian(ocp.R_sym, ocp.W_sym)])
+    gaps = ca.Function("gaps", [ocp.W_sym], [ocp.gaps_sym, ca.jacobian(ocp.gaps_sym, ocp.W_sym)])
+    r, J = (np.array(x) for x in R(W, P))
+    c, A_ref = (np.array(x) for x in gaps(W))
+    H, g, A, gap, cost = (np.array(ca.densify(x)) for x in ocp.qp_data(W, P))
+    assert np.abs(J).max() > 0.1  # the point is one where the barriers are active
+    np.testing.assert_allclose(H, J.T @ J, atol=1e-9 * max(1.0, np.abs(H).max()))
+    np.testing.assert_allclose(g.ravel(), J.T @ r.ravel(), atol=1e-9)
+    np.testing.assert_allclose(cost.item(), 0.5 * float(r.ravel() @ r.ravel()), rtol=1e-12)
+    np.testing.assert_allclose(A, A_ref, atol=1e-12)
+    np.testing.assert_allclose(gap.ravel(), c.ravel(), atol=1e-12)

@@ -15,6 +15,8 @@ import numpy as np
 
 __all__ = ["Barrier"]
 
+EXP_CAP = 600.0  # exp(600) ~ 4e260: far from overflow, and its inverse root far below 1e-100
+
 
 @dataclass(frozen=True)
 class Barrier:
@@ -35,13 +37,13 @@ class Barrier:
         return 1.0 / (self.alpha1 + np.exp(a))
 
     def sqrt_of(self, x):
-        """sqrt(f_d(x)) for casadi, as exp(-logsumexp(a, log alpha1) / 2) with
-        a = alpha2 (x - alpha3): finite with finite derivatives however far x is (the naive
-        sqrt(1 / (alpha1 + exp(a))) overflows to 0 and its derivative to NaN)."""
+        """sqrt(f_d(x)) for casadi, as (alpha1 + exp(min(a, A)))^(-1/2) with
+        a = alpha2 (x - alpha3): finite with finite derivatives however far x is. Past
+        a = A = 600 the value (about 1e-130) and its derivative are taken as constant: without
+        the cap exp overflows and the derivative is inf * 0 = NaN. One exp and one sqrt (a
+        log-sum-exp form costs three exps and a log, and the MPC evaluates this about 17 000
+        times per tick)."""
         import casadi as ca
 
-        a = self.alpha2 * (x - self.alpha3)
-        la = float(np.log(self.alpha1))
-        m = ca.fmax(a, la)
-        log_sum = m + ca.log(ca.exp(a - m) + ca.exp(la - m))
-        return ca.exp(-0.5 * log_sum)
+        a = ca.fmin(self.alpha2 * (x - self.alpha3), EXP_CAP)
+        return 1.0 / ca.sqrt(self.alpha1 + ca.exp(a))

@@ -132,6 +132,18 @@ class Ocp:
         self.dyn = ca.Function("dyn", [xi, u], [xi_next])
         self.nr = stage_r.numel()
         assert sum(rows for _, rows in self.stage_rows) == self.nr
+        # the Gauss-Newton blocks, a stage at a time in SX: a stage's residuals depend on its
+        # own state and input only, so H = J'J is block-diagonal and each block J_k'J_k is
+        # formed from the stage's small dense Jacobian (twice as fast as J'J over the horizon)
+        w_k = ca.vertcat(xi, u)
+        J_k = ca.jacobian(stage_r, w_k)
+        stage_gn = ca.Function(
+            "stage_gn", [xi, u, p], [J_k.T @ J_k, J_k.T @ stage_r, 0.5 * ca.sumsqr(stage_r)]
+        )
+        J_N = ca.jacobian(term_r, xi)
+        term_gn = ca.Function(
+            "term_gn", [xi, p], [J_N.T @ J_N, J_N.T @ term_r, 0.5 * ca.sumsqr(term_r)]
+        )
         # the whole horizon, in MX, with the stage mapped
         W = ca.MX.sym("W", L.nw)
         P = ca.MX.sym("P", L.np * (L.N + 1))
@@ -140,21 +152,23 @@ class Ocp:
         Xi, U = body[: L.nx, :], body[L.nx :, :]
         xi_N = W[L.N * stride :]
         Pm = ca.reshape(P, L.np, L.N + 1)
-        R = ca.vertcat(
-            ca.vec(self.stage.map(L.N, "serial")(Xi, U, Pm[:, : L.N])), self.term(xi_N, Pm[:, L.N])
-        )
+        H_stages, g_stages, cost_stages = stage_gn.map(L.N, "serial")(Xi, U, Pm[:, : L.N])
+        H_N, g_N, cost_N = term_gn(xi_N, Pm[:, L.N])
+        H = ca.diagcat(*ca.horzsplit(H_stages, stride), H_N)
+        g = ca.vertcat(ca.vec(g_stages), g_N)
         Xi_next = ca.horzcat(Xi[:, 1:], xi_N)
         gaps = ca.vec(self.dyn.map(L.N, "serial")(Xi, U) - Xi_next)
-        J = ca.jacobian(R, W)
         A = ca.jacobian(gaps, W)
-        H = ca.mtimes(J.T, J)
-        g = ca.mtimes(J.T, R)
         self.qp_data = ca.Function(
             "qp_data",
             [W, P],
-            [H, g, A, gaps, 0.5 * ca.sumsqr(R)],
+            [H, g, A, gaps, ca.sum2(cost_stages) + cost_N],
             ["W", "P"],
             ["H", "g", "A", "gaps", "cost"],
+        )
+        # the residuals over the horizon: Ipopt's objective
+        R = ca.vertcat(
+            ca.vec(self.stage.map(L.N, "serial")(Xi, U, Pm[:, : L.N])), self.term(xi_N, Pm[:, L.N])
         )
         self.W_sym, self.P_sym, self.R_sym, self.gaps_sym = W, P, R, gaps
 
