@@ -8,6 +8,7 @@ import sys
 import time
 
 from benchmarks.common import RESULTS, show, write_results
+from services.core.threads import single_threaded_numerics
 
 BENCHMARKS = (
     "bus",
@@ -26,6 +27,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("names", nargs="*", help=f"any of {', '.join(BENCHMARKS)} (default all)")
     args = parser.parse_args(argv)
+    single_threaded_numerics()  # as every service process runs (services/node.py)
     unknown = set(args.names) - set(BENCHMARKS)
     if unknown:
         parser.error(f"unknown benchmark(s) {sorted(unknown)}; choose from {BENCHMARKS}")

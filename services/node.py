@@ -31,6 +31,7 @@ from schemas import Event, Health, Message
 from schemas.events import EventKind
 from services import topics
 from services.bus import Bus, Publisher, Responder
+from services.core.threads import single_threaded_numerics
 from services.settings import BusSettings, ServiceSettings
 from services.topics import Service, Topic
 
@@ -258,6 +259,7 @@ def build_node(cls: type[Node], argv: list[str] | None = None) -> Node:
 
 def run_node(cls: type[Node], argv: list[str] | None = None) -> int:
     """Entry point of ``python -m services.<name>``."""
+    single_threaded_numerics()
     node = build_node(cls, argv)
     logging.basicConfig(
         level=node.settings.log_level.upper(),

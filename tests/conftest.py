@@ -11,9 +11,12 @@ from collections.abc import Callable, Iterator
 import pytest
 
 from services.bus import Bus, Router
+from services.core.threads import single_threaded_numerics
 from services.launcher import free_endpoint
 from services.settings import BusSettings
 from tests import REPO_ROOT
+
+single_threaded_numerics()  # in-process services compute as their processes do
 
 
 @pytest.fixture

@@ -6,6 +6,7 @@ farther apart than the query's range, which is most pairs in a room.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import coal
@@ -59,10 +60,10 @@ def distance_result(result: coal.DistanceResult) -> DistanceResult:
     pa = np.array(result.getNearestPoint1())
     pb = np.array(result.getNearestPoint2())
     normal = -np.array(result.normal)  # coal's normal points from a to b
-    norm = np.linalg.norm(normal)
+    norm = math.sqrt(normal @ normal)
     if norm < 1e-12:
         gap = pa - pb
-        norm = np.linalg.norm(gap)
+        norm = math.sqrt(gap @ gap)
         normal = gap / norm if norm > 1e-12 else np.array([0.0, 0.0, 1.0])
     else:
         normal = normal / norm

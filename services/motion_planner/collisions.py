@@ -10,21 +10,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import coal
 import numpy as np
+import pinocchio as pin
 
-from services.core.collision import DistanceResult, bounding_radius, coal_distance, to_coal
 from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
+from services.motion_planner.broadphase import PairBounds
 from services.motion_planner.kinematics import Kinematics
+from services.motion_planner.pair_geometry import PairGeometry
 from services.motion_planner.vkc import Vkc
 
 __all__ = ["CollisionModel", "CollisionOptions", "DistanceRow"]
 
 ROTATION_LEVER = 1.6  # m: no point of the robot is farther than this from a joint axis
 OBJECT_LEVER = 1.0  # m: nor from the door's hinge
-_DISTANCE_ONLY = coal.DistanceRequest()
-_DISTANCE_ONLY.enable_signed_distance = True
 
 GRIPPER_LINKS = frozenset({"gripper_link", "finger_left", "finger_right", "wrist_3_link"})
 ARM_LINKS = frozenset(
@@ -125,27 +124,18 @@ class CollisionModel:
                 if link(b) not in GRIPPER_LINKS:
                     pairs.append(_Pair(a, b, o.held_margin, f"{link(a)}|{link(b)}"))
         self.pairs = pairs
-        self._radius_chain = np.array(
-            [bounding_radius(g.geometry) for g in vkc.geom.geometryObjects]
-        )
-        self._radius_scene = np.array([bounding_radius(s.shape) for s in scene])
-        self._scene_center = np.array([s.placement.translation for s in scene]).reshape(-1, 3)
-        # scene shapes as oriented boxes (their local AABBs) for a tight broadphase bound
-        self._scene_rot = np.array([s.placement.rotation for s in scene]).reshape(-1, 3, 3)
-        box_c, box_h = [], []
-        for shape in scene:
-            shape.shape.computeLocalAABB()
-            lo = np.array(shape.shape.aabb_local.min_)
-            hi = np.array(shape.shape.aabb_local.max_)
-            box_c.append((lo + hi) / 2)
-            box_h.append((hi - lo) / 2)
-        self._box_center = np.array(box_c).reshape(-1, 3)
-        self._box_half = np.array(box_h).reshape(-1, 3)
-        self._scene_tf = [to_coal(s.placement) for s in scene]
         self._a = np.array([p.a for p in pairs], dtype=int)
         self._b = np.array([p.b for p in pairs], dtype=int)
         self._margin = np.array([p.margin for p in pairs])
         self.margins = self._margin
+        self.bounds = PairBounds(
+            self._a, self._b, [g.geometry for g in vkc.geom.geometryObjects], scene
+        )
+        self.geometry = PairGeometry(vkc.model, vkc.geom, scene, self._a, self._b)
+        self._joint = [g.parentJoint for g in vkc.geom.geometryObjects]
+        self._centres = np.zeros((len(self._joint), 3))
+        # the forward passes of batch queries: the chain's own data holds its Kinematics
+        self._scratch = vkc.model.createData()
         self.sweep_weights = self._sweep_weights()
 
     def _sweep_weights(self) -> np.ndarray:
@@ -174,129 +164,139 @@ class CollisionModel:
 
     def pair_distances(self, x: np.ndarray, horizon: float) -> np.ndarray:
         """Signed distance (m) of every pair at ``x``; pairs surely beyond ``horizon`` get it."""
-        self._update(x, jacobians=False)
         out = np.full(len(self.pairs), horizon)
-        for i in self._candidates(horizon - self._margin.min() if len(self._margin) else 0):
-            out[i] = min(horizon, self._signed_distance(int(i)))
+        for i in self._near(x, horizon - self._margin.min() if len(self._margin) else 0):
+            out[i] = min(horizon, self.geometry.distance(int(i)))
         return out
 
-    def _signed_distance(self, i: int) -> float:
-        """The distance of pair ``i`` alone (no witness points): the cheaper coal query."""
-        pair = self.pairs[i]
-        result = coal.DistanceResult()
-        v = self.vkc
-        ga = v.geom.geometryObjects[pair.a].geometry
-        if pair.b < 0:
-            k = -1 - pair.b
-            shape_b, tf_b = self.scene[k].shape, self._scene_tf[k]
-        else:
-            shape_b, tf_b = v.geom.geometryObjects[pair.b].geometry, self._tf[pair.b]
-        coal.distance(ga, self._tf[pair.a], shape_b, tf_b, _DISTANCE_ONLY, result)
-        return result.min_distance
-
     def _update(self, at: np.ndarray | Kinematics, jacobians: bool) -> Kinematics:
-        """The chain's kinematics at ``at`` (computed unless given), and coal's transforms."""
+        """The chain's kinematics at ``at`` (computed unless given), the pair geometry placed
+        there, and the broadphase's centres."""
         if isinstance(at, Kinematics) and (at.jacobians or not jacobians):
             kin = at
+            kin.geometry_data()  # raises if another configuration was computed since
         else:
             x = at.x if isinstance(at, Kinematics) else at
             kin = self.vkc.kinematics(x, jacobians)
-        self._placements = kin.geometry_placements()
-        self._tf = [to_coal(m) for m in self._placements]
+        self.geometry.place(self.vkc.kinematics_data)
+        self._centres = self.geometry.centres()
         return kin
 
     def _candidates(self, extra: float) -> np.ndarray:
-        """Pairs whose lower bound on distance is below margin + ``extra``.
+        """Pairs whose lower bound on distance is below margin + ``extra`` at the last update."""
+        return np.flatnonzero(self.bounds.lower_bounds(self._centres) < self._margin + extra)
 
-        Chain shapes are bounded by spheres; scene shapes by their oriented boxes, so a long
-        wall is only near where it is near.
-        """
-        centers = np.array([m.translation for m in self._placements])
-        ca = centers[self._a]
-        ra = self._radius_chain[self._a]
-        is_scene = self._b < 0
-        gap = np.empty(len(self.pairs))
-        if is_scene.any():
-            k = -1 - self._b[is_scene]
-            local = np.einsum(
-                "nji,nj->ni", self._scene_rot[k], ca[is_scene] - self._scene_center[k]
-            )
-            outside = np.maximum(np.abs(local - self._box_center[k]) - self._box_half[k], 0.0)
-            gap[is_scene] = np.linalg.norm(outside, axis=1) - ra[is_scene]
-        if (~is_scene).any():
-            b = self._b[~is_scene]
-            gap[~is_scene] = (
-                np.linalg.norm(ca[~is_scene] - centers[b], axis=1)
-                - ra[~is_scene]
-                - self._radius_chain[b]
-            )
-        return np.flatnonzero(gap < self._margin + extra)
+    def _near(self, x: np.ndarray, extra: float) -> np.ndarray:
+        """The pairs whose bound at ``x`` is below margin + ``extra``, their distances computed."""
+        self._update(x, jacobians=False)
+        near = self._candidates(extra)
+        self.geometry.compute(near)
+        return near
 
-    def _distance(self, i: int) -> DistanceResult:
-        pair = self.pairs[i]
-        ga = self.vkc.geom.geometryObjects[pair.a]
-        if pair.b < 0:
-            k = -1 - pair.b
-            return coal_distance(
-                ga.geometry, self._tf[pair.a], self.scene[k].shape, self._scene_tf[k]
-            )
-        gb = self.vkc.geom.geometryObjects[pair.b]
-        return coal_distance(ga.geometry, self._tf[pair.a], gb.geometry, self._tf[pair.b])
+    def candidates_along(self, configurations, extra: float) -> list[np.ndarray]:
+        """Per configuration, the pairs whose lower bound is below margin + ``extra``: the
+        bounds of a whole trajectory in one evaluation."""
+        if not len(configurations):
+            return []
+        model, data = self.vkc.model, self._scratch
+        centres = []
+        for x in configurations:
+            pin.forwardKinematics(model, data, x)
+            self.geometry.place(data)
+            centres.append(self.geometry.centres())
+        near = self.bounds.lower_bounds(np.stack(centres)) < self._margin + extra
+        return [np.flatnonzero(row) for row in near]
 
-    def rows(self, at: np.ndarray | Kinematics) -> list[DistanceRow]:
+    def rows(
+        self, at: np.ndarray | Kinematics, candidates: np.ndarray | None = None
+    ) -> list[DistanceRow]:
         """Linearized distances of the pairs within range at ``at`` (a configuration, or the
-        chain's kinematics with Jacobians at one)."""
+        chain's kinematics with Jacobians at one); ``candidates``, if given, the pairs that
+        :meth:`candidates_along` found near it with ``check_range``."""
         kin = self._update(at, jacobians=True)
-        joint = [g.parentJoint for g in self.vkc.geom.geometryObjects]
+        if candidates is None:
+            candidates = self._candidates(self.opts.check_range)
+        self.geometry.compute(candidates)
+        joint = self._joint
+        jacobians: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # a joint's, once per row set
         out = []
-        for i in self._candidates(self.opts.check_range):
+        for i in candidates:
             pair = self.pairs[i]
-            res = self._distance(int(i))
-            if res.distance > pair.margin + self.opts.check_range:
+            if self.geometry.distance(int(i)) > pair.margin + self.opts.check_range:
                 continue
-            grad = res.normal @ kin.point_jacobian(joint[pair.a], res.point_a)
+            res = self.geometry.result(int(i))
+            grad = _normal_gradient(kin, jacobians, joint[pair.a], res.point_a, res.normal)
             if pair.b >= 0:
-                grad = grad - res.normal @ kin.point_jacobian(joint[pair.b], res.point_b)
+                grad -= _normal_gradient(kin, jacobians, joint[pair.b], res.point_b, res.normal)
             out.append(DistanceRow(res.distance, grad, pair.margin, pair.label, int(i)))
         return out
 
     def violation(self, x: np.ndarray) -> float:
         """Sum over pairs of max(0, margin - distance) (m): the optimizer's penalty term."""
+        return float(self.violations([x])[0])
+
+    def violations(self, configurations) -> np.ndarray:
+        """:meth:`violation` at each of ``configurations``."""
+        out = np.zeros(len(configurations))
+        model, data = self.vkc.model, self._scratch
         # only pairs whose broadphase bound is inside their margin can be violated
-        self._update(x, jacobians=False)
-        total = 0.0
-        for i in self._candidates(0.0):
-            total += max(0.0, self._margin[i] - self._signed_distance(int(i)))
-        return total
+        for t, near in enumerate(self.candidates_along(configurations, 0.0)):
+            if not len(near):
+                continue
+            pin.forwardKinematics(model, data, configurations[t])
+            self.geometry.place(data)
+            self.geometry.compute(near)
+            for i in near:
+                out[t] += max(0.0, self._margin[i] - self.geometry.distance(int(i)))
+        return out
 
     def min_distance(self, x: np.ndarray, horizon: float = 0.05) -> tuple[float, str]:
         """Smallest signed distance (m) at ``x`` over pairs within ``horizon``, and its pair."""
-        self._update(x, jacobians=False)
         worst, label = horizon, ""
-        for i in self._candidates(horizon - self._margin.min() if len(self._margin) else 0):
-            res = self._distance(int(i))
-            if res.distance < worst:
-                worst, label = res.distance, self.pairs[i].label
+        for i in self._near(x, horizon - self._margin.min() if len(self._margin) else 0):
+            distance = self.geometry.distance(int(i))
+            if distance < worst:
+                worst, label = distance, self.pairs[i].label
         return worst, label
 
     def base_clearance(self, x: np.ndarray) -> float:
         """Smallest (distance - margin) of the base spheres to the scene at ``x`` (m)."""
-        v = self.vkc
-        self._update(x, jacobians=False)
+        spheres = set(self.vkc.base_sphere_geoms)
         worst = self.opts.check_range
-        spheres = set(v.base_sphere_geoms)
-        for i in self._candidates(self.opts.check_range):
+        for i in self._near(x, self.opts.check_range):
             if self.pairs[i].a in spheres and self.pairs[i].b < 0:
-                worst = min(worst, self._distance(int(i)).distance - self.pairs[i].margin)
+                worst = min(worst, self.geometry.distance(int(i)) - self.pairs[i].margin)
         return worst
 
     def clearance(self, x: np.ndarray) -> tuple[float, str]:
         """Smallest (distance - margin) at ``x`` over pairs within range, and its pair."""
-        self._update(x, jacobians=False)
         worst, label = self.opts.check_range, ""
-        for i in self._candidates(self.opts.check_range):
-            res = self._distance(int(i))
-            slack = res.distance - self.pairs[i].margin
+        for i in self._near(x, self.opts.check_range):
+            slack = self.geometry.distance(int(i)) - self.pairs[i].margin
             if slack < worst:
                 worst, label = slack, self.pairs[i].label
         return worst, label
+
+
+def _normal_gradient(
+    kin: Kinematics,
+    cache: dict[int, tuple[np.ndarray, np.ndarray]],
+    joint: int,
+    point: np.ndarray,
+    normal: np.ndarray,
+) -> np.ndarray:
+    """n^T d(point)/dx for a world ``point`` fixed to ``joint``'s body: with the joint's
+    Jacobian [J_v; J_w] (LOCAL_WORLD_ALIGNED) and its origin o, d(point)/dx = J_v - [p - o]x J_w,
+    so n^T d(point)/dx = n^T J_v + ((p - o) x n)^T J_w."""
+    if joint not in cache:
+        cache[joint] = kin.joint_jacobian(joint)
+    J, origin = cache[joint]
+    r = point - origin
+    lever = np.array(
+        [
+            r[1] * normal[2] - r[2] * normal[1],
+            r[2] * normal[0] - r[0] * normal[2],
+            r[0] * normal[1] - r[1] * normal[0],
+        ]
+    )
+    return normal @ J[:3] + lever @ J[3:]

@@ -75,11 +75,14 @@ class HandModel:
             * 2
         )
 
-    def clearance(self, tcp: pin.SE3, scene: list[CollisionShape]) -> tuple[float, str]:
+    def clearance(
+        self, tcp: pin.SE3, scene: list[CollisionShape], beyond: float = np.inf
+    ) -> tuple[float, str]:
         """Smallest signed distance (m) from the hand at world pose ``tcp`` to ``scene`` (the
         object grasped included: the fingers straddle it, the palm must stay off it), and the
-        pair."""
-        worst, label = np.inf, ""
+        pair; ``beyond`` (m) and no pair if nothing is nearer than that (pairs whose bound is
+        beyond it are not asked of coal)."""
+        worst, label = beyond, ""
         centres = np.array([s.placement.translation for s in scene]).reshape(-1, 3)
         radii = np.array([bounding_radius(s.shape) for s in scene])
         for hand, hand_radius in zip(self.shapes, self._radii, strict=True):

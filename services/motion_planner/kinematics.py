@@ -60,6 +60,17 @@ class Kinematics:
             self.vkc.model, data, frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
 
+    def joint_jacobian(self, joint: int) -> tuple[np.ndarray, np.ndarray]:
+        """``joint``'s Jacobian (6 x nv, LOCAL_WORLD_ALIGNED: linear rows first; zeros for the
+        world) and its origin in the world (m)."""
+        data = self._data(jacobians=True)
+        if joint == 0:
+            return np.zeros((6, self.vkc.model.nv)), np.zeros(3)
+        J = pin.getJointJacobian(
+            self.vkc.model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        return J, data.oMi[joint].translation.copy()
+
     def point_jacobian(self, joint: int, point: np.ndarray) -> np.ndarray:
         """d(point)/dx, 3 x nv, of a world ``point`` (m) fixed to ``joint``'s body."""
         data = self._data(jacobians=True)
@@ -69,6 +80,11 @@ class Kinematics:
             self.vkc.model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
         return J[:3] - _skew(point - data.oMi[joint].translation) @ J[3:]
+
+    def geometry_data(self) -> pin.GeometryData:
+        """The chain's geometry data, holding this configuration's geometry placements."""
+        self._data()
+        return self.vkc.geom_data
 
     def geometry_placements(self) -> list[pin.SE3]:
         """The world pose of every collision geometry of the chain, by geometry id."""

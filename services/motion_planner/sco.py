@@ -195,11 +195,13 @@ class _Problem:
         for t, term in self.terms:
             by_t.setdefault(t, []).append(term)
         near: dict[int, dict[int, float]] = {}
+        check_range = self.collisions.opts.check_range
+        candidates = self.collisions.candidates_along(X, check_range)
         if self.T > 1:
-            near[0] = {r.pair: r.distance for r in self.collisions.rows(X[0])}
+            near[0] = {r.pair: r.distance for r in self.collisions.rows(X[0], candidates[0])}
         for t in range(1, self.T):
             kinematics = self.vkc.kinematics(X[t], jacobians=True)
-            found = self.collisions.rows(kinematics)
+            found = self.collisions.rows(kinematics, candidates[t])
             rows.extend((t, 0.0, r) for r in found)
             near[t] = {r.pair: r.distance for r in found}
             for term in by_t.get(t, []):
@@ -208,10 +210,13 @@ class _Problem:
                 eq_J.append(J)
                 eq_t.append(t)
         self._interior = self.interior_samples(X, near)
-        for t, w in self._interior:
-            point = (1 - w) * X[t] + w * X[t + 1]
+        points = [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior]
+        candidates = self.collisions.candidates_along(points, check_range)
+        for (t, w), point, near_point in zip(self._interior, points, candidates, strict=True):
             rows.extend(
-                (t, w, r) for r in self.collisions.rows(point) if r.distance < r.margin + NEAR_RANGE
+                (t, w, r)
+                for r in self.collisions.rows(point, near_point)
+                if r.distance < r.margin + NEAR_RANGE
             )
         return rows, eq_r, eq_J, eq_t
 
@@ -241,10 +246,9 @@ class _Problem:
         return np.concatenate(out) if out else np.zeros(0)
 
     def violation(self, X: np.ndarray) -> float:
-        total = sum(self.collisions.violation(X[t]) for t in range(1, self.T))
-        for t, w in self._interior:
-            total += self.collisions.violation((1 - w) * X[t] + w * X[t + 1])
-        return float(total)
+        points = [X[t] for t in range(1, self.T)]
+        points += [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior]
+        return float(self.collisions.violations(points).sum())
 
     def step_violation(self, X: np.ndarray) -> float:
         steps = np.abs(np.diff(X, axis=0)) - self.step_limit

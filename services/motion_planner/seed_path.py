@@ -68,7 +68,7 @@ class SeedPath:
 
 def seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
     """Summed constraint violation (m) of the waypoints after the fixed start."""
-    return float(sum(collisions.violation(x) for x in seed[1:]))
+    return float(collisions.violations(seed[1:]).sum())
 
 
 def _tcp_goal(vkc: Vkc, final: FrameGoal) -> pin.SE3 | None:

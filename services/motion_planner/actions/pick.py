@@ -94,7 +94,8 @@ def pick_problem(
     def rank(g: pin.SE3) -> tuple[int, int, float]:
         tcp = link_pose * g
         pre = tcp * pin.SE3(np.eye(3), np.array([0, 0, -APPROACH_DISTANCE]))
-        clear = min(hand.clearance(tcp, near)[0], hand.clearance(pre, near)[0])
+        # the tiers ask only whether the hand clears ``room``: nearer pairs decide
+        clear = min(hand.clearance(tcp, near, room)[0], hand.clearance(pre, near, room)[0])
         tier = 0 if clear >= room else 1 if clear >= 0.0 else 2
         unsuited = 0 if suits(tcp.rotation[:, 2]) else 1
         horizontal = _horizontal(tcp.rotation[:, 2])

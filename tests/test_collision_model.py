@@ -1,0 +1,103 @@
+"""The motion planner's collision model against brute force: every pair's signed distance from
+coal, the gradient from finite differences, the penalty and the rows at the configurations a
+plan passes through (the robot alone, holding a door, carrying a can)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.core.collision import coal_distance, to_coal
+from services.core.scene import load_scene
+from services.motion_planner import MotionPlanner
+from services.motion_planner.collisions import CollisionModel
+from tests.harness.action_cases import make_case
+
+
+@pytest.fixture(scope="module")
+def household():
+    return load_scene("household")
+
+
+def _brute_force(model: CollisionModel, x: np.ndarray, pairs=None) -> np.ndarray:
+    """The signed distance at ``x`` of every pair (or of ``pairs``) from coal, no broadphase."""
+    vkc = model.vkc
+    vkc.kinematics(x)
+    tf = [to_coal(m) for m in vkc.geom_data.oMg]
+    pairs = range(len(model.pairs)) if pairs is None else pairs
+    out = np.full(len(model.pairs), np.nan)
+    for i in pairs:
+        pair = model.pairs[i]
+        a = vkc.geom.geometryObjects[pair.a].geometry
+        if pair.b < 0:
+            shape = model.scene[-1 - pair.b]
+            b, tf_b = shape.shape, to_coal(shape.placement)
+        else:
+            b, tf_b = vkc.geom.geometryObjects[pair.b].geometry, tf[pair.b]
+        out[i] = coal_distance(a, tf[pair.a], b, tf_b).distance
+    return out
+
+
+def _configurations(household, action: str, count: int):
+    """The collision model of ``action``'s problem and configurations between its start and
+    its first candidate's goal region, jittered, many of them near or in contact."""
+    case = make_case(household, action, 3)
+    planner = MotionPlanner(household)
+    problem = planner.problem(case.action, case.object, case.target, case.world)
+    model, vkc = problem.collisions, problem.vkc
+    rng = np.random.default_rng(11)
+    span = vkc.upper - vkc.lower
+    span[~np.isfinite(span)] = 2.0
+    configurations = []
+    for _ in range(count):
+        x = problem.x0 + rng.normal(scale=0.15, size=vkc.nq) * np.minimum(span, 2.0)
+        configurations.append(np.clip(x, vkc.lower, vkc.upper))
+    return model, configurations
+
+
+@pytest.mark.parametrize("action", ["pick-can", "open-door", "place-can-on-table"])
+def test_distances_rows_and_penalty_are_coals_on_every_pair_within_range(household, action):
+    model, configurations = _configurations(household, action, 60)
+    reach = model.opts.check_range
+    checked_rows = in_contact = 0
+    for x in configurations:
+        exact = _brute_force(model, x)
+        in_contact += int((exact < model.margins).any())
+        # the penalty: every pair inside its margin, and no other (to 1e-5 m: coal answers to
+        # 1e-6 relative, and here through pinocchio, by another code path)
+        expected = np.maximum(model.margins - exact, 0.0).sum()
+        assert model.violation(x) == pytest.approx(expected, abs=1e-5)
+        # pair distances up to a horizon
+        horizon = 0.05
+        np.testing.assert_allclose(
+            model.pair_distances(x, horizon), np.minimum(exact, horizon), atol=1e-5
+        )
+        # rows: exactly the pairs within margin + range, their distances and gradients
+        rows = model.rows(x)
+        within = set(np.flatnonzero(exact <= model.margins + reach).tolist())
+        assert {r.pair for r in rows} == within
+        for r in rows:
+            assert r.distance == pytest.approx(exact[r.pair], abs=1e-5)
+            assert r.margin == model.margins[r.pair]
+        for r in rows[:4]:  # the gradient against central differences (off contact)
+            if abs(r.distance) < 2e-3:
+                continue
+            h = 1e-3  # coal's GJK answers to about 1e-6 m: a smaller step is noise
+            numeric = np.array(
+                [
+                    (
+                        _brute_force(model, x + h * e, [r.pair])[r.pair]
+                        - _brute_force(model, x - h * e, [r.pair])[r.pair]
+                    )
+                    / (2 * h)
+                    for e in np.eye(len(x))
+                ]
+            )
+            np.testing.assert_allclose(r.gradient, numeric, rtol=2e-2, atol=5e-3, err_msg=r.label)
+            checked_rows += 1
+    assert checked_rows > 10 and in_contact > 5  # the sample reaches contact and range
+    # the batch gives what one configuration at a time gives (to GJK's tolerance: its guesses
+    # are warm-started from the pair's last query)
+    np.testing.assert_allclose(
+        model.violations(configurations), [model.violation(x) for x in configurations], atol=1e-6
+    )
