@@ -2,8 +2,9 @@
 
 Pairs: the chain's geometry (base spheres, arm links, what the chain carries) against the
 scene's static shapes, and self pairs (arm against base, carried object against robot). Each
-distance comes from coal; its gradient is n^T (J_a(p_a) - J_b(p_b)) from pinocchio's joint
-Jacobians at the witness points.
+distance comes from coal, a configuration's all in one call through pinocchio
+(``pair_geometry.py``) after a broadphase (``broadphase.py``); its gradient is
+n^T (J_a(p_a) - J_b(p_b)) from pinocchio's joint Jacobians at the witness points.
 """
 
 from __future__ import annotations

@@ -71,26 +71,7 @@ class Kinematics:
         )
         return J, data.oMi[joint].translation.copy()
 
-    def point_jacobian(self, joint: int, point: np.ndarray) -> np.ndarray:
-        """d(point)/dx, 3 x nv, of a world ``point`` (m) fixed to ``joint``'s body."""
-        data = self._data(jacobians=True)
-        if joint == 0:
-            return np.zeros((3, self.vkc.model.nv))
-        J = pin.getJointJacobian(
-            self.vkc.model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
-        return J[:3] - _skew(point - data.oMi[joint].translation) @ J[3:]
-
     def geometry_data(self) -> pin.GeometryData:
         """The chain's geometry data, holding this configuration's geometry placements."""
         self._data()
         return self.vkc.geom_data
-
-    def geometry_placements(self) -> list[pin.SE3]:
-        """The world pose of every collision geometry of the chain, by geometry id."""
-        self._data()
-        return list(self.vkc.geom_data.oMg)
-
-
-def _skew(v: np.ndarray) -> np.ndarray:
-    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
