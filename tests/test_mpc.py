@@ -441,18 +441,19 @@ def _door_held_closed():
 
 
 @pytest.mark.slow
-def test_half_gauss_newton_steps_let_the_arm_follow_a_door_without_chatter():
+def test_the_arm_follows_a_door_without_chatter():
     """Alg. 1 opening the household's cabinet, from the handle just grasped (a stored world),
-    perception without noise, the base OCP taking half its Gauss-Newton step a tick: the
-    arm's command changes within its acceleration bound and does not reverse its change from
-    one tick to the next. With full steps (the default, see ``base_step_fraction``) the base
-    OCP's command alternates, and the follower's arm with it: up to 63 reversals per joint in
-    129 ticks, steps of 0.14 rad/s."""
+    perception without noise, the controller's defaults: the arm's command changes within its
+    acceleration bound and does not reverse its change from one tick to the next. The base
+    OCP's full Gauss-Newton steps alternate a little from tick to tick; the follower's
+    least squares amplified that in the arm's elbow, which the TCP barely sees (up to 63
+    reversals per joint in 129 ticks, steps of 0.14 rad/s) until its rates were drawn
+    towards the last period's (``FOLLOW_SMOOTHING``)."""
     from services.perception.tracker import TrackerOptions
     from tests.harness.closed_loop import track
 
     scene, world, trajectory = _door_held_closed()
-    controller = Controller(load_robot(), scene, MpcOptions(base_step_fraction=0.5))
+    controller = Controller(load_robot(), scene)
     quiet = Tracker(TrackerOptions(position_noise=0, yaw_noise=0, joint_noise=0))
     out = track(world, controller, trajectory, limit_s=60.0, tracker=quiet)
     assert out.success, out.reason

@@ -53,11 +53,11 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
             [4.05, 2.0, np.pi / 2, 2.0, 0.05, 0.0],
         ]
     )
-    furniture = np.array(
+    furniture = np.array(  # (cx, cy, yaw, half x, half y, allowance): the plan's own nearness
         [
-            [2.0, 2.5, 0.3, 0.4, 0.2, 0.7],
-            [0.0, 0.0, 0.0, 0.3, 0.3, 1.0],
-            [3.0, 1.0, -0.2, 0.5, 0.25, 0.0],
+            [2.0, 2.5, 0.3, 0.4, 0.2, 0.07],
+            [0.0, 0.0, 0.0, 0.3, 0.3, 0.0],
+            [3.0, 1.0, -0.2, 0.5, 0.25, 0.2],
         ]
     )[: o.max_furniture]
     p = np.concatenate([z_ref, peds.ravel(), walls[: o.max_walls].ravel(), furniture.ravel()])
@@ -80,9 +80,9 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
         d = np.array([_box_distance(c, cx, cy, yaw, hx, hy) for c in centres]) - radii
         expected.append(np.sqrt(o.q_planar) * root_w * _f(o.wall_barrier, d))
     base = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
-    for cx, cy, yaw, hx, hy, root_w in furniture:  # the base's spheres against each footprint
+    for cx, cy, yaw, hx, hy, allowance in furniture:  # the base's spheres, each footprint
         d = np.array([_box_distance(centres[i], cx, cy, yaw, hx, hy) for i in base]) - radii[base]
-        expected.append(np.sqrt(o.q_planar) * root_w * _f(o.furniture_barrier, d))
+        expected.append(np.sqrt(o.q_planar) * _f(o.furniture_barrier, d + allowance))
     np.testing.assert_allclose(r, np.concatenate(expected), rtol=1e-9, atol=1e-9)
 
 
@@ -93,7 +93,7 @@ def test_the_attachment_term_keeps_the_base_within_its_band(robot):
     z, u_prev, u = np.array([1.0, 2.0, 0.4]), np.zeros(3), np.array([0.1, 0.0, 0.05])
     far = np.tile([50.0, 50.0, 0.25], o.max_pedestrians)  # no pedestrian, wall or piece in reach
     walls = np.tile([70.0, 70.0, 0.0, 0.1, 0.1, 1.0], o.max_walls)
-    furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 1.0], o.max_furniture)
+    furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 0.0], o.max_furniture)
     handle = np.array([1.6, 2.4])
     for d_low, d_up in ((0.60, 0.80), (0.80, 0.90), (0.30, 0.50)):  # inside, too near, too far
         p = np.concatenate([z, far, walls, furniture, [*handle, d_low, d_up]])

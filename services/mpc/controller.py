@@ -25,6 +25,7 @@ from schemas import TrackedState, Trajectory
 from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
+from services.mpc.arm_clearance import MovingShape
 from services.mpc.follower import follow_arm
 from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp
@@ -335,6 +336,8 @@ class Controller:
             world.state.robot.arm,
             lim[3:],
             self.opts.dt,
+            obstacles=self._led_shapes(world, act.reference.trajectory.object),
+            arm_rate_before=self.last_command[3:],
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
         if self.plan_inputs is not None:
@@ -345,6 +348,20 @@ class Controller:
         pred[:, :3] = res.states
         out.prediction = pred
         return out, arm.headroom
+
+    def _led_shapes(self, world: StageWorld, name: str) -> list[MovingShape]:
+        """The collision shapes of the articulated object being led, where it is tracked, each
+        with where its planned joint motion puts it a period later."""
+        obj = self.scene.objects.get(name)
+        if obj is None or obj.articulated is None or name not in world.poses:
+            return []
+        joints = dict(world.joints.get(name, {}))
+        now = obj.shapes(world.poses[name], joints)
+        if world.z_ref.shape[1] > ROBOT_DOF:
+            joint = obj.articulated.joint
+            joints[joint] = joints.get(joint, 0.0) + world.z_ref[1, 9] - world.z_ref[0, 9]
+        later = obj.shapes(world.poses[name], joints)
+        return [MovingShape(a, b.placement) for a, b in zip(now, later, strict=True)]
 
     def _check_end(self, out: TickOutput, z: np.ndarray, now: float, world: StageWorld) -> None:
         act = self.action

@@ -36,7 +36,10 @@ class MpcOptions:
     pedestrian_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 30.0, 0.15))
     wall_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 40.0, 0.05))
     # furniture faces guard only against deviations: the planner keeps its own clearance
-    furniture_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 50.0, 0.0))
+    furniture_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 150.0, 0.0))
+    # m: where the plan's base comes nearer a piece than this, the furniture barrier moves
+    # with the plan (terms/furniture.py): the robot may come as near as its plan, not nearer
+    furniture_plan_margin: float = 0.08
     attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
     max_pedestrians: int = 8  # the nearest, predicted (Eq. 6); more are left to the next ticks
     max_walls: int = 4
@@ -52,11 +55,10 @@ class MpcOptions:
     stale_after: float = 0.2  # s without a fresh tracked state: safe stop
     # the fraction of its Gauss-Newton step Alg. 1's base OCP takes each tick (the
     # whole-body OCP takes the full step of the real-time iteration). With full steps the
-    # base's command alternates from tick to tick while it leads a door, and the follower's
-    # arm with it (63 reversals in 129 ticks, steps of 0.14 rad/s, in closed loop in-process);
-    # half a step leaves 2 (test_mpc). It stays at 1 until the realtime stack is understood:
-    # with half steps, CI's run across hosts dropped the door from the hand within 2 s of
-    # two door openings (runs here did not), and the goal failed (see the closing note)
+    # base's command alternates a little from tick to tick while it leads a door; the
+    # follower's rates, drawn towards the last period's (follower.FOLLOW_SMOOTHING), no
+    # longer pass that on to the arm (test_mpc). Half steps also removed it, but with them
+    # CI's run across hosts dropped the door from the hand within 2 s of two door openings
     base_step_fraction: float = 1.0
 
     @property

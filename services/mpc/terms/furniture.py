@@ -2,12 +2,13 @@
 
 A single separating plane (Eq. 8 taken literally) would forbid the whole half-plane beside a
 cabinet, where the planner may well have put the base; the rectangle forbids only itself.
-Its weight fades where the reference itself runs close to the piece: there the plan's own
-clearance governs, and a barrier would only hold the robot off its goal. An articulated
-piece is two rectangles, its body and its door (or drawer), each in its own frame: the union
-of an open cabinet and its door reached out to where the robot stands to pick from it, and
-faded there. A held door's footprint moves with it, stage by stage, along the door's planned
-angle: it sweeps towards the robot, and a base that leaves its plan must not walk into it.
+Where the reference itself runs close to the piece, the barrier's zero moves with the plan's
+own clearance (a barrier at contact would only hold the robot off its goal there; one faded
+out, as it was, guarded nothing). An articulated piece is two rectangles, its body and its
+door (or drawer), each in its own frame: the union of an open cabinet and its door reached
+out to where the robot stands to pick from it. A held door's footprint moves with it, stage
+by stage, along the door's planned angle: it sweeps towards the robot, and a base that
+leaves its plan must not walk into it.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.pedestrians import FAR
-from services.mpc.terms.rectangles import clearance_weights, rectangle_distance
+from services.mpc.terms.rectangles import rectangle_distance, reference_clearance
 
 __all__ = ["Furniture", "door_footprints", "furniture_boxes"]
 
@@ -123,9 +124,18 @@ def door_footprints(w: StageWorld, name: str) -> np.ndarray | None:
 
 
 class Furniture(BarrierSlots):
-    """sqrt(Q_pi) w sqrt(f_d(d - r)) for each base sphere and footprint, d the distance to the
-    rectangle. Parameters: (cx, cy, yaw, half x, half y, sqrt w) per slot; with a held door,
-    the last slot is the door's footprint at each stage."""
+    """sqrt(Q_pi) sqrt(f_d(d - r + a)) for each base sphere and footprint, d the distance to
+    the rectangle, a >= 0 the allowance: how much nearer than the plan's own margin the plan
+    itself comes at that stage, a = max(0, m - c_ref) with c_ref the reference's clearance to
+    the rectangle and m = ``furniture_plan_margin``. Where the plan keeps m or more, the
+    barrier holds at contact; where it runs closer (the base beside the cabinet it picks
+    from, the door it opens), the barrier moves with it, so that the robot may come as near
+    as its plan does and not much nearer. Parameters: (cx, cy, yaw, half x, half y, a) per
+    slot; with a held door, the last slot is the door's footprint at each stage.
+
+    (The barrier used to be faded out wherever the reference ran within 0.12 m of a piece:
+    while a door was led that was the whole action, and a base dodging a pedestrian walked
+    8.5 cm into the door it held.)"""
 
     name = "furniture"
 
@@ -133,29 +143,26 @@ class Furniture(BarrierSlots):
 
     def __init__(self, opts: MpcOptions) -> None:
         super().__init__(opts.max_furniture, opts.q_planar, opts.furniture_barrier)
+        self.plan_margin = opts.furniture_plan_margin
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        # the sixth parameter is the weight's square root (AD through sqrt(0) gives NaN)
-        for cx, cy, yaw, hx, hy, root_weight in self.slots(s.p):
+        for cx, cy, yaw, hx, hy, allowance in self.slots(s.p):
             for k in s.base_columns:
                 px, py = s.centres[0, k], s.centres[1, k]
-                d = rectangle_distance(cx, cy, yaw, hx, hy, px, py) - s.radii[k]
-                out.append(np.sqrt(self.weight) * root_weight * self.barrier.sqrt_of(d))
+                d = rectangle_distance(cx, cy, yaw, hx, hy, px, py) - s.radii[k] + allowance
+                out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d))
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = furniture_boxes(w.scene, w.z, w.poses, w.joints, w.held, self.count)
         base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        weights = clearance_weights(boxes, w.z_ref[:, :3], base_spheres)
-        rows = np.concatenate(
-            [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
-        )
+        clearance = reference_clearance(boxes, w.z_ref[:, :3], base_spheres)
+        rows = np.concatenate([np.tile(boxes, (w.stages, 1, 1)), clearance[:, :, None]], axis=2)
         if w.moving_box is not None:  # the last slot follows the held door, stage by stage
-            door_w = [
-                clearance_weights(w.moving_box[k : k + 1], w.z_ref[k : k + 1, :3], base_spheres)
-                for k in range(w.stages)
-            ]
             rows[:, -1, :5] = w.moving_box
-            rows[:, -1, 5] = np.sqrt([float(d[0, 0]) for d in door_w])
+            # stage k's door against stage k's base: the diagonal of every door against every base
+            door = reference_clearance(w.moving_box, w.z_ref[:, :3], base_spheres)
+            rows[:, -1, 5] = np.diagonal(door)
+        rows[:, :, 5] = np.maximum(0.0, self.plan_margin - rows[:, :, 5])
         return rows.reshape(w.stages, self.width)

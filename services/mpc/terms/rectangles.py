@@ -16,6 +16,7 @@ __all__ = [
     "box_distance",
     "clearance_weights",
     "rectangle_distance",
+    "reference_clearance",
     "reference_sphere_weights",
 ]
 
@@ -44,13 +45,10 @@ def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
     return out
 
 
-def clearance_weights(
-    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
-) -> np.ndarray:
-    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
-    ``near`` (m) of a rectangle (less their radius), 1 beyond ``full`` (m). Where the plan
-    itself runs that close, its own clearance governs; a barrier would only hold the robot
-    off its goal."""
+def reference_clearance(boxes: np.ndarray, base_refs: np.ndarray, spheres: list) -> np.ndarray:
+    """(T, count): the clearance (m) the reference keeps from each rectangle, the distance of
+    its nearest base sphere's centre less the largest radius, at each stage's base pose
+    ``base_refs`` (T, 3: x, y, theta)."""
     c, s = np.cos(base_refs[:, 2]), np.sin(base_refs[:, 2])
     pts, radii = [], []
     for sp in spheres:
@@ -65,7 +63,17 @@ def clearance_weights(
         )
         radii.append(sp.radius)
     points = np.stack(pts, axis=1)  # (T, n, 2)
-    clearance = box_distance(boxes, points) - max(radii)
+    return box_distance(boxes, points) - max(radii)
+
+
+def clearance_weights(
+    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
+) -> np.ndarray:
+    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
+    ``near`` (m) of a rectangle (less their radius), 1 beyond ``full`` (m). Where the plan
+    itself runs that close, its own clearance governs; a barrier would only hold the robot
+    off its goal."""
+    clearance = reference_clearance(boxes, base_refs, spheres)
     return np.clip((clearance - near) / (full - near), 0.0, 1.0)
 
 
