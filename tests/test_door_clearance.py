@@ -16,6 +16,7 @@ from services.core.scene import CollisionShape, load_scene
 from services.mpc.arm_clearance import GUARDED_LINKS, ArmDampers, MovingShape
 from services.mpc.controller import Controller
 from services.mpc.follower import follow_arm
+from services.mpc.options import MpcOptions
 from services.sim.world import World
 from tests.harness.fig5 import run_scenario
 
@@ -74,8 +75,10 @@ def test_fig5b_the_robot_dodges_the_pedestrian_without_walking_into_the_door():
     """Fig. 5b with its pedestrian: the base leaves its plan to let the pedestrian by. The
     furniture barrier was faded out wherever the plan ran within 0.12 m of a piece, which is
     the whole of a door's place, and the follower's arm did not know the door: the base went
-    8.5 cm, the forearm 10 cm and the upper arm 12 cm into the closet's door. Now nothing of
-    the robot touches the door, the pedestrian stays clear and the door opens."""
+    8.5 cm, the forearm 10 cm and the upper arm 12 cm into the closet's door. With the
+    barrier that moves with the plan and the arm's dampers (``MpcOptions.arm_dampers``, off
+    by default) nothing of the robot touches the door, the pedestrian stays clear and the
+    door opens."""
     depth: dict[tuple[str, str], float] = collections.defaultdict(float)
     original = World.step
 
@@ -87,7 +90,8 @@ def test_fig5b_the_robot_dodges_the_pedestrian_without_walking_into_the_door():
 
     World.step = step
     try:
-        run = run_scenario("place", Controller(load_robot(), load_scene("closet")), "mpc")
+        controller = Controller(load_robot(), load_scene("closet"), MpcOptions(arm_dampers=True))
+        run = run_scenario("place", controller, "mpc")
     finally:
         World.step = original
     assert run.success, run.reason

@@ -336,7 +336,11 @@ class Controller:
             world.state.robot.arm,
             lim[3:],
             self.opts.dt,
-            obstacles=self._led_shapes(world, act.reference.trajectory.object),
+            obstacles=(
+                self._led_shapes(world, act.reference.trajectory.object)
+                if self.opts.arm_dampers
+                else None
+            ),
             arm_rate_before=self.last_command[3:],
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate

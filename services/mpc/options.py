@@ -60,6 +60,11 @@ class MpcOptions:
     # longer pass that on to the arm (test_mpc). Half steps also removed it, but with them
     # CI's run across hosts dropped the door from the hand within 2 s of two door openings
     base_step_fraction: float = 1.0
+    # Alg. 1's arm held off the object it leads by velocity dampers (arm_clearance.py). In
+    # lockstep they keep every link off the door in Fig. 5b (test_door_clearance); in realtime
+    # across hosts (make test-netns) the door slipped out of the hand 4-5 s into its opening
+    # in 2 runs of 2 with them, in none of 2 without, so they stay off until that is understood
+    arm_dampers: bool = False
 
     @property
     def steps(self) -> int:
