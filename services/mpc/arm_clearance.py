@@ -1,4 +1,5 @@
-"""Alg. 1's follower kept off what it leads: velocity dampers on the arm's links.
+"""Alg. 1's follower kept off what it leads: velocity dampers on the arm's links
+(``MpcOptions.arm_dampers``; off by default, see there).
 
 While the base OCP leads an articulated object, the arm follows the planned handle by
 resolved-rate control (``follower.py``). When the base leaves its plan (to dodge a
@@ -71,11 +72,6 @@ class DamperRow:
     sweep: float
     distance: float
     link: str
-
-    def at_pace(self, pace: float) -> DamperRow:
-        """The damper with the obstacle moving at ``pace`` (0..1) of its planned motion."""
-        lower = self.lower - (1.0 - pace) * self.sweep
-        return DamperRow(self.c, lower, pace * self.sweep, self.distance, self.link)
 
 
 def _skew(v: np.ndarray) -> np.ndarray:

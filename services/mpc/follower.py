@@ -16,11 +16,12 @@ against the measured arm instead reversed the command at every tick whenever tha
 converge: in Fig. 5b the arm's rate swung between its limits (+-0.5 rad/s) from one tick to the
 next for a third of the door's motion. When the rates would exceed the arm's limits, the
 headroom says how much of the reference's pace the arm can keep, so that the reference slows
-down instead of the grip lagging off the handle. The arm's links near the object it leads
-are held off it by velocity dampers (``arm_clearance``); where the arm cannot give what they
-ask within its limits (the door it drags sweeps at the forearm faster than the forearm can
-leave), the reference slows, and the door with it, to the fastest pace at which the arm
-can (the pace is a variable of the dampers' QP).
+down instead of the grip lagging off the handle. Given ``obstacles``
+(``MpcOptions.arm_dampers``), the arm's links near the object it leads are held off it by
+velocity dampers (``arm_clearance``); where the arm cannot give what they ask within its
+limits (the door it drags sweeps at the forearm faster than the forearm can leave), the
+reference slows, and the door with it, to the fastest pace at which the arm can (the pace
+is a variable of the dampers' QP).
 """
 
 from __future__ import annotations

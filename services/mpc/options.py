@@ -35,7 +35,9 @@ class MpcOptions:
     q_attachment: float = 7.5  # Q_a
     pedestrian_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 30.0, 0.15))
     wall_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 40.0, 0.05))
-    # furniture faces guard only against deviations: the planner keeps its own clearance
+    # furniture faces guard only against deviations: the planner keeps its own clearance.
+    # Steep (150/m) so that at the plan's margin below it pushes nothing: at 50/m with a
+    # 0.12 m margin the Fig. 5a pick stopped 2 cm short of its goal
     furniture_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 150.0, 0.0))
     # m: where the plan's base comes nearer a piece than this, the furniture barrier moves
     # with the plan (terms/furniture.py): the robot may come as near as its plan, not nearer
