@@ -74,10 +74,6 @@ class DamperRow:
     link: str
 
 
-def _skew(v: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
-
-
 @dataclass(frozen=True)
 class MovingShape:
     """An obstacle now (``shape``) and its placement one period later (``placement_next``)."""
@@ -118,7 +114,7 @@ def arm_dampers(
             joint = geometry.parentJoint
             J = pin.getJointJacobian(model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
             lever = res.point_a - data.oMi[joint].translation
-            J_point = J[:3] - _skew(lever) @ J[3:]
+            J_point = J[:3] - pin.skew(lever) @ J[3:]
             n = res.normal
             lower = -settings.xi * (res.distance - settings.safety) / dt
             lower -= float(n @ J_point[:, :BASE_DOF] @ base_rate)
