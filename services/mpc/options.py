@@ -65,7 +65,7 @@ class MpcOptions:
     # Alg. 1's arm held off the object it leads by velocity dampers (arm_clearance.py). In
     # lockstep they keep every link off the door in Fig. 5b (test_door_clearance); in realtime
     # across hosts (make test-netns) the door slipped out of the hand 4-5 s into its opening
-    # in 3 runs of 3 with them, in none of 2 without, so they stay off until that is understood
+    # in 3 runs of 3 with them, in none of 3 without, so they stay off until that is understood
     arm_dampers: bool = False
 
     @property
