@@ -96,9 +96,10 @@ def test_the_console_in_a_browser(stack):
         page.mouse.down()
         page.mouse.move(*end, steps=5)
         page.mouse.up()
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline and not rest.state().pedestrians:
-            time.sleep(0.2)
+        _until(lambda: rest.state().pedestrians, "the pedestrian tracked")
+        # a track's first frame has no velocity yet: read one 50 ms (10 frames) of sim time on
+        first_seen = rest.state().stamp
+        _until(lambda: rest.state().stamp >= first_seen + 0.05, "50 ms more of tracking")
         (person,) = rest.state().pedestrians
         assert person.id == "person1"
         assert person.position[1] == pytest.approx(-2.3, abs=0.2)

@@ -65,6 +65,26 @@ def test_pedestrian_velocity_estimate_converges(scene):
     np.testing.assert_allclose(ped.position, world.pedestrians["p"].position, atol=0.01)
 
 
+def test_a_new_pedestrian_track_has_its_velocity_within_a_few_frames(scene):
+    """Track initiation: a person who just walked in is not predicted to stand still.
+
+    An alpha-beta filter started at zero velocity needs ~0.3 s (60 frames) to find 0.3 m/s;
+    the MPC would predict a standing person meanwhile. The first frames are a growing-memory
+    least-squares fit instead, so 10 frames (50 ms) give the velocity to a few cm/s."""
+    world = World(scene, check_contacts=False)
+    apply_intervention(
+        world,
+        AddPedestrian(kind="add_pedestrian", id="p", position=[-1.0, 2.0], velocity=[0.3, -0.2]),
+    )
+    errors = []
+    for seed in range(20):
+        tracker = Tracker(TrackerOptions(position_noise=0.0005, seed=seed))
+        state = _run(world, tracker, 10)
+        errors.append(np.asarray(state.pedestrians[0].velocity) - [0.3, -0.2])
+    errors = np.abs(np.array(errors))
+    assert np.median(errors) < 0.02 and errors.max() < 0.06, errors
+
+
 def test_dropouts_age_tracks_until_they_are_stale(scene):
     world = World(scene, check_contacts=False)
     tracker = Tracker(TrackerOptions(dropout=1.0, stale_after=0.2))

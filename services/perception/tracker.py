@@ -4,8 +4,9 @@ Every rigid body the room's cameras see (objects, the robot's base, pedestrians)
 a tracked pose with measurement noise; a marker can be occluded for a frame (dropout), in
 which case the track keeps its last value and ages; a track older than ``stale_after`` is
 marked stale. Pedestrian velocities are estimated by an alpha-beta filter, as a tracker
-downstream of a motion-capture system would. Arm joints and the gripper come from the robot
-itself (encoders), without noise.
+downstream of a motion-capture system would, started as a growing-memory least-squares fit
+(`_initiation_gains`) so that a person who just walked in is not predicted to stand still.
+Arm joints and the gripper come from the robot itself (encoders), without noise.
 """
 
 from __future__ import annotations
@@ -48,6 +49,23 @@ class _PedTrack:
     last_seen: float
     radius: float
     height: float
+    updates: int = 0  # measurements folded in after the first one
+
+
+def _initiation_gains(n: int, alpha: float, beta: float) -> tuple[float, float]:
+    """The gains for a track's n-th update (n >= 1): a growing-memory fit, then alpha-beta.
+
+    The degree-1 expanding-memory polynomial filter (Brookner, *Tracking and Kalman Filtering
+    Made Easy*, 1998, Sec. 6.3),
+
+        g_n = 2 (2n + 1) / ((n + 2)(n + 1)),    h_n = 6 / ((n + 2)(n + 1)),
+
+    is the least-squares line through the n + 1 measurements so far (n = 1 gives the
+    two-point difference). Its gains fall as 1/n; once they reach the steady ones (alpha,
+    beta: about n = 12 for 0.3 and 0.03) the filter keeps those, to follow a person who turns.
+    """
+    k = (n + 2) * (n + 1)
+    return max(alpha, 2.0 * (2 * n + 1) / k), max(beta, 6.0 / k)
 
 
 @dataclass
@@ -106,10 +124,12 @@ class Tracker:
             if not self._seen():
                 continue
             dt = max(t - track.last_seen, 1e-6)
+            track.updates += 1
+            gain_position, gain_velocity = _initiation_gains(track.updates, o.alpha, o.beta)
             predicted = track.position + track.velocity * dt
             residual = z - predicted
-            track.position = predicted + o.alpha * residual
-            track.velocity = track.velocity + (o.beta / dt) * residual
+            track.position = predicted + gain_position * residual
+            track.velocity = track.velocity + (gain_velocity / dt) * residual
             track.last_seen = t
         for gone in set(self.peds) - present:
             del self.peds[gone]  # people who left the room (removed) are no longer tracked
