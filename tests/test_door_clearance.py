@@ -70,15 +70,10 @@ def test_a_damper_holds_the_forearm_off_a_board_that_swings_at_it():
     assert held >= gap - settings.xi * (gap - settings.safety) - 1e-3
 
 
-@pytest.mark.slow
-def test_fig5b_the_robot_dodges_the_pedestrian_without_walking_into_the_door():
-    """Fig. 5b with its pedestrian: the base leaves its plan to let the pedestrian by. The
-    furniture barrier was faded out wherever the plan ran within 0.12 m of a piece, which is
-    the whole of a door's place, and the follower's arm did not know the door: the base went
-    8.5 cm, the forearm 10 cm and the upper arm 12 cm into the closet's door. With the
-    barrier that moves with the plan and the arm's dampers (``MpcOptions.arm_dampers``, off
-    by default) nothing of the robot touches the door, the pedestrian stays clear and the
-    door opens."""
+def _fig5b_door_contacts(opts: MpcOptions) -> dict[tuple[str, str], float]:
+    """Fig. 5b with its pedestrian through the MPC in-process: the deepest penetration (m)
+    per contact pair the simulator reported; the door opened and the pedestrian stayed
+    clear."""
     depth: dict[tuple[str, str], float] = collections.defaultdict(float)
     original = World.step
 
@@ -90,10 +85,30 @@ def test_fig5b_the_robot_dodges_the_pedestrian_without_walking_into_the_door():
 
     World.step = step
     try:
-        controller = Controller(load_robot(), load_scene("closet"), MpcOptions(arm_dampers=True))
-        run = run_scenario("place", controller, "mpc")
+        run = run_scenario("place", Controller(load_robot(), load_scene("closet"), opts), "mpc")
     finally:
         World.step = original
     assert run.success, run.reason
     assert run.min_distance > 0, f"a sphere came within {run.min_distance:.3f} m"
+    return dict(depth)
+
+
+@pytest.mark.slow
+def test_fig5b_the_base_dodges_the_pedestrian_without_walking_into_the_door():
+    """Fig. 5b with its pedestrian and the default options: the base leaves its plan to let
+    the pedestrian by. The furniture barrier was faded out wherever the plan ran within
+    0.12 m of a piece, which is the whole of a door's place: the base went 8.5 cm into the
+    closet's door. The barrier that moves with the plan's own clearance keeps it off. (The
+    arm is not guarded by default: see the next test.)"""
+    depth = _fig5b_door_contacts(MpcOptions())
+    base = {pair: round(d, 3) for pair, d in depth.items() if any("base" in n for n in pair)}
+    assert not base, base
+
+
+@pytest.mark.slow
+def test_fig5b_the_robot_dodges_the_pedestrian_without_touching_the_door():
+    """As above with the arm's dampers (``MpcOptions.arm_dampers``, off by default): the
+    follower's arm did not know the door, and the forearm went 10 cm and the upper arm 12 cm
+    into it; with them nothing of the robot touches the door."""
+    depth = _fig5b_door_contacts(MpcOptions(arm_dampers=True))
     assert not depth, {pair: round(d, 3) for pair, d in depth.items()}
