@@ -56,7 +56,7 @@ def _initiation_gains(n: int, alpha: float, beta: float) -> tuple[float, float]:
     """The gains for a track's n-th update (n >= 1): a growing-memory fit, then alpha-beta.
 
     The degree-1 expanding-memory polynomial filter (Brookner, *Tracking and Kalman Filtering
-    Made Easy*, 1998, Sec. 6.3),
+    Made Easy*, 1998),
 
         g_n = 2 (2n + 1) / ((n + 2)(n + 1)),    h_n = 6 / ((n + 2)(n + 1)),
 
