@@ -5,16 +5,18 @@ a person's cylinder, as the simulator's contact check finds it) and the nearest 
 sphere came to a person.
 
 Each person walks straight at 0.3-0.7 m/s through the point where the planned base will be at
-a random time of the plan (from when the robot could have stepped aside, see below, to 90 % of
-its duration), from a start that puts them there at that time, and on for 3 m (the path kept
-inside the room). People do not avoid the
-robot. An encounter is **set aside** as one no robot within Table I's limits could avoid when
-a person comes within reach of the robot before it could have stepped out of the way: for
-some person, the first time t their path comes within R (the robot's footprint radius, the
-person's radius and 0.1 m) of the planned base is earlier than R / v + v / a + 0.3 s, the time
-to move R sideways at Table I's place speed v with the MPC's acceleration bound a and a
-0.3 s reaction; or a person's start is already within R of the robot's start. The bench says
-how many it set aside, and reports the collisions of the others and of all."""
+a random time of the plan (from when a robot at Table I's place speed could have stepped
+aside, to 90 % of its duration), from a start that puts them there at that time, and on for
+3 m (the path kept inside the room). People do not avoid the robot.
+
+An encounter is **set aside** as one no robot within Table I's limits could avoid when the
+oracle of ``benchmarks.avoidability`` says so: not even a disc the base's spheres always
+cover, moving at Table I's pick speed in any direction without an acceleration bound, could
+have kept clear of the people as the simulator moves them, furniture and walls in its way
+(until they all stand, or 30 s past the plan). A crowd the simulator refuses (a person placed
+inside the robot) is set aside too. The bench says how many it set aside, reports the
+collisions of the others and of all, and how many of those it counts touched a wall or the
+furniture (the simulator's check of the links' own geometry)."""
 
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ import os
 
 import numpy as np
 
+from benchmarks.avoidability import avoidability
 from benchmarks.common import Result, percentiles
 from schemas import AddPedestrian
 from services.core.robot_model import load_robot
@@ -45,17 +48,17 @@ MOTIONS = {
 
 
 def _crowd(world: World, base_path: np.ndarray, times: np.ndarray, rng: np.random.Generator):
-    """1-6 people crossing the planned base path; returns their (start, velocity) and whether
-    a robot within Table I's limits could have avoided them all."""
+    """1-6 people crossing the planned base path, added to ``world``; returns them as (id,
+    start, crossing, end, speed)."""
     reach = FOOTPRINT_RADIUS + PERSON_RADIUS + 0.1
     v, a = TABLE_I.linear_place, 2.5
+    # late enough that a robot could step aside before the person arrives
     escape = reach / v + v / a + 0.3
     lo, hi = world.scene.bounds_min + 0.3, world.scene.bounds_max - 0.3
-    people, avoidable = [], True
+    people = []
     for k in range(int(rng.integers(1, 7))):
         for _ in range(50):
             speed = rng.uniform(0.3, 0.7)
-            # late enough that the robot has the time to step aside before the person arrives
             earliest = max(0.2 * times[-1], escape + reach / speed)
             if earliest >= 0.9 * times[-1]:
                 continue
@@ -70,11 +73,6 @@ def _crowd(world: World, base_path: np.ndarray, times: np.ndarray, rng: np.rando
         else:
             continue
         end = np.clip(end, lo, hi)
-        along = _walked(np.array([start, crossing, end]), times * speed)
-        gaps = np.linalg.norm(along - base_path, axis=1)
-        first = np.flatnonzero(gaps < reach)
-        if gaps[0] < reach or (first.size and times[first[0]] < escape):
-            avoidable = False
         people.append((f"p{k}", start, crossing, end, speed))
     for pid, start, crossing, end, speed in people:
         apply_intervention(
@@ -87,14 +85,14 @@ def _crowd(world: World, base_path: np.ndarray, times: np.ndarray, rng: np.rando
                 speed=float(speed),
             ),
         )
-    return people, avoidable
+    return people
 
 
 def run() -> list[Result]:
     robot = load_robot()
     results: list[Result] = []
     counted, set_aside, collided, collided_all, nearest, failed_plans = 0, 0, 0, 0, [], 0
-    success = 0
+    success, scene_contacts = 0, 0
     for scene_name, motions in MOTIONS.items():
         scene = load_scene(scene_name)
         planner = MotionPlanner(scene, robot)
@@ -113,18 +111,21 @@ def run() -> list[Result]:
             positions = np.asarray(plan.trajectory.positions)
             times = np.asarray(plan.trajectory.times)
             try:
-                _, avoidable = _crowd(world, positions[:, :2], times, rng)
+                _crowd(world, positions[:, :2], times, rng)
             except Refused:
                 set_aside += 1
                 continue
+            avoidable = avoidability(world, robot, positions[0, :2], until=times[-1] + 30.0)
             out = track(world, controller, plan.trajectory, limit_s=times[-1] + 30.0)
             hits = [c for c in out.contacts if "pedestrian:" in c]
             collided_all += bool(hits)
-            if not avoidable:
+            if not avoidable.avoidable:
                 set_aside += 1
                 continue
             counted += 1
             collided += bool(hits)
+            # a dodge that drives into a wall or the furniture is no dodge
+            scene_contacts += any("pedestrian:" not in c for c in out.contacts)
             success += out.success
             nearest.append(out.nearest_pedestrian)
     p5, p50 = percentiles(nearest or [np.nan], 5, 50)
@@ -132,7 +133,7 @@ def run() -> list[Result]:
         f"    {counted} encounters counted ({set_aside} set aside, {failed_plans} plans failed): "
         f"{collided} with a collision ({collided_all} of all); nearest sphere-to-person "
         f"min {min(nearest or [np.nan]):.3f} / p5 {p5:.3f} / p50 {p50:.3f} m; "
-        f"{success} reached their goal",
+        f"{success} reached their goal; {scene_contacts} touched a wall or the furniture",
         flush=True,
     )
     name = "mpc.encounters"
@@ -146,6 +147,7 @@ def run() -> list[Result]:
         Result(name, "nearest_distance_p5", p5, "m"),
         Result(name, "nearest_distance_p50", p50, "m"),
         Result(name, "goals_reached", float(success), "1"),
+        Result(name, "scene_contacts", float(scene_contacts), "1"),
     ]
     return results
 

@@ -26,6 +26,7 @@ from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 from services.mpc.arm_clearance import MovingShape
+from services.mpc.detouring import Detouring, base_body
 from services.mpc.follower import follow_arm
 from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp
@@ -63,6 +64,7 @@ class TickOutput:
     position_error: float | None = None
     orientation_error: float | None = None
     prediction: np.ndarray | None = None
+    detour: np.ndarray | None = None  # (K, 2) m: the base's path tracked instead of the plan's
 
 
 @dataclass
@@ -98,6 +100,7 @@ class _Action:
     t_ref: float = 0.0
     final_tcp: pin.SE3 | None = None
     ended: float | None = None
+    detouring: Detouring | None = None  # None: no detours (MpcOptions.detour)
 
 
 class Controller:
@@ -127,6 +130,7 @@ class Controller:
         # follower's last rate)
         self.plan_inputs: np.ndarray | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
+        self._base_body = base_body(robot)
 
     # --- actions -------------------------------------------------------------------------
     def start(self, action_id: str, trajectory: Trajectory) -> None:
@@ -138,6 +142,9 @@ class Controller:
             self.opts.linear_pick if trajectory.action == "pick" else self.opts.linear_place,
         )
         act = _Action(action_id, ref, trajectory.articulated, linear)
+        if self.opts.detour is not None and not act.articulated:
+            o = self.opts
+            act.detouring = Detouring(self._base_body, o.detour, o.max_pedestrians, o.dt)
         act.final_tcp = self.robot.tcp_pose(ref.positions[-1, :ROBOT_DOF])
         self.action = act
         self.plan_inputs = None  # the last action's plan is not this one's
@@ -298,10 +305,14 @@ class Controller:
         return np.concatenate([step.base, step.arm])[: res.inputs.shape[1]]
 
     def _solve_whole(self, world: StageWorld) -> TickOutput:
-        """The whole-body OCP: base and arm jointly (a pick, a rigid object's place)."""
+        """The whole-body OCP: base and arm jointly (a pick, a rigid object's place), its base
+        on a detour where the reference walks into people."""
+        act = self.action
+        assert act is not None
+        path = act.detouring.apply(world, act.linear) if act.detouring is not None else None
         xi0 = np.concatenate([world.z, self.last_command])
         res = self.whole.solve(xi0, self._stage_parameters(self.whole, world))
-        out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
+        out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res, detour=path)
         out.min_distance = self._min_distance(res.states, world.state, world.times, False)
         u = self._input_now(res, out)
         if u is None:

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from services.core.table1 import TABLE_I
 from services.mpc.barrier import Barrier
+from services.mpc.detour import DetourSettings
 
 __all__ = ["MpcOptions"]
 
@@ -43,6 +44,9 @@ class MpcOptions:
     # with the plan (terms/furniture.py): the robot may come as near as its plan, not nearer
     furniture_plan_margin: float = 0.08
     attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
+    # the base's path around people the reference walks into, searched before the solve
+    # (detour.py; None: the reference as planned, the barriers alone)
+    detour: DetourSettings | None = field(default_factory=DetourSettings)
     max_pedestrians: int = 8  # the nearest, predicted (Eq. 6); more are left to the next ticks
     max_walls: int = 4
     max_furniture: int = 3
@@ -86,5 +90,6 @@ class MpcOptions:
         )
 
     def key(self) -> str:
-        """A text that changes with any option: part of the compiled linearization's cache key."""
-        return repr(self)
+        """A text that changes with any option the OCP is built from: part of the compiled
+        linearization's cache key (the detour is searched outside the OCP)."""
+        return repr(replace(self, detour=None))

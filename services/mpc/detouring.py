@@ -1,0 +1,67 @@
+"""The controller's side of the detour: when to search one, and what it carries from tick to
+tick of an action (the floor's clearance, the last detour). The search is ``detour.py``."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from services.core.clearance_grid import ClearanceGrid
+from services.core.robot_model import RobotModel
+from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
+from services.mpc.terms import StageWorld, predict_pedestrians
+
+__all__ = ["Detouring", "base_body"]
+
+
+def base_body(robot: RobotModel) -> BaseBody:
+    """The base's collision spheres in the plane."""
+    base = [s for s in robot.spheres if s.link == "base_link"]
+    return BaseBody(np.array([s.center[:2] for s in base]), np.array([s.radius for s in base]))
+
+
+class Detouring:
+    """One action's detours: :meth:`apply` each tick before the whole-body solve."""
+
+    def __init__(
+        self, body: BaseBody, settings: DetourSettings, max_pedestrians: int, dt: float
+    ) -> None:
+        self.body = body  # shared between actions: its inscribed disc is computed once
+        self.settings, self.max_pedestrians, self.dt = settings, max_pedestrians, dt
+        self.floor: ClearanceGrid | None = None  # the furniture's clearance, at the first need
+        self.last: np.ndarray | None = None  # the last tick's detour (K, 2); None: on the plan
+
+    def apply(self, world: StageWorld, speed: float) -> np.ndarray | None:
+        """Where the reference's base path walks into a predicted person, or while the base
+        has not yet rejoined it after a detour, replace the path in ``world.z_ref`` by a
+        detour at up to ``speed`` (m/s) and return it (K, 2); None: the plan as it is."""
+        self.last = path = self._search(world, speed) if world.state.pedestrians else None
+        if path is not None:
+            world.z_ref = world.z_ref.copy()
+            world.z_ref[:, :2] = path
+        return path
+
+    def _search(self, world: StageWorld, speed: float) -> np.ndarray | None:
+        s = self.settings
+        people = predict_pedestrians(
+            world.state.pedestrians, world.z, world.times - world.times[0], self.max_pedestrians
+        )
+        off = float(np.linalg.norm(world.z[:2] - world.z_ref[0, :2])) > s.rejoined
+        walks_into = conflicts(world.z_ref[:, :3], people, self.body, s.trigger)
+        if not walks_into and not (self.last is not None and off):
+            return None
+        if self.floor is None:
+            self.floor = ClearanceGrid.of_scene(world.scene, world.poses, world.joints, s.cell)
+        previous = None
+        if self.last is not None:  # one tick on: its stages shifted, the last held
+            previous = np.vstack([self.last[1:], self.last[-1:]])
+        return detour(
+            world.z[:2],
+            world.z_ref[:, :3],
+            people,
+            self.dt,
+            speed,
+            self.floor,
+            self.body,
+            s,
+            previous,
+        )
