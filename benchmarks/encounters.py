@@ -152,20 +152,6 @@ def run() -> list[Result]:
     return results
 
 
-def _walked(points: np.ndarray, distances: np.ndarray) -> np.ndarray:
-    """(T, 2): where a walk along the polyline ``points`` is after each of ``distances`` (m),
-    stopping at its end."""
-    legs = np.diff(points, axis=0)
-    lengths = np.linalg.norm(legs, axis=1)
-    ends = np.cumsum(lengths)
-    out = np.empty((len(distances), 2))
-    for i, d in enumerate(np.minimum(distances, ends[-1])):
-        k = min(int(np.searchsorted(ends, d)), len(legs) - 1)
-        before = ends[k] - lengths[k]
-        out[i] = points[k] + legs[k] * ((d - before) / max(lengths[k], 1e-9))
-    return out
-
-
 def _load(world: World, truth) -> None:
     """Put ``world`` in the state of the ground truth ``truth`` (robot, objects, joints)."""
     from services.core.se3 import pose_to_se3
