@@ -178,7 +178,8 @@ def kitchen_pick():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("with_detour", [True, False])
+# the barrier-only run shows the test can fail without the detour: left to `make test-full`
+@pytest.mark.parametrize("with_detour", [True, pytest.param(False, marks=pytest.mark.full)])
 def test_the_detour_keeps_the_robot_off_a_person_that_the_barrier_alone_lets_it_walk_into(
     kitchen_pick, with_detour
 ):
