@@ -11,7 +11,7 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from schemas import Event
+from schemas import Event, StateView
 from services.core.scene import load_scene
 from services.core.story_file import load_story
 from services.demo import triggers
@@ -162,10 +162,19 @@ def test_the_world_survives_a_killed_simulator_and_the_goal_succeeds(stack):
     launcher, story = stack
     seen: dict = {}
 
+    def door(state: StateView) -> float:
+        cabinet = next(o for o in state.objects if o.name == "cabinet")
+        return float(cabinet.joints["door_joint"])
+
     def killer() -> None:
         while not story.runs.get("place cabinet open_pose"):
             time.sleep(0.05)
-        time.sleep(4.0)  # the door turns in the gripper
+        # the door turning in the gripper, well past the check below, and a checkpoint since
+        while door(state := story.state()) < 0.15:
+            time.sleep(0.05)
+        checkpointed = (state.stamp or 0.0) + 2 * CHECKPOINT_PERIOD
+        while (story.state().stamp or 0.0) < checkpointed:
+            time.sleep(0.05)
         seen["before"] = story.state()
         launcher.kill("sim", signal.SIGKILL)
 

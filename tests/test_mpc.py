@@ -484,3 +484,45 @@ def test_a_late_tick_while_a_door_is_led_keeps_the_arm_moving():
     assert np.abs(arm).max() > 0.05, arm
     late = controller.replay().next()
     np.testing.assert_allclose(late.arm, arm, atol=1e-9)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("period", "late_ticks"), [(2, 1), (6, 5)])
+def test_a_door_led_through_late_ticks_stays_in_the_hand_and_keeps_its_pace(period, late_ticks):
+    """Realtime on a loaded machine, solves miss their deadline tick after tick (in the stack
+    across hosts 5 in a row, and the door slipped out of the hand 2 s into its opening). While
+    a door is led, a late tick's command must keep the hand on the handle's arc: the base's
+    next planned input with the arm held at its last rate did not (the base's plan changes
+    from stage to stage, the arm's rate was computed for its first input). And the reference
+    advances through the late ticks that carried the robot along it: held back, it took the
+    door 5 times the plan's duration, the base pulled back at every solve."""
+    from tests.harness.closed_loop import track
+
+    scene, world, trajectory = _door_held_closed()
+    controller = Controller(load_robot(), scene)
+    late = lambda k: k % period < late_ticks  # noqa: E731
+    out = track(world, controller, trajectory, limit_s=60.0, late=late)
+    assert not [e for e in out.events if "slipped" in e], out.events
+    assert out.success, out.reason
+    spec = scene.objects["cabinet"].articulated
+    assert world.joints["cabinet"][spec.joint] > spec.open_above
+    duration = trajectory.times[-1] - trajectory.times[0]
+    assert len(out.commands) * controller.opts.dt < 2 * duration
+
+
+def test_a_late_tick_brakes_a_led_door_uniformly():
+    """Braking a led door, every rate shrinks by one factor (the tightest coordinate's), so
+    the hand's twist keeps its direction; it stops within the acceleration bounds."""
+    last = np.array([0.2, -0.1, 0.05, 0.3, -0.2, 0.1, 0.0, 0.05, -0.05])
+    step = MpcOptions().acceleration_limits() * MpcOptions().dt
+    replay = PlanReplay(None, last.copy(), np.full(9, 1.0), step, uniform_brake=True)
+    previous = last
+    for _ in range(10):
+        out = replay.next()
+        u = np.concatenate([out.base, out.arm])
+        assert out.mode == "brake"
+        assert np.all(np.abs(u - previous) <= step + 1e-12)
+        scale = u[np.abs(last) > 0] / last[np.abs(last) > 0]
+        np.testing.assert_allclose(scale, scale[0], atol=1e-12)
+        previous = u
+    assert np.allclose(previous, 0.0)

@@ -41,6 +41,9 @@ SETTLE_TIME = 15.0  # s after the reference ends to reach the goal before giving
 GOAL_POSITION = 0.008  # m of TCP error at which an action is done
 GOAL_ANGLE = np.radians(1.5)
 LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the reference down
+# late ticks in a row that hold a led door's last command before braking: held, the hand moves
+# along the arc's tangent (0.6 mm off a 0.45 m arc after 0.15 s at 0.3 m/s)
+LED_HOLD_TICKS = 3
 
 
 @dataclass
@@ -77,12 +80,22 @@ class PlanReplay:
     last: np.ndarray  # the last command sent (9)
     limits: np.ndarray  # velocity limits (9)
     step: np.ndarray  # the largest change per tick (9): acceleration x dt
+    # brake every coordinate by the same factor: the hand's twist, linear in the 9 rates at a
+    # configuration, keeps its direction (a led door's handle stays on its arc)
+    uniform_brake: bool = False
+    carried: int = 0  # ticks given from the plan (not braking): the reference advances by them
 
     def next(self) -> TickOutput:
         """The next late tick's command."""
         if self.inputs is not None and len(self.inputs) > 1:
             self.inputs = self.inputs[1:]
             u, mode = np.clip(self.inputs[0], -self.limits, self.limits), "track"
+            self.carried += 1
+        elif self.uniform_brake:
+            self.inputs = None
+            moving = np.abs(self.last) > 1e-12
+            ratio = self.step[moving] / np.abs(self.last[moving])
+            u, mode = self.last * max(0.0, 1.0 - float(ratio.min(initial=1.0))), "brake"
         else:
             self.inputs = None
             u, mode = np.zeros(ROBOT_DOF), "brake"
@@ -98,6 +111,7 @@ class _Action:
     articulated: bool
     linear: float
     t_ref: float = 0.0
+    pace: float = 1.0  # of real time, the reference's at the last solve
     final_tcp: pin.SE3 | None = None
     ended: float | None = None
     detouring: Detouring | None = None  # None: no detours (MpcOptions.detour)
@@ -126,8 +140,7 @@ class Controller:
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
         # the last good plan's inputs from this tick on (n, 9): what a failed or late solve
-        # replays (an articulated place's plan moves the base only: its arm columns hold the
-        # follower's last rate)
+        # replays (while a door is led, its last command, held for LED_HOLD_TICKS)
         self.plan_inputs: np.ndarray | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
         self._base_body = base_body(robot)
@@ -161,10 +174,15 @@ class Controller:
         """Stop tracking; the robot brakes on the next ticks."""
         self.action = None
 
-    def commanded(self, u: np.ndarray) -> None:
+    def commanded(self, u: np.ndarray, carried: int = 0) -> None:
         """The command the robot was last given, when it was not this controller's own answer
-        (a late tick's replay): the next solve's smoothness and acceleration count from it."""
+        (a late tick's replay): the next solve's smoothness and acceleration count from it.
+        ``carried``: the late ticks since the last solve whose replay followed its plan
+        (``PlanReplay.carried``); the robot moved along the reference through them, so the
+        reference advances as through solved ticks (else the next solve pulls it back)."""
         self.last_command = np.asarray(u, dtype=float).copy()
+        if self.action is not None and carried > 0:
+            self.action.t_ref += self.opts.dt * carried * self.action.pace
 
     # --- the tick ------------------------------------------------------------------------
     def _brake(self, mode: str) -> TickOutput:
@@ -212,13 +230,20 @@ class Controller:
         # the reference advances with time: more slowly while the robot is far behind it,
         # or while the arm cannot keep up with it (a lagging grip would slip off a handle)
         rate = 0.3 if lag > LAG_DISTANCE else 1.0
-        act.t_ref += o.dt * min(rate, arm_headroom)
+        act.pace = min(rate, arm_headroom)
+        act.t_ref += o.dt * act.pace
         out.tracking_error = float(np.linalg.norm(z - z_ref[0, :ROBOT_DOF]))
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
         self._check_end(out, z, now, world)
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
+        if act.articulated and self.plan_inputs is not None:
+            # the base's later planned inputs with the arm's rate computed for its first took
+            # the hand off the handle's arc: in the stack across hosts, 5 late ticks in a row
+            # dropped the door 2 s into its opening (test_mpc). This command moves the hand
+            # where the follower meant it to; held, then braked uniformly, it stays on the arc
+            self.plan_inputs = np.tile(u, (LED_HOLD_TICKS + 1, 1))
         return out
 
     def _world(
@@ -285,6 +310,7 @@ class Controller:
             self.last_command.copy(),
             self.opts.limits(linear),
             self.opts.acceleration_limits() * self.opts.dt,
+            uniform_brake=act is not None and act.articulated,
         )
 
     def _input_now(self, res: SolveResult, out: TickOutput) -> np.ndarray | None:
@@ -356,7 +382,7 @@ class Controller:
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
         if self.plan_inputs is not None:
-            # what a late tick replays: the base's plan, and the arm at its last rate (the
+            # a failed solve's fallback replays the base's plan: the arm at its last rate (the
             # base's plan has no arm; replayed as zeros, the hand left the handle's arc)
             self.plan_inputs[:, 3:] = arm.rate
         pred = np.tile(np.concatenate([world.z[:3], world.state.robot.arm]), (len(res.states), 1))

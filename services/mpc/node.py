@@ -192,20 +192,23 @@ class MpcNode(Node):
             self._send(epoch, now, self.replay.next(), None)
             return
         start = time.perf_counter()
-        self.running = self.pool.submit(self._solve, state, now, self.last_sent)
+        carried, self.replay.carried = self.replay.carried, 0  # this solve's to count
+        self.running = self.pool.submit(self._solve, state, now, self.last_sent, carried)
         try:
             out, self.replay = self.running.result(timeout=self.deadline)
         except FutureTimeout:
             self.detail["missed_deadlines"] += 1
             out = self.replay.next()
+            self.replay.carried = 0  # the late solve advances the reference through this tick
         self._send(epoch, now, out, time.perf_counter() - start)
 
     def _solve(
-        self, state: TrackedState | None, now: float, sent: np.ndarray
+        self, state: TrackedState | None, now: float, sent: np.ndarray, carried: int
     ) -> tuple[TickOutput, PlanReplay]:
-        """Realtime, on the controller's worker: a tick from the command actually sent, and
+        """Realtime, on the controller's worker: a tick from the command actually sent (and
+        the late ticks whose replay carried the robot along the plan since the last solve), and
         the replay for the ticks until the next solve ends."""
-        self.controller.commanded(sent)
+        self.controller.commanded(sent, carried)
         out = self.controller.tick(state, now)
         return out, self.controller.replay()
 

@@ -187,6 +187,7 @@ class SimNode(Node):
         if report.clamped:
             self.detail["clamped_commands"] += 1
         for event in report.events:
+            self.log.warning(event)
             self.emit("warning", event)
         self._publish(report)
 
@@ -209,6 +210,7 @@ class SimNode(Node):
         for c in report.contacts:
             if (c.a, c.b) not in self.in_contact:
                 self.detail["contacts"] += 1
+                self.log.info("contact %s - %s: %.3f m deep", c.a, c.b, -c.distance)
                 self.emit(
                     "collision",
                     f"contact {c.a} - {c.b}: {-c.distance:.3f} m deep",

@@ -3,6 +3,7 @@ perception in between, the MPC's controller at 20 Hz, as the stack runs them in 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,7 +22,7 @@ SIM_DT = 0.005  # s, the simulator's step
 class Tracked:
     """How the tracking ended: reached the goal or not (the controller's reason), the final
     position error (m), every contact the world reported, and the nearest any robot sphere
-    came to a pedestrian (m, inf without any)."""
+    came to a pedestrian (m, inf without any); the world's events (a grasp that slipped)."""
 
     success: bool = False
     reason: str = "did not end"
@@ -29,6 +30,7 @@ class Tracked:
     contacts: list[str] = field(default_factory=list)
     nearest_pedestrian: float = np.inf
     commands: list[np.ndarray] = field(default_factory=list)
+    events: list[str] = field(default_factory=list)
 
 
 def track(
@@ -37,22 +39,34 @@ def track(
     trajectory: Trajectory,
     limit_s: float = 90.0,
     tracker: Tracker | None = None,
+    late: Callable[[int], bool] | None = None,
 ):
     """Track ``trajectory`` from the world's state until the controller ends the action or
     ``limit_s`` (s of simulated time) pass; the world is left where the robot stopped.
-    ``tracker``: perception (its default noise if not given)."""
+    ``tracker``: perception (its default noise if not given). ``late(k)``: whether tick k's
+    solve misses its deadline, so that the tick sends the last plan's replay instead, as the
+    realtime node does (the next solve then starts from the command sent)."""
     tracker, state, out = tracker or Tracker(), None, Tracked()
     controller.start("tracked", trajectory)
     dt = controller.opts.dt
-    for _ in range(int(limit_s / dt)):
+    replay, replayed = None, False
+    for k in range(int(limit_s / dt)):
         truth = world.ground_truth()
         state = tracker.update(truth) or state
-        tick = controller.tick(state, truth.stamp)
+        if late is not None and late(k) and replay is not None:
+            tick, replayed = replay.next(), True
+        else:
+            if replayed:
+                controller.commanded(replay.last, replay.carried)
+                replayed = False
+            tick = controller.tick(state, truth.stamp)
+            replay = controller.replay()
         world.set_command(tick.base, tick.arm)
         out.commands.append(np.concatenate([tick.base, tick.arm]))
         for _ in range(round(dt / SIM_DT)):
             report = world.step(SIM_DT)
             out.contacts += [f"{c.a}|{c.b}" for c in report.contacts]
+            out.events += report.events
         if world.pedestrians:
             centres = world.robot.sphere_centers(world.q)[:, :2]
             for ped in world.pedestrians.values():
