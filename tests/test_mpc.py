@@ -526,3 +526,32 @@ def test_a_late_tick_brakes_a_led_door_uniformly():
         np.testing.assert_allclose(scale, scale[0], atol=1e-12)
         previous = u
     assert np.allclose(previous, 0.0)
+
+
+@pytest.mark.slow
+def test_failed_solves_while_a_door_is_led_replay_its_command_then_brake():
+    """The base OCP failing tick after tick while a door is led: the ticks replay the last
+    good command, the arm following the base as that command moves it (the hand stays on the
+    handle's arc), and once LED_HOLD_TICKS have run out the robot brakes; it does not keep
+    driving on a command no solve renews."""
+    from services.mpc.controller import LED_HOLD_TICKS
+    from tests.harness.closed_loop import track
+
+    scene, world, trajectory = _door_held_closed()
+    controller = Controller(load_robot(), scene)
+    solve = controller.base.solve
+    ticks = {"n": 0}
+
+    def failing_from_tick_30(*args):
+        res = solve(*args)
+        ticks["n"] += 1
+        return res if ticks["n"] < 30 else dataclasses.replace(res, ok=False, status="forced")
+
+    controller.base.solve = failing_from_tick_30
+    out = track(world, controller, trajectory, limit_s=3.0)
+    assert not [e for e in out.events if "slipped" in e], out.events
+    commands = np.array(out.commands)
+    good = commands[28]
+    held = commands[29 : 29 + LED_HOLD_TICKS]
+    np.testing.assert_allclose(held[:, :3], np.tile(good[:3], (LED_HOLD_TICKS, 1)), atol=1e-12)
+    assert np.abs(commands[-1]).max() < 1e-9, "still moving after the failed solves"

@@ -46,6 +46,15 @@ LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the refere
 LED_HOLD_TICKS = 3
 
 
+def _base_after(base: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
+    """The base's pose [x, y, theta] after ``dt`` s at the base-frame ``twist`` (Eq. 1, one
+    Euler step as in the OCP)."""
+    c, s = np.cos(base[2]), np.sin(base[2])
+    return base + dt * np.array(
+        [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], twist[2]]
+    )
+
+
 @dataclass
 class TickOutput:
     """One tick's answer: the base command [vx, vy, wz] (m/s, rad/s, base frame) and the arm's joint
@@ -238,11 +247,12 @@ class Controller:
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
-        if act.articulated and self.plan_inputs is not None:
+        if act.articulated and out.mode == "track" and not out.fallback:
             # the base's later planned inputs with the arm's rate computed for its first took
             # the hand off the handle's arc: in the stack across hosts, 5 late ticks in a row
             # dropped the door 2 s into its opening (test_mpc). This command moves the hand
             # where the follower meant it to; held, then braked uniformly, it stays on the arc
+            # (a fallback does not renew it: failed solves in a row run it out, then brake)
             self.plan_inputs = np.tile(u, (LED_HOLD_TICKS + 1, 1))
         return out
 
@@ -363,7 +373,10 @@ class Controller:
         if u is None:
             return self._brake("brake"), 1.0
         lim = self.opts.limits(act.linear)
-        base_next = res.states[1, :3] if res.ok else world.z[:3]
+        # a fallback replays a held command: the arm follows the base as that command moves it
+        base_next = (
+            res.states[1, :3] if not out.fallback else _base_after(world.z[:3], u[:3], self.opts.dt)
+        )
         arm = follow_arm(
             self.robot,
             world.z[:3],
@@ -381,10 +394,6 @@ class Controller:
             arm_rate_before=self.last_command[3:],
         )
         out.base, out.arm = np.clip(u[:3], -lim[:3], lim[:3]), arm.rate
-        if self.plan_inputs is not None:
-            # a failed solve's fallback replays the base's plan: the arm at its last rate (the
-            # base's plan has no arm; replayed as zeros, the hand left the handle's arc)
-            self.plan_inputs[:, 3:] = arm.rate
         pred = np.tile(np.concatenate([world.z[:3], world.state.robot.arm]), (len(res.states), 1))
         pred[:, :3] = res.states
         out.prediction = pred
