@@ -43,7 +43,10 @@ class VelocityCommand(Message):
         description="the simulator's epoch of the state it answers: a "
         "restarted simulator applies only its own epoch's commands",
     )
-    stamp: Finite
+    stamp: Finite = Field(
+        description="simulation time of the tracked state this command answers (s): a "
+        "realtime simulator drops a command answering a state older than its max age"
+    )
     base: Vec3 = Field(description="[vx, vy, wz] in the base frame (m/s, m/s, rad/s)")
     # finite: one NaN applied once would make the simulated robot NaN for good
     arm: list[Bounded] = Field(min_length=6, max_length=6, description="joint velocities (rad/s)")

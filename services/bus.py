@@ -28,6 +28,7 @@ __all__ = [
     "BusError",
     "BusStats",
     "BusTimeout",
+    "Latest",
     "RemoteError",
     "Responder",
     "Router",
@@ -103,6 +104,26 @@ def _encoding(model: type[Message]) -> zenoh.Encoding:
 def _schema_of(encoding: zenoh.Encoding) -> str | None:
     text = str(encoding)
     return text.split(";", 1)[1] if ";" in text else None
+
+
+class Latest(Generic[M]):
+    """The newest sample of a topic (``Bus.latest``), decoded when taken."""
+
+    def __init__(self, sub: zenoh.Subscriber, model: type[M], stats: BusStats) -> None:
+        self._sub, self._model, self._stats = sub, model, stats
+
+    def take(self) -> M | None:
+        """The newest valid sample since the last take; None if none arrived (an invalid one
+        is counted and dropped, as a subscriber's)."""
+        sample = self._sub.try_recv()
+        if sample is None:
+            return None
+        self._stats.received += 1
+        try:
+            return _decode(self._model, sample.payload.to_bytes(), sample.encoding)
+        except (ValidationError, ValueError) as exc:
+            self._stats.count_invalid(str(sample.key_expr), _short(exc))
+            return None
 
 
 def _decode(model: type[M], payload: bytes, encoding: zenoh.Encoding | None) -> M:
@@ -234,6 +255,17 @@ class Bus:
         sub = self.session.declare_subscriber(self.key(topic.key), on_sample)
         self._entities.append(sub)
         return sub
+
+    def latest(self, topic: Topic[M]) -> Latest[M]:
+        """The newest sample of ``topic``, read when its consumer asks (``Latest.take``).
+
+        zenoh keeps only the newest sample (a ring of one), so a consumer slower than the
+        stream never falls behind it: with a callback per sample, a 20 Hz controller starved of
+        CPU decoded a 200 Hz stream in order and acted on states seconds old (traced across
+        hosts), as the samples waited in the sockets' buffers."""
+        sub = self.session.declare_subscriber(self.key(topic.key), zenoh.handlers.RingChannel(1))
+        self._entities.append(sub)
+        return Latest(sub, topic.model, self.stats)
 
     def subscribe_raw(
         self, key_expr: str, callback: Callable[[str, bytes, str | None], None]

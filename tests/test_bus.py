@@ -210,3 +210,24 @@ def test_publishers_are_delivered_as_the_topic_table_says(client):
     assert not client.publisher(topics.MPC_STATS).lossless
     assert client.publisher(topics.MPC_COMMAND, lockstep=True).lossless
     assert not client.publisher(topics.MPC_COMMAND, lockstep=False).lossless
+
+
+def test_latest_takes_only_the_newest_sample_and_counts_an_invalid_one(client):
+    """A consumer slower than its stream reads the newest sample, not the oldest waiting one
+    (a 20 Hz controller decoding a 200 Hz stream in order acted on states seconds old)."""
+    latest = client.latest(POSE)
+    assert latest.take() is None
+    pub = client.publisher(POSE)
+    time.sleep(0.2)
+    for k in range(50):
+        pub.put(Pose(position=[float(k), 0.0, 0.0]))
+    newest = wait_for(latest.take, 5, "a pose")
+    time.sleep(0.2)
+    later = latest.take()
+    newest = later or newest
+    assert newest.position[0] == 49.0
+    assert latest.take() is None  # taken once
+    client.session.put("smmp/test/pose", b"not json at all")
+    time.sleep(0.2)
+    assert latest.take() is None
+    assert client.stats.invalid >= 1

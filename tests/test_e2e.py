@@ -89,6 +89,7 @@ def test_the_kitchen_story_through_the_rest_api(tmp_path):
             story.close()
 
 
+@pytest.mark.full  # Fig. 6's scene again (55 s): make test keeps the studio's other household
 def test_the_story_with_the_supports_roles_swapped(stack):
     """Fig. 6 the other way round: the can goes to the desk, and the human puts it in the
     middle of the tea table while the robot closes the cabinet, so the robot picks it from a

@@ -258,6 +258,7 @@ def test_the_realtime_node_never_calls_the_controller_during_a_solve():
     ``start()``, on the loop thread while the worker was still inside ``tick``."""
     import threading
     import time
+    import types
     from concurrent.futures import ThreadPoolExecutor
 
     from schemas import ExecuteAction, TrackedState
@@ -300,6 +301,7 @@ def test_the_realtime_node_never_calls_the_controller_during_a_solve():
     controller.replay = lambda: _replay(controller)
     tracked = TrackedState(step=0, stamp=0.0, robot=ROBOT, objects=[])
     node.deadline, node.tracked, node.action_id = 0.045, tracked, None
+    node.newest_tracked = types.SimpleNamespace(take=lambda: None)  # no newer state arrives
     node.pool = ThreadPoolExecutor(max_workers=1)
     node.running, node.replay, node.last_sent = None, _replay(controller), np.zeros(9)
     node._publish, node.ticks = (lambda *args: None), 0

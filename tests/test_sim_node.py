@@ -148,12 +148,37 @@ def test_only_the_current_epochs_controller_moves_the_robot(client, realtime_tru
 
     def drive(epoch: int) -> None:
         for _ in range(10):
+            now = truths[-1].stamp
             publisher.put(
-                VelocityCommand(tick=0, epoch=epoch, stamp=0.0, base=[0.5, 0, 0], arm=[0] * 6)
+                VelocityCommand(tick=0, epoch=epoch, stamp=now, base=[0.5, 0, 0], arm=[0] * 6)
             )
             time.sleep(0.05)
 
     drive(epoch=1)  # the world is in epoch 0
     assert truths[-1].robot.base[0] == pytest.approx(start, abs=1e-9)
     drive(epoch=0)
+    assert truths[-1].robot.base[0] > start + 0.05
+
+
+@pytest.mark.service
+def test_a_command_answering_an_old_state_is_dropped(client, realtime_truths):
+    """Realtime, a command computed from a state older than the max age (0.3 s) is not
+    applied: a controller seconds behind the world drove the arm into the cabinet it reached
+    for. A command answering the present moves the robot."""
+    from schemas import VelocityCommand
+
+    truths = realtime_truths
+    publisher = client.publisher(topics.MPC_COMMAND)
+
+    def drive(age: float) -> None:
+        for _ in range(10):
+            stamp = max(0.0, truths[-1].stamp - age)
+            publisher.put(VelocityCommand(tick=0, stamp=stamp, base=[0.5, 0, 0], arm=[0] * 6))
+            time.sleep(0.05)
+
+    wait_for(lambda: truths[-1].stamp > 2.0, 30, "two simulated seconds")
+    start = truths[-1].robot.base[0]
+    drive(age=1.0)
+    assert truths[-1].robot.base[0] == pytest.approx(start, abs=1e-9)
+    drive(age=0.0)
     assert truths[-1].robot.base[0] > start + 0.05

@@ -2,9 +2,11 @@
 statistics.
 
 Lockstep: each control tick of the sim is answered once the tracked state of that tick has
-arrived (the solve may take what it takes: simulated time waits). Realtime: a 20 Hz timer;
-the solve runs on a worker and the tick waits at most ``deadline`` for it; a late solve
-gets the previous plan's next input (or braking) and is dropped.
+arrived (the solve may take what it takes: simulated time waits). Realtime: a 20 Hz timer
+that takes the newest tracked state (``Bus.latest``: samples it had no time for are skipped,
+never worked through in order); the solve runs on a worker and the tick waits at most
+``deadline`` for it; a late solve gets the previous plan's next input (or braking) and is
+dropped.
 
 Concurrency: in realtime every call into the controller (a tick, starting or cancelling an
 action, the command actually sent) runs on its one worker thread, in order, so none runs
@@ -104,12 +106,16 @@ class MpcNode(Node):
         self.progress_pub = self.publisher(topics.MPC_PROGRESS)
         self.result_pub = self.publisher(topics.MPC_RESULT)
         self.subscribe(topics.EXECUTE, self.on_execute)
-        self.subscribe(topics.TRACKED, self.on_tracked)
         self.detail.update(ticks=0, missed_deadlines=0, fallbacks=0, safe_stops=0)
         self.ticks = 0
         if self.settings.clock == "lockstep":
+            self.subscribe(topics.TRACKED, self.on_tracked)
             self.subscribe(topics.CLOCK, self.on_clock)
         else:
+            # each tick takes the newest state: a tick behind the 200 Hz stream skips samples
+            # instead of working through them in order (Bus.latest)
+            assert self.bus is not None
+            self.newest_tracked = self.bus.latest(topics.TRACKED)
             self.every(self.controller.opts.dt, self.on_timer)
 
     # --- inputs --------------------------------------------------------------------------
@@ -179,6 +185,9 @@ class MpcNode(Node):
 
     def on_timer(self) -> None:
         """Realtime: never wait for a slow solve."""
+        newest = self.newest_tracked.take()
+        if newest is not None:
+            self.tracked = newest
         state = self.tracked
         now = state.stamp + 0.0 if state is not None else 0.0
         epoch = state.epoch if state is not None else 0

@@ -65,6 +65,13 @@ class SimNode(Node):
             default=0.25,
             help="realtime: wall s after which a stale command becomes zero",
         )
+        parser.add_argument(
+            "--command-max-age",
+            type=float,
+            default=0.3,
+            help="realtime: simulated s past the state a command answers after which it is "
+            "dropped (a controller acting on the past)",
+        )
         parser.add_argument("--base", type=float, nargs=3, metavar=("X", "Y", "THETA"))
         parser.add_argument("--arm", type=float, nargs=6)
         parser.add_argument("--no-contacts", action="store_true")
@@ -75,6 +82,7 @@ class SimNode(Node):
         self.control_every = getattr(opts, "control_every", 10)
         self.lockstep_timeout = getattr(opts, "lockstep_timeout", 1.0)
         self.command_timeout = getattr(opts, "command_timeout", 0.25)
+        self.command_max_age = getattr(opts, "command_max_age", 0.3)
         self.world = World(
             load_scene(self.settings.scene), check_contacts=not getattr(opts, "no_contacts", False)
         )
@@ -106,6 +114,7 @@ class SimNode(Node):
             clamped_commands=0,
             contacts=0,
             foreign_commands=0,
+            old_commands=0,
             holds=0,
             held_s=0.0,
         )
@@ -292,6 +301,19 @@ class SimNode(Node):
                 return  # a late answer to a tick that timed out: the world has moved on
             self.awaiting = None
             self.call_soon(self._advance_lockstep)
+        elif self.world.time - cmd.stamp > self.command_max_age:
+            # computed from a state this old: the controller is acting on the past (traced
+            # across hosts on a loaded machine: seconds behind, it drove the arm into the
+            # cabinet it reached for). Dropped, the command timeout brakes the robot
+            self.detail["old_commands"] += 1
+            if self.detail["old_commands"] % 50 == 1:
+                self.log.warning(
+                    "dropped a command answering t = %.2f s at t = %.2f s (%d so far)",
+                    cmd.stamp,
+                    self.world.time,
+                    self.detail["old_commands"],
+                )
+            return
         self.world.set_command(cmd.base, cmd.arm)
         self.last_command_wall = time.monotonic()
 
