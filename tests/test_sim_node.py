@@ -181,4 +181,13 @@ def test_a_command_answering_an_old_state_is_dropped(client, realtime_truths):
     drive(age=1.0)
     assert truths[-1].robot.base[0] == pytest.approx(start, abs=1e-9)
     drive(age=0.0)
-    assert truths[-1].robot.base[0] > start + 0.05
+    moving = truths[-1].robot.base[0]
+    assert moving > start + 0.05
+    # the controller's own braking is applied however old the state it answers
+    stamp = max(0.0, truths[-1].stamp - 1.0)
+    stopping = time.monotonic()
+    while time.monotonic() - stopping < 0.15:  # inside the 0.25 s command timeout
+        stop = VelocityCommand(tick=0, stamp=stamp, base=[0, 0, 0], arm=[0] * 6, mode="brake")
+        publisher.put(stop)
+        time.sleep(0.01)
+    assert abs(truths[-1].robot.base_velocity[0]) < 1e-6  # the stop itself did it

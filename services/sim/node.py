@@ -301,10 +301,11 @@ class SimNode(Node):
                 return  # a late answer to a tick that timed out: the world has moved on
             self.awaiting = None
             self.call_soon(self._advance_lockstep)
-        elif self.world.time - cmd.stamp > self.command_max_age:
+        elif cmd.mode == "track" and self.world.time - cmd.stamp > self.command_max_age:
             # computed from a state this old: the controller is acting on the past (traced
             # across hosts on a loaded machine: seconds behind, it drove the arm into the
-            # cabinet it reached for). Dropped, the command timeout brakes the robot
+            # cabinet it reached for). Dropped, the command timeout brakes the robot; a
+            # controller's own braking (brake, safe_stop, hold) is applied however old
             self.detail["old_commands"] += 1
             if self.detail["old_commands"] % 50 == 1:
                 self.log.warning(
