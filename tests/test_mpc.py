@@ -557,3 +557,32 @@ def test_failed_solves_while_a_door_is_led_replay_its_command_then_brake():
     held = commands[29 : 29 + LED_HOLD_TICKS]
     np.testing.assert_allclose(held[:, :3], np.tile(good[:3], (LED_HOLD_TICKS, 1)), atol=1e-12)
     assert np.abs(commands[-1]).max() < 1e-9, "still moving after the failed solves"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("scene_name", "name"), [("studio", "cabinet"), ("kitchen", "drawer_unit")]
+)
+def test_late_ticks_lead_other_households_doors_and_drawers(scene_name, name):
+    """The late-tick replay on articulated objects it was not built on: the studio's cabinet
+    (facing north) and the kitchen's drawer (prismatic), grasped where the planner's pick
+    ends, opened with 5 of every 6 ticks late. Holding the command past the reference's end
+    held the follower's correction too, which overshot: both stopped 1 cm off the goal."""
+    from services.motion_planner import MotionPlanner
+    from services.sim.world import World
+    from tests.harness.closed_loop import track
+
+    scene = load_scene(scene_name)
+    world = World(scene)
+    planner = MotionPlanner(scene)
+    pick = planner.plan("pick", name, None, world.ground_truth()).trajectory
+    final = np.asarray(pick.positions[-1])
+    world.set_configuration(final[:3], final[3:9])
+    world.attach(name, None, tolerance=0.02)
+    place = planner.plan("place", name, "open", world.ground_truth()).trajectory
+    controller = Controller(load_robot(scene.robot.urdf, scene.robot.spheres), scene)
+    out = track(world, controller, place, limit_s=60.0, late=lambda k: k % 6 < 5)
+    assert not [e for e in out.events if "slipped" in e], out.events
+    assert out.success, out.reason
+    spec = scene.objects[name].articulated
+    assert world.joints[name][spec.joint] > spec.open_above

@@ -252,8 +252,11 @@ class Controller:
             # the hand off the handle's arc: in the stack across hosts, 5 late ticks in a row
             # dropped the door 2 s into its opening (test_mpc). This command moves the hand
             # where the follower meant it to; held, then braked uniformly, it stays on the arc
-            # (a fallback does not renew it: failed solves in a row run it out, then brake)
-            self.plan_inputs = np.tile(u, (LED_HOLD_TICKS + 1, 1))
+            # (a fallback does not renew it: failed solves in a row run it out, then brake).
+            # Past the reference's end the command is the follower's correction alone, and
+            # held it overshoots: there a late tick brakes at once
+            held = LED_HOLD_TICKS if act.t_ref < act.reference.duration else 0
+            self.plan_inputs = np.tile(u, (held + 1, 1))
         return out
 
     def _world(
