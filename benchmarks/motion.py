@@ -11,6 +11,7 @@ import time
 import numpy as np
 
 from benchmarks.common import Result, percentiles
+from benchmarks.graspability import GraspabilityOracle
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions
 from services.motion_planner.sco import ScoOptions
@@ -57,6 +58,30 @@ def _summary(name: str, times: list[float], iterations: list[int], cases: int) -
     ]
 
 
+def _spot_cases(
+    planner: MotionPlanner, oracle: GraspabilityOracle, name: str, cases
+) -> list[Result]:
+    """Picks from seeded starts, a failed one counted only if the oracle finds a grasp clear
+    of everything (the rest set aside as ungraspable where the object stands); the times are
+    the counted cases'."""
+    times, iterations, all_cases, set_aside = [], [], 0, 0
+    for case in cases:
+        all_cases += 1
+        elapsed, its = _plan(planner, case)
+        if its is None and not (verdict := oracle(case)).graspable:
+            set_aside += 1
+            print(f"    {name}: set aside ({verdict.pair} at {verdict.clearance:.3f} m)")
+            continue
+        times.append(elapsed)
+        if its is not None:
+            iterations.append(its)
+    results = _summary(name, times, iterations, len(times))
+    results.append(Result(name, "set_aside_ungraspable", float(set_aside), "1"))
+    rate = 100.0 * len(iterations) / max(all_cases, 1)
+    results.append(Result(name, "success_rate_of_all_starts", rate, "%"))
+    return results
+
+
 def _run(scene, solver: str, seeds: int, prefix: str) -> tuple[list[Result], dict]:
     """Each action from ``seeds`` seeded starts: the figures, and the times (s) per action."""
     planner = MotionPlanner(scene, options=PlannerOptions(sco=ScoOptions(solver=solver)))
@@ -74,19 +99,15 @@ def _run(scene, solver: str, seeds: int, prefix: str) -> tuple[list[Result], dic
 
 
 def _run_spots(scene, seeds: int) -> list[Result]:
-    """The can picked from each spot class of each support, from seeded random free starts."""
-    planner = MotionPlanner(scene)
+    """The can picked from each spot class of each support, from seeded random free starts
+    (those where no grasp of the can is clear set aside, :mod:`benchmarks.graspability`)."""
+    planner, oracle = MotionPlanner(scene), GraspabilityOracle(scene)
     results = []
     for support in SUPPORTS:
         for kind in SPOT_CLASSES:
-            times, iterations = [], []
-            for seed in range(seeds):
-                elapsed, its = _plan(planner, make_pick_from_support(scene, support, kind, seed))
-                times.append(elapsed)
-                if its is not None:
-                    iterations.append(its)
+            cases = (make_pick_from_support(scene, support, kind, seed) for seed in range(seeds))
             name = f"motion_planner.pick_from.{support}.{kind}"
-            results += _summary(name, times, iterations, seeds)
+            results += _spot_cases(planner, oracle, name, cases)
     return results
 
 

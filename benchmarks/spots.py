@@ -1,7 +1,8 @@
 """Manipulation anywhere, in the kitchen: success rate and p50/p95 planning time per (action,
 spot class) from seeded random free starts, every door and drawer open. Picks from the open
 shelf (the coffee can), from the drawer (the tea box), and of the box from every support at a
-spot class drawn per start (centre, edge, corner); places into the shelf and into the drawer
+spot class drawn per start (centre, edge, corner), a failed pick counted only where some grasp
+is clear (:mod:`benchmarks.graspability`); places into the shelf and into the drawer
 from where a pick from a support ended (that pick told where the object goes next)."""
 
 from __future__ import annotations
@@ -11,7 +12,8 @@ import os
 import numpy as np
 
 from benchmarks.common import Result
-from benchmarks.motion import _plan, _summary
+from benchmarks.graspability import GraspabilityOracle
+from benchmarks.motion import _plan, _spot_cases, _summary
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
 from tests.harness.action_cases import (
@@ -43,15 +45,16 @@ def run() -> list[Result]:
     scene = load_scene("kitchen")
     planner = MotionPlanner(scene)
     results: list[Result] = []
+    oracle = GraspabilityOracle(scene)
     for kind, movable, holder in HOLDERS:
         cases = (make_pick_from(scene, movable, holder, kind, seed) for seed in range(SEEDS))
-        results += _cases(planner, f"kitchen.pick_from.{kind}", cases)
+        results += _spot_cases(planner, oracle, f"kitchen.pick_from.{kind}", cases)
     for support in SUPPORTS:
         cases = (
             make_pick_from(scene, "tea_box", support, SPOT_CLASSES[seed % 3], seed)
             for seed in range(KITCHEN_SEEDS)
         )
-        results += _cases(planner, f"kitchen.pick_box_from.{support}", cases)
+        results += _spot_cases(planner, oracle, f"kitchen.pick_box_from.{support}", cases)
     rng = np.random.default_rng(0)
     for kind, movable, holder in HOLDERS:
         starts, skipped = [], 0

@@ -221,11 +221,15 @@ def test_latest_takes_only_the_newest_sample_and_counts_an_invalid_one(client):
     time.sleep(0.2)
     for k in range(50):
         pub.put(Pose(position=[float(k), 0.0, 0.0]))
-    newest = wait_for(latest.take, 5, "a pose")
-    time.sleep(0.2)
-    later = latest.take()
-    newest = later or newest
-    assert newest.position[0] == 49.0
+    taken = [wait_for(latest.take, 5, "a pose").position[0]]
+    deadline = time.monotonic() + 5
+    while taken[-1] != 49.0:  # until the last one sent; each take the newest then waiting
+        assert time.monotonic() < deadline, f"the last pose never came: took {taken}"
+        time.sleep(0.05)
+        if (pose := latest.take()) is not None:
+            taken.append(pose.position[0])
+    assert taken == sorted(set(taken))  # never an older one after a newer
+    assert len(taken) < 10  # the 50 were sent at once: most were skipped, not queued
     assert latest.take() is None  # taken once
     client.session.put("smmp/test/pose", b"not json at all")
     time.sleep(0.2)

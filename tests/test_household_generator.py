@@ -64,6 +64,33 @@ def test_every_piece_stands_against_a_wall_facing_the_room():
             assert min(gaps) < 0.36, (seed, name, gaps)
 
 
+def test_a_box_in_a_side_opening_stands_end_on_to_it_so_a_hand_fits_across_it():
+    from services.core.grasp_kinds import opens_up
+
+    checked = 0
+    for seed in range(40):
+        household = generate_household(seed, HouseholdOptions(movables=(2, 4)))
+        scene = build_scene(household.scene)
+        world = World(scene, check_contacts=False)
+        facts = facts_of(scene, Tracker().update(world.ground_truth()))
+        for name in scene.movables:
+            holder = next(
+                (f.split()[2][:-1] for f in facts if f.startswith(f"(inside {name} ")), None
+            )
+            box = scene.objects[name].movable.half_box
+            if holder is None or box is None:
+                continue
+            opening = scene.objects[holder].container.opening
+            if opens_up(opening):
+                continue
+            out = world.poses[holder].rotation @ opening
+            long_axis = world.poses[name].rotation[:, int(np.argmax(box[:2]))]
+            # within 0.35 rad of the opening's normal, either end out
+            assert abs(float(long_axis @ out)) > np.cos(0.36), (seed, name, holder)
+            checked += 1
+    assert checked >= 3  # the draws put boxes in cabinets and shelves
+
+
 def test_options_bound_the_draws():
     options = HouseholdOptions(supports=(3, 3), movables=(2, 2), container_chance=1.0)
     for seed in range(5):

@@ -134,3 +134,23 @@ def test_facts_are_debounced(scene):
     changes = [rules.update(_run(world, tracker, 1)) for _ in range(5)]
     assert changes == [False, False, True, False, False]
     assert "(open cabinet)" in rules.facts and rules.version == 2
+
+
+def test_the_grasp_a_can_is_held_by_says_which_openings_it_can_pass(scene):
+    # the arm reaching down (the TCP's z towards the floor) or level, the can in the hand
+    from services.core.robot_model import load_robot
+
+    robot = load_robot()
+    world = World(scene, check_contacts=False)
+    state = Tracker().update(world.ground_truth())
+    state.robot.holding = "tea_can/tea_can"
+    by_approach = {}
+    for arm in ([0.0, -1.6, 2.0, -2.0, -1.57, 0.0], [0.0, -1.26, 2.34, -1.09, 1.17, -1.57]):
+        state.robot.arm = arm
+        z = robot.tcp_pose(robot.q_of(state.robot.base, arm)).rotation[2, 2]
+        by_approach[round(float(z), 1)] = facts_of(scene, state, robot=robot) - {
+            "(closed cabinet)",
+            "(holding tea_can)",
+        }
+    assert by_approach == {-1.0: {"(held-from-above tea_can)"}, 0.0: {"(held-from-side tea_can)"}}
+    assert not any("held-from" in f for f in facts_of(scene, state))  # no robot model: none

@@ -8,10 +8,10 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from schemas import AddPedestrian, MoveObject, RemovePedestrian, SetJoint
+from services.core.base_motion import integrate_base
 from services.core.ik import solve_ik
 from services.core.scene import load_scene
 from services.sim.interventions import apply_intervention
-from services.sim.kinematics import integrate_base
 from services.sim.world import Refused, World
 
 HANDLE_GRASP = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])  # tcp z into the door

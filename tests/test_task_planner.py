@@ -283,3 +283,59 @@ def test_an_open_shelf_is_always_open_and_needs_no_opening():
         "pick tea_can",
         "place tea_can desk",
     ]
+
+
+@pytest.fixture(scope="module")
+def kitchen_domain():
+    return VkcDomain(load_scene("kitchen"))
+
+
+KITCHEN_START = [
+    "(closed cabinet)",
+    "(closed drawer_unit)",
+    "(handempty)",
+    "(inside tea_can cabinet)",
+    "(inside coffee_can shelf)",
+    "(on tea_box desk)",
+    "(open shelf)",
+]
+
+
+@pytest.mark.parametrize(
+    ("can", "goal"),
+    [
+        # from the shelf (open at a side: taken from the side) into the drawer (from above)
+        ("coffee_can", ["(inside coffee_can drawer_unit)", "(closed drawer_unit)"]),
+        # from the cabinet (a side) to the open shelf (a side): no regrasp needed
+        ("tea_can", ["(inside tea_can shelf)", "(closed cabinet)"]),
+    ],
+)
+def test_a_can_changes_its_grasp_on_a_support_only_between_a_side_and_a_top(
+    kitchen_domain, can, goal
+):
+    plan = _plan(FastDownward(kitchen_domain.path), kitchen_domain, KITCHEN_START, goal)
+    assert plan is not None
+    picks = [i for i, step in enumerate(plan) if step == f"pick {can}"]
+    supports = ("tea_table", "desk", "counter")
+    if "drawer_unit" in goal[0]:
+        # held from the side, it cannot go down into the drawer: put on a support, picked again
+        assert len(picks) == 2
+        assert plan[picks[0] + 1].split()[-1] in supports
+        assert plan[picks[1] + 1] == f"place {can} drawer_unit"
+    else:
+        assert len(picks) == 1 and plan[picks[0] + 1] == f"place {can} shelf"
+
+
+def test_a_can_held_from_above_goes_into_a_side_opening_only_after_a_regrasp(kitchen_domain):
+    held = ["(closed cabinet)", "(open drawer_unit)", "(open shelf)", "(on tea_box desk)"]
+    held += ["(inside tea_can cabinet)", "(holding coffee_can)", "(held-from-above coffee_can)"]
+    plan = _plan(
+        FastDownward(kitchen_domain.path), kitchen_domain, held, ["(inside coffee_can shelf)"]
+    )
+    assert plan is not None and plan[0].split()[-1] in ("tea_table", "desk", "counter")
+    assert plan[-2:] == ["pick coffee_can", "place coffee_can shelf"]
+    # the same hold without the fact: straight in
+    plan = _plan(
+        FastDownward(kitchen_domain.path), kitchen_domain, held[:-1], ["(inside coffee_can shelf)"]
+    )
+    assert plan == ["place coffee_can shelf"]

@@ -5,7 +5,9 @@ supports and in the containers, and a rearrangement goal, all from one seed.
 Valid by construction: every piece stands against a wall with its front to the room, at least
 ``GAP`` from its neighbours and ``CORNER`` from the corners, so the robot can stand in front of
 each; the middle of the room is free; every movable stands at a free spot of its holder, clear
-of everything else (checked against the collision shapes, resampled otherwise); the result is
+of everything else (checked against the collision shapes, resampled otherwise), a box in a
+container open at a side near its front with its end to the opening (a hand fits only across
+its short side, and reaches in to its centre); the result is
 a :class:`SceneFile` (the format every scene file has) and loads as any scene does.
 """
 
@@ -17,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from services.core.grasp_kinds import opens_up
 from services.core.scene_file import SceneFile
 
 __all__ = ["GeneratedHousehold", "HouseholdOptions", "generate_household"]
@@ -305,12 +308,18 @@ def _draw(rng: np.random.Generator, o: HouseholdOptions) -> GeneratedHousehold |
             margin = movable.radius + 0.06
             if np.any(hi - lo[:2] < 2 * margin):
                 continue
-            xy = rng.uniform(lo[:2] + margin, hi - margin)
+            low, high = lo[:2] + margin, hi - margin
+            container = scene.objects[holder].container
+            if movable.half_box is not None and container is not None and link is None:
+                low, high = _front_of(low, high, container.opening)
+            xy = rng.uniform(low, high)
             frame = scene.objects[holder].container_frame(world.poses[holder], world.joints[holder])
             if link is None:
                 frame = world.poses[holder]
             position = frame.act(np.array([*xy, lo[2] + movable.half_height]))
             yaw = rng.uniform(-np.pi, np.pi) if movable.half_box is not None else 0.0
+            if movable.half_box is not None and container is not None:
+                yaw = _box_yaw_in(container.opening, frame, yaw)
             world.poses[name] = _pose(position, yaw)
             world._moved(name)
             if first_overlap(world, name) is None:
@@ -324,6 +333,41 @@ def _draw(rng: np.random.Generator, o: HouseholdOptions) -> GeneratedHousehold |
             return None
     goal = _goal(scene, where, rng, o)
     return GeneratedHousehold(SceneFile.model_validate(spec), goal)
+
+
+BOX_YAW_SPREAD = 0.35  # rad a box in a side opening turns off square to it
+# m of depth behind the frontmost spot where a box in a side opening may stand: the hand closes
+# across it at its centre, so it reaches in half the box's length further than to a can
+BOX_FRONT_DEPTH = 0.05
+
+
+def _front_of(low: np.ndarray, high: np.ndarray, opening: np.ndarray):
+    """The spots of [low, high] (m, the holder's frame) within ``BOX_FRONT_DEPTH`` of its
+    front, for a container opening at a side along ``opening``; all of them for one open at the
+    top."""
+    if opens_up(opening):
+        return low, high
+    low, high = low.copy(), high.copy()
+    axis = int(np.argmax(np.abs(opening[:2])))
+    if opening[axis] > 0:
+        low[axis] = max(low[axis], high[axis] - BOX_FRONT_DEPTH)
+    else:
+        high[axis] = min(high[axis], low[axis] + BOX_FRONT_DEPTH)
+    return low, high
+
+
+def _box_yaw_in(opening: np.ndarray, frame, draw: float) -> float:
+    """The yaw (rad) of a box inside a container opening at ``opening`` (its frame ``frame``)
+    from a uniform ``draw`` in [-pi, pi): any yaw in a container open at the top; in one open at
+    a side, its long axis out through the opening (within ``BOX_YAW_SPREAD``, either end out),
+    so that a hand coming in meets an end face and closes across the short side (the long one
+    is wider than a gripper opens)."""
+    if opens_up(opening):
+        return draw
+    out = frame.rotation @ np.asarray(opening, float)
+    end = 0.0 if draw < 0.0 else np.pi
+    spread = BOX_YAW_SPREAD * (2.0 * abs(draw) / np.pi - 1.0)
+    return float(np.arctan2(out[1], out[0]) + end + spread)
 
 
 def _pose(position: np.ndarray, yaw: float):

@@ -29,6 +29,7 @@ __all__ = [
     "arm_base",
     "base_placements",
     "find_goal",
+    "goal_mask",
 ]
 
 # Elbow-up postures that reach forward (rad); the goal IK starts from these.
@@ -63,7 +64,8 @@ class GoalConfig:
     label: str
 
 
-def _mask(goal: FrameGoal) -> np.ndarray:
+def goal_mask(goal: FrameGoal) -> np.ndarray:
+    """The task-space components (x, y, z, rx, ry, rz) that ``goal`` constrains."""
     if goal.orientation == "full":
         return np.ones(6, bool)
     if goal.orientation == "upright":
@@ -81,13 +83,15 @@ def base_placements(
     keep: int = 12,
     reach: tuple[float, float] = DEFAULT_ANNULUS,
     cone: float = 1.2,
+    heading_spread: float = 0.35,
 ) -> list[np.ndarray]:
     """Base poses [x, y, theta] from which the arm can reach ``target``, best first.
 
     Samples the arm base in an annulus (``reach``, m) around the target, within ``cone`` rad of
     the direction the approach comes from (all around for an approach from above: any side
-    will do, the robot's own side first), heading at the target; keeps those whose base spheres
-    clear the scene, and ranks them by how far the base must travel and turn to get there.
+    will do, the robot's own side first), heading at the target within ``heading_spread`` rad;
+    keeps those whose base spheres clear the scene, and ranks them by how far the base must
+    travel and turn to get there.
     """
     p = target.translation[:2]
     a = np.asarray(approach[:2], float)
@@ -103,7 +107,7 @@ def base_placements(
         radius = rng.uniform(*reach)
         mount = p + radius * np.array([np.cos(angle), np.sin(angle)])
         heading = float(np.arctan2(p[1] - mount[1], p[0] - mount[0]))
-        heading += rng.uniform(-0.35, 0.35)
+        heading += rng.uniform(-heading_spread, heading_spread)
         center = mount - ARM_MOUNT_X * np.array([np.cos(heading), np.sin(heading)])
         x[:3] = [center[0], center[1], heading]
         if collisions.base_clearance(x) < 0.0:
@@ -180,7 +184,14 @@ def find_goal(
         for i, v in fixed.items():
             q0[i] = v
         res = solve_ik(
-            vkc.model, vkc.ik_data, final.frame, final.target, q0, IK_OPTIONS, active, _mask(final)
+            vkc.model,
+            vkc.ik_data,
+            final.frame,
+            final.target,
+            q0,
+            IK_OPTIONS,
+            active,
+            goal_mask(final),
         )
         if not res.success:
             continue
@@ -195,7 +206,7 @@ def find_goal(
                 x_goal,
                 IK_OPTIONS,
                 active_arm,
-                _mask(pre),
+                goal_mask(pre),
             )
             if not pre_res.success:
                 continue

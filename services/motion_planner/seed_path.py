@@ -56,6 +56,14 @@ class SeedOptions:
     door_step: float = 0.06  # rad of door per waypoint
     door_waypoints: tuple[int, int] = (8, 40)  # at least, at most along the door's arc
     wall_backoff: float = 0.3  # m the base steps away from the nearest wall before tucking
+    # where no base placement of the first draw has a clear goal IK: a second, wider draw, out
+    # to the arm's whole reach and with the base turned further from the target (the shoulder
+    # reaches sideways: square to a desk's end, beside its corner, where facing the object
+    # would put the base's corner into the desk)
+    wide_reach: tuple[float, float] = (0.3, 1.0)  # m from the arm's base, cut by the map
+    wide_heading_spread: float = 0.9  # rad off the direction of the target
+    wide_samples: int = 800  # 0.3 ms each: a spot in a corner has about 1 free in 200
+    wide_keep: int = 24
 
 
 @dataclass(frozen=True)
@@ -102,13 +110,27 @@ def seed_path(
     """
     final, pre = goal.final[0], goal.pre[0]
     assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
-    annulus = DEFAULT_ANNULUS
+    annulus, wide = DEFAULT_ANNULUS, options.wide_reach
     tcp_goal = _tcp_goal(vkc, final)
     if reach is not None and tcp_goal is not None:
-        pitch = approach_pitch(tcp_goal.rotation[:, 2])
-        annulus = reach.annulus(pitch, float(tcp_goal.translation[2]))
+        pitch, height = approach_pitch(tcp_goal.rotation[:, 2]), float(tcp_goal.translation[2])
+        annulus = reach.annulus(pitch, height)
+        wide = reach.annulus(pitch, height, within=options.wide_reach)
     bases = base_placements(final.target, approach, keys0[-1], collisions, rng, reach=annulus)
     found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
+    if found is None:
+        bases = base_placements(
+            final.target,
+            approach,
+            keys0[-1],
+            collisions,
+            rng,
+            samples=options.wide_samples,
+            keep=options.wide_keep,
+            reach=wide,
+            heading_spread=options.wide_heading_spread,
+        )
+        found = find_goal(vkc, final, pre, keys0[-1], collisions, bases, max_tries=2 * len(bases))
     if found is None:
         return None
     path = plan_base_path(collisions.scene, bounds, keys0[-1][:2], found.x_pre[:2])

@@ -22,6 +22,7 @@ import numpy as np
 import pinocchio as pin
 
 from schemas import TrackedState, Trajectory
+from services.core.base_motion import integrate_base
 from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
@@ -44,15 +45,6 @@ LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the refere
 # late ticks in a row that hold a led door's last command before braking: held, the hand moves
 # along the arc's tangent (0.6 mm off a 0.45 m arc after 0.15 s at 0.3 m/s)
 LED_HOLD_TICKS = 3
-
-
-def _base_after(base: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
-    """The base's pose [x, y, theta] after ``dt`` s at the base-frame ``twist`` (Eq. 1, one
-    Euler step as in the OCP)."""
-    c, s = np.cos(base[2]), np.sin(base[2])
-    return base + dt * np.array(
-        [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], twist[2]]
-    )
 
 
 @dataclass
@@ -282,35 +274,18 @@ class Controller:
         peds = predict_pedestrians(
             state.pedestrians, states[0], times - times[0], self.opts.max_pedestrians
         )
+        people = peds[:, peds[0, :, 0] < 1e2]  # the slots in use
+        if people.shape[1] == 0:
+            return None
         if base_only:
-            centres = []
-            for s in self.robot.spheres:
-                if s.link != "base_link":
-                    continue
-                c, sn = np.cos(states[:, 2]), np.sin(states[:, 2])
-                centres.append(
-                    np.stack(
-                        [
-                            states[:, 0] + c * s.center[0] - sn * s.center[1],
-                            states[:, 1] + sn * s.center[0] + c * s.center[1],
-                        ],
-                        axis=1,
-                    )
-                )
-            xy = np.stack(centres, axis=2)  # (T, 2, n)
-            radii = np.array([s.radius for s in self.robot.spheres if s.link == "base_link"])
-        else:
-            pts = np.array(self._spheres(states[:, :ROBOT_DOF].T))  # (3, T*n)
-            n = len(self.robot.spheres)
-            xy = pts[:2].reshape(2, len(times), n).transpose(1, 0, 2)
-            radii = self.robot.sphere_radii
-        best = np.inf
-        for j in range(peds.shape[1]):
-            if peds[0, j, 0] >= 1e2:
-                continue
-            d = np.linalg.norm(xy - peds[:, j, :2, None], axis=1) - radii - peds[:, j, 2:3]
-            best = min(best, float(d.min()))
-        return None if not np.isfinite(best) else best
+            return float(self._base_body.gaps(states[:, :2], states[:, 2], people).min())
+        pts = np.array(self._spheres(states[:, :ROBOT_DOF].T))  # (3, T*n)
+        n = len(self.robot.spheres)
+        xy = pts[:2].reshape(2, len(times), n).transpose(1, 0, 2)  # (T, 2, n)
+        d = np.hypot(
+            xy[:, 0, :, None] - people[:, None, :, 0], xy[:, 1, :, None] - people[:, None, :, 1]
+        )  # (T, spheres, people)
+        return float((d - self.robot.sphere_radii[:, None] - people[:, None, :, 2]).min())
 
     def replay(self) -> PlanReplay:
         """What to command while a solve is late, as a copy: replaying it never touches this
@@ -378,7 +353,9 @@ class Controller:
         lim = self.opts.limits(act.linear)
         # a fallback replays a held command: the arm follows the base as that command moves it
         base_next = (
-            res.states[1, :3] if not out.fallback else _base_after(world.z[:3], u[:3], self.opts.dt)
+            res.states[1, :3]
+            if not out.fallback
+            else integrate_base(world.z[:3], u[:3], self.opts.dt)
         )
         arm = follow_arm(
             self.robot,

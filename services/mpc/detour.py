@@ -56,15 +56,16 @@ class BaseBody:
 
     def gaps(self, base: np.ndarray, heading: float | np.ndarray, people: np.ndarray):
         """The nearest sphere-to-person-surface distance (m) of a base at ``base`` (..., 2)
-        with ``heading`` (rad) to each person (count, 3): shape (..., count)."""
+        with ``heading`` (rad, ...) to each person, people (..., count, 3: x, y, radius)
+        broadcast against the base's leading axes: shape (..., count)."""
+        heading = np.asarray(heading, float)[..., None]
         c, s = np.cos(heading), np.sin(heading)
-        best = None
-        for (ox, oy), r in zip(self.centres, self.radii, strict=True):
-            x = base[..., 0] + c * ox - s * oy
-            y = base[..., 1] + s * ox + c * oy
-            d = np.hypot(x[..., None] - people[:, 0], y[..., None] - people[:, 1]) - r
-            best = d if best is None else np.minimum(best, d)
-        return best - people[:, 2]
+        ox, oy = self.centres[:, 0], self.centres[:, 1]
+        x = base[..., 0:1] + c * ox - s * oy  # (..., spheres)
+        y = base[..., 1:2] + s * ox + c * oy
+        px, py = people[..., None, :, 0], people[..., None, :, 1]  # (..., 1, count)
+        d = np.hypot(x[..., :, None] - px, y[..., :, None] - py) - self.radii[:, None]
+        return (d - people[..., None, :, 2]).min(axis=-2)
 
     def stamp(self, heading: float, reach: float, cell: float) -> np.ndarray:
         """The cells (2K + 1, 2K + 1) about a person's cell where a base centre with
@@ -107,13 +108,7 @@ def conflicts(base_ref: np.ndarray, people: np.ndarray, body: BaseBody, trigger:
     """Does the reference's base path (K, 3: x, y, heading) bring a base sphere within
     ``trigger`` (m) of a person's surface, people (K, count, 3) predicted as x, y, radius
     per stage?"""
-    c, s = np.cos(base_ref[:, 2:3]), np.sin(base_ref[:, 2:3])
-    ox, oy = body.centres[:, 0], body.centres[:, 1]
-    x = base_ref[:, 0:1] + c * ox - s * oy  # (K, n) sphere centres
-    y = base_ref[:, 1:2] + s * ox + c * oy
-    d = np.hypot(x[:, :, None] - people[:, None, :, 0], y[:, :, None] - people[:, None, :, 1])
-    gaps = d - body.radii[None, :, None] - people[:, None, :, 2]
-    return bool(gaps.min() < trigger)
+    return bool(body.gaps(base_ref[:, :2], base_ref[:, 2], people).min() < trigger)
 
 
 def detour(

@@ -1,8 +1,7 @@
-"""Base kinematics of Eq. 1, the clamping of velocity commands, and the acceleration bound.
+"""The clamping of velocity commands and the acceleration bound; the base's motion (Eq. 1,
+:func:`services.core.base_motion.integrate_base`) is re-exported here for the simulator.
 
-The base command [vx, vy, wz] is in the base frame. Over a step of constant command the exact
-motion is the exponential map of se(2), so the integration below has no discretisation error:
-composing steps equals integrating the whole interval at once.
+The base command [vx, vy, wz] is in the base frame.
 """
 
 from __future__ import annotations
@@ -11,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from services.core.base_motion import integrate_base
 from services.core.table1 import TABLE_I
 
 __all__ = ["CommandLimits", "clamp_command", "integrate_base", "ramp_towards"]
@@ -39,19 +39,6 @@ class CommandLimits:
             + [self.angular_acceleration]
             + [self.arm_acceleration] * 6
         )
-
-
-def integrate_base(pose: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
-    """World pose [x, y, theta] after ``dt`` s of constant base-frame twist [vx, vy, wz]."""
-    x, y, theta = pose
-    vx, vy, w = twist
-    if abs(w) < 1e-9:
-        c, s = np.cos(theta), np.sin(theta)
-        return np.array([x + (c * vx - s * vy) * dt, y + (s * vx + c * vy) * dt, theta])
-    t1 = theta + w * dt
-    int_cos = (np.sin(t1) - np.sin(theta)) / w
-    int_sin = (np.cos(theta) - np.cos(t1)) / w
-    return np.array([x + vx * int_cos - vy * int_sin, y + vx * int_sin + vy * int_cos, t1])
 
 
 def clamp_command(

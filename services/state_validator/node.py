@@ -9,6 +9,7 @@ import time
 from schemas import FactSet, FactsQuery, TrackedState
 from services import topics
 from services.bus import Responder
+from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.node import Node, on_bus_thread
 from services.state_validator.rules import FactRules
@@ -23,7 +24,9 @@ class StateValidatorNode(Node):
     description = "Geometric rules from tracked poses to PDDL facts."
 
     def setup(self) -> None:
-        self.rules = FactRules(load_scene(self.settings.scene))
+        scene = load_scene(self.settings.scene)
+        robot = load_robot(scene.robot.urdf, scene.robot.spheres)
+        self.rules = FactRules(scene, robot=robot)
         self.pub = self.publisher(topics.FACTS)
         self.stamp = 0.0
         self.lock = threading.Lock()

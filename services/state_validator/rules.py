@@ -6,7 +6,9 @@
 - ``(open a)`` / ``(closed a)``: a's joint above ``open_above`` / below ``closed_below``
   (in between, neither: a door ajar is not open enough to reach through); a container with
   no door (not articulated: an open shelf, a bin) is always open;
-- ``(holding o)``: o is attached to the gripper (a held object is on or inside nothing).
+- ``(holding o)``: o is attached to the gripper (a held object is on or inside nothing);
+  ``(held-from-above o)`` / ``(held-from-side o)``: the openings its grasp cannot pass, from
+  the TCP's approach axis at the tracked configuration (``services.core.grasp_kinds``);
 Facts change only after holding for ``debounce`` consecutive frames, so that measurement noise
 at a threshold does not make them flicker.
 """
@@ -18,6 +20,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from schemas import TrackedState
+from services.core.grasp_kinds import held_facts
+from services.core.robot_model import RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 
@@ -31,8 +35,14 @@ class RuleOptions:
     debounce: int = 3  # frames
 
 
-def facts_of(scene: Scene, state: TrackedState, options: RuleOptions | None = None) -> set[str]:
-    """The facts that hold in ``state`` by the rules above (no debouncing)."""
+def facts_of(
+    scene: Scene,
+    state: TrackedState,
+    options: RuleOptions | None = None,
+    robot: RobotModel | None = None,
+) -> set[str]:
+    """The facts that hold in ``state`` by the rules above (no debouncing); without ``robot``
+    no held-from facts."""
     o = options or RuleOptions()
     poses = {t.name: pose_to_se3(t.pose.position, t.pose.orientation) for t in state.objects}
     joints = {t.name: t.joints for t in state.objects}
@@ -40,6 +50,9 @@ def facts_of(scene: Scene, state: TrackedState, options: RuleOptions | None = No
     held = state.robot.holding.split("/", 1)[0] if state.robot.holding else None
     if held is not None:
         facts.add(f"(holding {held})")
+        if robot is not None and scene.objects[held].movable is not None:
+            q = robot.q_of(state.robot.base, state.robot.arm)
+            facts |= held_facts(held, robot.tcp_pose(q).rotation[:, 2])
     else:
         facts.add("(handempty)")
     for name, obj in scene.objects.items():
@@ -82,6 +95,7 @@ class FactRules:
 
     scene: Scene
     options: RuleOptions = field(default_factory=RuleOptions)
+    robot: RobotModel | None = None  # for the held-from facts
 
     def __post_init__(self) -> None:
         self.facts: set[str] = set()
@@ -98,7 +112,7 @@ class FactRules:
     def update(self, state: TrackedState) -> bool:
         """Feed a frame; True when the published facts changed."""
         self.stale = sorted(t.name for t in state.objects if t.stale)
-        now = facts_of(self.scene, state, self.options)
+        now = facts_of(self.scene, state, self.options, self.robot)
         if now == self.facts:
             self._candidate, self._count = None, 0
             return False

@@ -12,12 +12,22 @@ from pathlib import Path
 from schemas import parse_fact
 from services.assets import pddl_dir
 from services.core.goals import GOAL_PREDICATES, GoalError, check_fact, check_goal
+from services.core.grasp_kinds import opening_fact
 from services.core.scene import Scene
 
 __all__ = ["DOMAIN_PATH", "GOAL_PREDICATES", "GoalError", "VkcDomain"]
 
 DOMAIN_PATH = pddl_dir() / "vkc_domain.pddl"
-STATE_PREDICATES = {"on", "inside", "open", "closed", "holding", "handempty"}
+STATE_PREDICATES = {
+    "on",
+    "inside",
+    "open",
+    "closed",
+    "holding",
+    "handempty",
+    "held-from-above",
+    "held-from-side",
+}
 POSES = {"open_pose", "closed_pose"}
 
 
@@ -45,6 +55,7 @@ class VkcDomain:
                 out.append(f"(support {name})")
             if obj.container is not None:
                 out.append(f"(container {name})")
+                out.append(opening_fact(name, obj.container.opening))
         return out
 
     def check_fact(self, fact: str) -> tuple[str, tuple[str, ...]]:

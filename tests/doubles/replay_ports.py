@@ -70,7 +70,7 @@ class ReplayPorts:
         return world_from_tracked(self._tracked())
 
     def facts(self, min_stamp: float) -> FactSet:
-        facts = sorted(facts_of(self.scene, self._tracked()))
+        facts = sorted(facts_of(self.scene, self._tracked(), robot=self.planner.robot))
         return FactSet(stamp=self.sim.time, version=len(self.events), facts=facts)
 
     def plan_motion(self, request: MotionPlanRequest) -> MotionPlanReply:

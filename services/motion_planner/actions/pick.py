@@ -10,6 +10,7 @@ import numpy as np
 import pinocchio as pin
 
 from services.core.collision import bounding_radius
+from services.core.grasp_kinds import fits_opening
 from services.core.robot_model import RobotModel
 from services.core.scene import CollisionShape, Scene, SceneObject
 from services.motion_planner.collisions import CollisionModel
@@ -50,9 +51,10 @@ def pick_problem(
     snap: WorldSnapshot,
     then_target: str | None = None,
 ) -> PlanProblem:
-    """The pick of ``name``: ``max_candidates`` of its grasps, those that suit its next place
-    at ``then_target`` (if given) first, then those that leave the hand room (at the grasp and
-    the pre-grasp), then by how well they face the robot (and, inside a container, how squarely
+    """The pick of ``name``: ``max_candidates`` of its grasps, those whose hand is in collision
+    at the grasp or the pre-grasp last, those that suit its next place at ``then_target`` (if
+    given) first, then those that leave the hand room (at the grasp and the pre-grasp), then
+    by how well they face the robot (and, inside a container, how squarely
     they come in through its opening)."""
     if snap.holding is not None:
         raise PlanFailure("invalid_request", f"the gripper already holds {snap.holding}")
@@ -91,19 +93,23 @@ def pick_problem(
 
     suits = place_suitability(scene, then_target)
 
-    def rank(g: pin.SE3) -> tuple[int, int, float]:
+    def rank(g: pin.SE3) -> tuple[bool, int, int, float]:
         tcp = link_pose * g
         pre = tcp * pin.SE3(np.eye(3), np.array([0, 0, -APPROACH_DISTANCE]))
         # the tiers ask only whether the hand clears ``room``: nearer pairs decide
         clear = min(hand.clearance(tcp, near, room)[0], hand.clearance(pre, near, room)[0])
         tier = 0 if clear >= room else 1 if clear >= 0.0 else 2
+        # a hand in collision at its grasp comes last even if it suits the next place: a can
+        # in a drawer is taken from above (and regrasped on a support) for a cabinet
+        last = tier == 2
         unsuited = 0 if suits(tcp.rotation[:, 2]) else 1
         horizontal = _horizontal(tcp.rotation[:, 2])
         if horizontal is None:  # from above: the robot may stand anywhere around it
-            return unsuited, tier, 0.0
+            return last, unsuited, tier, 0.0
         if into is not None:  # in a cabinet, come in through its opening
-            return unsuited, tier, -float(horizontal @ into) * 10 - float(horizontal @ toward)
-        return unsuited, tier, -float(horizontal @ toward)
+            facing = -float(horizontal @ into) * 10 - float(horizontal @ toward)
+            return last, unsuited, tier, facing
+        return last, unsuited, tier, -float(horizontal @ toward)
 
     goals, approach = [], []
     for grasp in sorted(grasps, key=rank)[: options.max_candidates]:
@@ -133,12 +139,6 @@ def pick_problem(
 HAND_RANGE = 0.6  # m: farther from the grasped point than this, nothing reaches the hand
 
 
-# the steepest approach that still counts as from the side, and the least steep from above:
-# sin of the angle below horizontal (SIDE_PITCHES' 0.45 rad is side, 0.9 rad is steep)
-SIDE_BELOW = 0.5
-STEEP_ABOVE = 0.7
-
-
 def place_suitability(scene: Scene, target: str | None) -> Callable[[np.ndarray], bool]:
     """Whether a grasp's approach (world unit vector, the TCP's z) suits placing the object in
     or on ``target``: into a container open at the top (a drawer, a bin) the hand comes from
@@ -147,9 +147,8 @@ def place_suitability(scene: Scene, target: str | None) -> Callable[[np.ndarray]
     dest = scene.objects.get(target) if target else None
     if dest is None or dest.container is None or dest.support is not None:
         return lambda approach: True
-    if abs(dest.container.opening[2]) > 0.5:
-        return lambda approach: float(approach[2]) < -STEEP_ABOVE
-    return lambda approach: float(approach[2]) > -SIDE_BELOW
+    opening = dest.container.opening
+    return lambda approach: fits_opening(approach, opening)
 
 
 def bar_axis(obj: SceneObject, link: str) -> np.ndarray:
