@@ -154,3 +154,6 @@ def test_the_grasp_a_can_is_held_by_says_which_openings_it_can_pass(scene):
         }
     assert by_approach == {-1.0: {"(held-from-above tea_can)"}, 0.0: {"(held-from-side tea_can)"}}
     assert not any("held-from" in f for f in facts_of(scene, state))  # no robot model: none
+    state.robot.holding = "ghost/ghost"  # a name the scene does not know: held, nothing more
+    facts = facts_of(scene, state, robot=robot)
+    assert facts == {"(closed cabinet)", "(holding ghost)", "(inside tea_can cabinet)"}

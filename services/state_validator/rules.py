@@ -50,7 +50,8 @@ def facts_of(
     held = state.robot.holding.split("/", 1)[0] if state.robot.holding else None
     if held is not None:
         facts.add(f"(holding {held})")
-        if robot is not None and scene.objects[held].movable is not None:
+        held_obj = scene.objects.get(held)
+        if robot is not None and held_obj is not None and held_obj.movable is not None:
             q = robot.q_of(state.robot.base, state.robot.arm)
             facts |= held_facts(held, robot.tcp_pose(q).rotation[:, 2])
     else:
