@@ -41,7 +41,7 @@ bench: $(STAMP)
 
 # the kitchen's spot classes and the pedestrian encounters at 50 starts each (about 20 min more)
 bench-full: $(STAMP)
-	SMMP_BENCH_KITCHEN_SEEDS=50 SMMP_BENCH_ENCOUNTERS=50 SMMP_BENCH_HOUSEHOLDS=20 $(PY) -m benchmarks
+	SMMP_BENCH_KITCHEN_SEEDS=50 SMMP_BENCH_ENCOUNTERS=50 $(PY) -m benchmarks
 
 # secrets from the environment or deploy/.env (deploy/.env.example lists them)
 up:

@@ -1,13 +1,18 @@
 """Generated households (``services.core.household_generator``), each with a random
 rearrangement goal of 2-4 objects, through the real executive (Fast Downward), motion planner
 and MPC in one process over the simulator (``tests.harness.in_process``): the goals' success
-rate, the wall time per goal, and the contacts the simulator reported."""
+rate, the wall time per goal, and the contacts the simulator reported.
+
+The goals run ``SMMP_BENCH_WORKERS`` at a time (2: one per core of the bench machine), each in
+its own process, so a goal's wall time is measured beside another goal's."""
 
 from __future__ import annotations
 
 import os
 import time
 import uuid
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing import get_context
 
 from benchmarks.common import Result, percentiles
 from schemas import GoalState, GoalStatus
@@ -18,7 +23,8 @@ from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
 from tests.harness.in_process import InProcessPorts
 
-HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "5"))  # 20 in `make bench-full`
+HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "20"))
+WORKERS = int(os.environ.get("SMMP_BENCH_WORKERS", "2"))
 OPTIONS = HouseholdOptions(movables=(2, 4))
 
 
@@ -42,20 +48,31 @@ def run_household(seed: int) -> tuple[GoalStatus, float, list[str], list[str]]:
     return status, time.perf_counter() - start, ports.contacts, household.goal
 
 
+def _run_in_worker(seed: int) -> tuple[int, GoalState, str | None, float, int, list[str], int]:
+    """``run_household`` in a worker process, its answer as plain values."""
+    from services.core.threads import single_threaded_numerics
+
+    single_threaded_numerics()
+    status, wall, contacts, goal = run_household(seed)
+    return seed, status.status, status.reason, wall, len(contacts), goal, len(status.plans)
+
+
 def run() -> list[Result]:
     succeeded, walls, contact_goals = 0, [], 0
-    for seed in range(HOUSEHOLDS):
-        status, wall, contacts, goal = run_household(seed)
-        ok = status.status is GoalState.succeeded
-        succeeded += ok
-        walls.append(wall)
-        contact_goals += bool(contacts)
-        why = "" if ok else f": {status.reason}"
-        print(
-            f"    household {seed}: {status.status.value} in {wall:.0f} s, {' '.join(goal)}, "
-            f"{len(status.plans)} plan(s), {len(contacts)} contact step(s){why}",
-            flush=True,
-        )
+    with ProcessPoolExecutor(WORKERS, mp_context=get_context("spawn")) as pool:
+        futures = [pool.submit(_run_in_worker, seed) for seed in range(HOUSEHOLDS)]
+        for future in as_completed(futures):
+            seed, state, reason, wall, contacts, goal, plans = future.result()
+            ok = state is GoalState.succeeded
+            succeeded += ok
+            walls.append(wall)
+            contact_goals += bool(contacts)
+            why = "" if ok else f": {reason}"
+            print(
+                f"    household {seed}: {state.value} in {wall:.0f} s, {' '.join(goal)}, "
+                f"{plans} plan(s), {contacts} contact step(s){why}",
+                flush=True,
+            )
     p50, p95 = percentiles(walls, 50, 95)
     name = "households"
     return [
@@ -64,4 +81,5 @@ def run() -> list[Result]:
         Result(name, "wall_time_p95", p95, "s"),
         Result(name, "goals_with_contacts", float(contact_goals), "1"),
         Result(name, "households", float(HOUSEHOLDS), "1"),
+        Result(name, "goals_at_a_time", float(WORKERS), "1"),
     ]

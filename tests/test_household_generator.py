@@ -170,3 +170,67 @@ def test_the_plan_does_not_depend_on_how_fast_the_machine_is(monkeypatch):
     assert slow.attempts == here.attempts
     assert slow.sco.qp_solves == here.sco.qp_solves
     np.testing.assert_allclose(slow.waypoints, here.waypoints)
+
+
+def test_the_base_has_room_in_front_of_each_door_and_drawer_opened():
+    """With its door or drawer open, every articulated piece has a base pose facing it (its
+    centre 0.5-1.3 m out, anywhere along its width) whose collision spheres, the base as the
+    motion planner and the MPC model it, keep 10 cm from everything (coal, sphere by shape).
+    Generated household 16 had its cabinet 0.4 m across the corner from the counter on the
+    next wall: with the door open no base pose in front of it kept these spheres off the door
+    and the counter (-7 mm at best), and its goal failed on every candidate."""
+    from services.core.household_generator import CONTAINERS
+    from services.core.robot_model import load_robot
+
+    robot = load_robot()
+    checked = 0
+    for seed in range(24):
+        household = generate_household(seed, HouseholdOptions(movables=(2, 4)))
+        scene = build_scene(household.scene)
+        for name, obj in scene.objects.items():
+            if obj.articulated is None:
+                continue
+            world = World(scene, check_contacts=False)
+            world.set_joint(name, obj.articulated.joint, obj.articulated.open)
+            shapes = world.shapes()
+            piece, pose = CONTAINERS[name], world.poses[name]
+            normal = pose.rotation[:2, :2] @ np.array(piece.front)
+            front = pose.translation[:2] + normal * piece.depth / 2
+            along = np.array([-normal[1], normal[0]])
+            heading = float(np.arctan2(-normal[1], -normal[0]))
+
+            best = max(
+                _base_room(
+                    robot,
+                    np.array([*(front + normal * out + along * side), heading]),
+                    world.arm,
+                    shapes,
+                )
+                for out in np.arange(0.5, 1.31, 0.1)
+                for side in np.linspace(-piece.width / 2, piece.width / 2, 5)
+            )
+            assert best >= 0.1, (seed, name, best)
+            checked += 1
+    assert checked >= 10
+
+
+def _base_room(robot, base: np.ndarray, arm: np.ndarray, shapes) -> float:
+    """The smallest distance (m) from the base's collision spheres at ``base`` (x, y, yaw) to
+    any of ``shapes``."""
+    import coal
+    import pinocchio as pin
+
+    from services.core.collision import pair_distance
+
+    robot.forward(np.array([*base, *arm]))
+    return min(
+        pair_distance(
+            coal.Sphere(s.radius),
+            pin.SE3(np.eye(3), robot.data.oMf[s.frame_id].act(np.array(s.center))),
+            shape.shape,
+            shape.placement,
+        ).distance
+        for s in robot.spheres
+        if s.link == "base_link"
+        for shape in shapes
+    )

@@ -52,11 +52,15 @@ def fits_opening(approach: np.ndarray, opening: np.ndarray) -> bool:
     return float(approach[2]) > -SIDE_BELOW
 
 
+_SIDE_OPENING = np.array([1.0, 0.0, 0.0])
+_TOP_OPENING = np.array([0.0, 0.0, 1.0])
+
+
 def held_facts(name: str, approach: np.ndarray) -> set[str]:
     """The facts of holding ``name`` by a grasp with ``approach``: what it cannot pass."""
     facts = set()
-    if float(approach[2]) <= -SIDE_BELOW:
+    if not fits_opening(approach, _SIDE_OPENING):
         facts.add(f"(held-from-above {name})")
-    if float(approach[2]) >= -STEEP_ABOVE:
+    if not fits_opening(approach, _TOP_OPENING):
         facts.add(f"(held-from-side {name})")
     return facts

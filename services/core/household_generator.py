@@ -3,17 +3,20 @@ doors and a chest with a drawer against its walls, 1-4 movables (cans and boxes)
 supports and in the containers, and a rearrangement goal, all from one seed.
 
 Valid by construction: every piece stands against a wall with its front to the room, at least
-``GAP`` from its neighbours and ``CORNER`` from the corners, so the robot can stand in front of
-each; the middle of the room is free; every movable stands at a free spot of its holder, clear
-of everything else (checked against the collision shapes, resampled otherwise), a box in a
-container open at a side near its front with its end to the opening (a hand fits only across
-its short side, and reaches in to its centre); the result is
-a :class:`SceneFile` (the format every scene file has) and loads as any scene does.
+``GAP`` from its neighbours and ``CORNER`` from the corners, and with its door or drawer open
+the base has room to stand in front of it, facing it (checked on the floor's clearance against
+the base's spheres: a piece on the next wall across a corner, or a neighbour's open door, can
+close that room); the middle of the room is free; every movable stands at a free spot of its
+holder, clear of everything else (checked against the collision shapes, resampled otherwise),
+a box in a container open at a side near its front with its end to the opening (a hand fits
+only across its short side, and reaches in to its centre); the result is a :class:`SceneFile`
+(the format every scene file has) and loads as any scene does.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +34,11 @@ WALL_CLEARANCE = 0.03  # m between a piece's back and the wall's face
 # arm's reach from the side)
 LOWEST_SPOT = 0.3
 HALF_PI = float(np.pi / 2)
+# m between the base's spheres and any piece, wall or open part where the robot stands in front
+# of a piece: the room the arm needs beside the base as it reaches in (a cabinet's, alone in
+# its corner, is 0.2 m)
+STAND_CLEARANCE = 0.1
+STAND_RANGE = (0.45, 1.3)  # m from a piece's front to the base's centre, a drawer pulled out
 
 
 @dataclass(frozen=True)
@@ -295,6 +303,9 @@ def _draw(rng: np.random.Generator, o: HouseholdOptions) -> GeneratedHousehold |
     }
     scene = build_scene(SceneFile.model_validate(spec))
     world = World(scene, check_contacts=False)
+    grids: dict[str | None, object] = {}  # the floor's clearance, by the piece opened
+    if not all(_room_to_stand(scene, world, p, grids) for p in placed):
+        return None
     where: dict[str, str] = {}
     for obj in [o_ for o_ in objects if "movable" in o_]:
         name = obj["name"]
@@ -333,6 +344,49 @@ def _draw(rng: np.random.Generator, o: HouseholdOptions) -> GeneratedHousehold |
             return None
     goal = _goal(scene, where, rng, o)
     return GeneratedHousehold(SceneFile.model_validate(spec), goal)
+
+
+def _room_to_stand(
+    scene, world, placed: tuple[str, _Piece, np.ndarray, float], grids: dict
+) -> bool:
+    """Whether the base can stand facing piece ``placed``'s front, its centre ``STAND_RANGE``
+    out and anywhere along the piece's width, every base sphere ``STAND_CLEARANCE`` clear of
+    the floor's obstacles with the piece's own door or drawer open (the others as in the
+    scene); ``grids`` caches the floor's clearance by the piece opened."""
+    from services.core.clearance_grid import ClearanceGrid
+
+    name, piece, centre, yaw = placed
+    part = scene.objects[name].articulated
+    opened = None if part is None else name
+    if opened not in grids:
+        joints = {k: dict(v) for k, v in world.joints.items()}
+        if part is not None:
+            joints[name][part.joint] = part.open
+        grids[opened] = ClearanceGrid.of_scene(scene, world.poses, joints, cell=0.03)
+    grid = grids[opened]
+    c, s = np.cos(yaw), np.sin(yaw)
+    normal = np.array([[c, -s], [s, c]]) @ np.asarray(piece.front)
+    along = np.array([-normal[1], normal[0]])
+    front = np.asarray(centre) + normal * piece.depth / 2
+    heading = -normal  # the base faces the piece
+    turn = np.array([[heading[0], -heading[1]], [heading[1], heading[0]]])
+    centres, radii = _base_spheres()
+    for out in np.arange(STAND_RANGE[0], STAND_RANGE[1] + 1e-9, 0.05):
+        for side in np.linspace(-piece.width / 2, piece.width / 2, 9):
+            spheres = front + normal * out + along * side + centres @ turn.T
+            gaps = [grid.clearance[grid.index(p)] for p in spheres] - radii
+            if gaps.min() >= STAND_CLEARANCE:
+                return True
+    return False
+
+
+@cache
+def _base_spheres() -> tuple[np.ndarray, np.ndarray]:
+    """The robot's base spheres in the plane: centres (n, 2) in the base frame, radii (n,), m."""
+    from services.core.robot_model import load_robot
+
+    base = [s for s in load_robot().spheres if s.link == "base_link"]
+    return np.array([s.center[:2] for s in base]), np.array([s.radius for s in base])
 
 
 BOX_YAW_SPREAD = 0.35  # rad a box in a side opening turns off square to it
