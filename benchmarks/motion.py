@@ -154,7 +154,9 @@ def _ratios(ours: dict, reference: dict, prefix: str, tag: str) -> list[Result]:
 def run() -> list[Result]:
     scene = load_scene("household")
     results, ours = _run(scene, ScoOptions().solver, SEEDS, "motion_planner")
-    for solver, tag in (("osqp", "qp_osqp"), ("osqp-proxsuite", "qp_osqp-proxsuite")):
+    # the QP path against OSQP alone, and against dense ProxQP first (the default until
+    # 2026-12-20)
+    for solver, tag in (("osqp", "qp_osqp"), ("proxsuite", "qp_proxsuite")):
         other, times = _run(scene, solver, SOLVER_SEEDS, f"motion_planner.{tag}")
         results += other + _ratios(ours, times, "motion_planner", tag)
     results += _run_spots(scene, SPOT_SEEDS)

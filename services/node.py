@@ -80,6 +80,7 @@ class Node:
         self._events: queue.Queue[tuple[Callable[..., None], tuple[Any, ...]]] = queue.Queue()
         self._timers: list[_Timer] = []
         self._stop = threading.Event()
+        self._stop_requested = False  # by a signal handler, see request_stop
         self._started = time.monotonic()
         self.status: str = "starting"
         self.detail: dict[str, Any] = {}
@@ -158,9 +159,16 @@ class Node:
         self._stop.set()
         self._events.put((lambda: None, ()))
 
+    def request_stop(self) -> None:
+        """Stop, from a signal handler: a flag that the loop turns into :meth:`stop` within
+        its 0.5 s poll. A handler runs on the main thread between two bytecodes, possibly
+        inside the event queue's ``get``, holding its lock; :meth:`stop` from there waited on
+        that lock for ever."""
+        self._stop_requested = True
+
     @property
     def stopping(self) -> bool:
-        return self._stop.is_set()
+        return self._stop_requested or self._stop.is_set()
 
     def health(self) -> Health:
         invalid = self.bus.stats.invalid if self.bus else 0
@@ -200,6 +208,10 @@ class Node:
 
     def _loop(self) -> None:
         while not self._stop.is_set():
+            if self._stop_requested:
+                self.log.info("signalled: stopping")
+                self.stop()
+                break
             if self._orphaned():
                 self.log.warning(
                     "the launcher (pid %s) is gone: stopping", self.settings.parent_pid
@@ -268,8 +280,7 @@ def run_node(cls: type[Node], argv: list[str] | None = None) -> int:
     )
 
     def on_signal(signum: int, _frame: object) -> None:
-        log.info("signal %d: stopping", signum)
-        node.stop()
+        node.request_stop()  # no logging here: a handler must take no lock
 
     signal.signal(signal.SIGTERM, on_signal)
     signal.signal(signal.SIGINT, on_signal)

@@ -160,6 +160,25 @@ def test_sigterm_stops_a_service_gracefully(router, client, spawn):
     assert proc.wait(timeout=10) == 0
 
 
+def test_a_stop_signal_takes_no_lock_the_loop_it_interrupts_may_hold():
+    """A signal handler runs on the main thread between two bytecodes, possibly inside the
+    event queue's ``get`` with its lock held. The handler stopped the node by putting onto
+    that queue and waited on the lock for ever (once in a suite run, a sim that did not exit
+    within 10 s of SIGTERM). Now it only raises a flag, and the loop stops within its poll."""
+    from services.node import Node
+
+    node = Node()
+    handled = threading.Event()
+    with node._events.mutex:  # where the interrupted main thread may be
+        threading.Thread(target=lambda: (node.request_stop(), handled.set()), daemon=True).start()
+        assert handled.wait(2.0), "the handler waited on the queue's lock"
+    assert node.stopping
+    loop = threading.Thread(target=node._loop, daemon=True)
+    loop.start()
+    loop.join(2.0)
+    assert not loop.is_alive(), "the loop did not stop"
+
+
 @pytest.mark.service
 def test_zenoh_cli_shows_the_json_of_a_published_message(router, client):
     """As a user would: ``zenoh subscribe -k 'smmp/**' --decoder json`` (PyPI zenoh-cli)."""

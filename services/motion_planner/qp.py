@@ -181,15 +181,21 @@ FAST_OSQP_EPS = 1e-4  # m or rad in the SCO's steps; see make_solver
 def make_solver(name: str) -> QpSolver:
     """The solver named ``name``:
 
-    - ``proxsuite`` (the default): dense ProxQP to 1e-6, OSQP to 1e-6 where it does not
-      converge (after two such QPs, for the rest of the optimization);
-    - ``osqp-proxsuite``: OSQP to 1e-4 (its "inaccurate" answers refused), ProxQP where it
-      does not converge. On the QPs of one household cabinet pick (410 variables, 619 rows,
-      40 QPs) it took 1.3 s against dense ProxQP's 12.2 s, and that plan 5.0 s against
-      19.8 s, its objective within 1.1e-4 of ProxQP's (about 1 % of a QP's predicted
-      decrease) and its rows within 0.12 mm. Not the default: on the bench's actions it is no
-      faster (0.91-1.17x), and of 10 places into the cabinet it planned 9 where ProxQP
-      planned 10 (the SCO's path from the same seed went elsewhere; 2026-12-18);
+    - ``osqp-proxsuite`` (the default): OSQP to 1e-4 (its "inaccurate" answers refused),
+      dense ProxQP to 1e-6 where it does not converge (after two such QPs, for the rest of
+      the optimization). The SCO's QPs are sparse (a collision row touches one or two
+      waypoints' joints) and grow to 360 variables and 1300 rows where the continuous check
+      is refined; there dense ProxQP took 1.0-2.4 s a QP against OSQP's 0.03-0.2 s (the 16
+      largest QPs of one kitchen drawer place: 23.2 s vs 1.8 s, OSQP's objective within 3e-4
+      of ProxQP's, its rows within 8e-5; 2026-12-20). Planning time summed over the same
+      starts, the two back to back on 2026-12-20, ProxQP first -> OSQP first, all planned in
+      both: household actions (5 x 6) 36.7 -> 30.4 s, places into the household cabinet (12)
+      89.7 -> 62.0 s (p50 5.64 -> 2.74 s), the kitchen's places into the shelf (8) 16.5 ->
+      11.9 s and into the drawer (8) 33.0 -> 24.1 s, its picks (5 classes x 8) 105.6 ->
+      83.2 s;
+    - ``proxsuite``: dense ProxQP to 1e-6, OSQP to 1e-6 where it does not converge (after
+      two such QPs, for the rest of the optimization); faster on the door's small QPs (111
+      variables: 7 vs 43 ms), the default until 2026-12-20;
     - ``proxsuite-only``, ``osqp`` (to 1e-6): each alone.
     """
     if name == "osqp-proxsuite":
