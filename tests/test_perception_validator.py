@@ -157,3 +157,35 @@ def test_the_grasp_a_can_is_held_by_says_which_openings_it_can_pass(scene):
     state.robot.holding = "ghost/ghost"  # a name the scene does not know: held, nothing more
     facts = facts_of(scene, state, robot=robot)
     assert facts == {"(closed cabinet)", "(holding ghost)", "(inside tea_can cabinet)"}
+
+
+@pytest.mark.service
+def test_a_realtime_perception_behind_the_stream_publishes_the_newest_frame(router, client, spawn):
+    """Ground truth far faster than the node can take it (a process starved of CPU sees the
+    200 Hz stream so): it tracks the newest frame, not a backlog. The node used to take every
+    frame in order and published states further and further behind the world; across hosts on
+    a loaded machine the MPC's commands, computed from them, arrived too old for the simulator
+    and the robot stood still."""
+    import time
+
+    from services import topics
+    from tests.conftest import wait_for
+    from tests.samples import TRUTH
+
+    tracked: list = []
+    client.subscribe(topics.TRACKED, tracked.append)
+    spawn("services.perception", "--clock", "realtime", "--dropout", "0")
+    wait_for(lambda: client.alive("perception"), 30, "perception")
+    truth_pub = client.publisher(topics.GROUND_TRUTH)
+    frames = 6000
+    start = time.monotonic()
+    for k in range(1, frames + 1):
+        truth_pub.put(TRUTH.model_copy(update={"step": k, "stamp": k * 0.005}))
+    sent_in = time.monotonic() - start
+    newest = frames * 0.005
+    # within a second of the last frame sent, the newest published state is that frame's
+    caught_up = wait_for(
+        lambda: tracked and tracked[-1].stamp >= newest - 1e-9, sent_in + 1.0, "the newest frame"
+    )
+    assert caught_up
+    assert len(tracked) < frames / 2, "it took the frames one by one"

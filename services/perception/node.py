@@ -1,7 +1,11 @@
 """The perception node: ground truth in, tracked state out at 200 Hz (sim time).
 
-In realtime mode a wall-clock watchdog republishes the last tracked state with every track
-marked stale when the ground truth stops, so that a controller sees the blackout.
+In realtime mode each period (1 / rate, wall clock) takes the newest ground truth
+(``Bus.latest``), so that a process starved of CPU skips frames instead of working through a
+200 Hz stream in order and publishing states that fall ever further behind the world (the
+tracker's filters take the time between the frames it saw); a wall-clock watchdog republishes
+the last tracked state with every track marked stale when the ground truth stops, so that a
+controller sees the blackout. In lockstep every frame is taken, in order.
 """
 
 from __future__ import annotations
@@ -44,12 +48,22 @@ class PerceptionNode(Node):
             )
         )
         self.pub = self.publisher(topics.TRACKED)
-        self.subscribe(topics.GROUND_TRUTH, self.on_truth)
         self.last_truth_wall = time.monotonic()
         self.last_state: TrackedState | None = None
         self.detail.update(published=0)
         if self.settings.clock == "realtime":
+            assert self.bus is not None
+            self.newest_truth = self.bus.latest(topics.GROUND_TRUTH)
+            self.every(1.0 / self.tracker.options.rate, self.take_newest)
             self.every(0.05, self.watchdog)
+        else:
+            self.subscribe(topics.GROUND_TRUTH, self.on_truth)
+
+    def take_newest(self) -> None:
+        """Realtime: the newest ground truth since the last period, if any."""
+        truth = self.newest_truth.take()
+        if truth is not None:
+            self.on_truth(truth)
 
     def on_truth(self, truth: GroundTruth) -> None:
         self.last_truth_wall = time.monotonic()
