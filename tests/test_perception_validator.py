@@ -163,9 +163,9 @@ def test_the_grasp_a_can_is_held_by_says_which_openings_it_can_pass(scene):
 def test_a_realtime_perception_behind_the_stream_publishes_the_newest_frame(router, client, spawn):
     """Ground truth far faster than the node can take it (a process starved of CPU sees the
     200 Hz stream so): it tracks the newest frame, not a backlog. The node used to take every
-    frame in order and published states further and further behind the world; across hosts on
-    a loaded machine the MPC's commands, computed from them, arrived too old for the simulator
-    and the robot stood still."""
+    frame in order and published states further and further behind the world (here it was
+    still working through the backlog a second after the last frame), and everything downstream
+    of it, the MPC's commands among them, inherited that lag."""
     import time
 
     from services import topics
