@@ -71,6 +71,34 @@ def test_fallback_stops_asking_a_solver_that_keeps_missing():
     assert solver.fallbacks == 5
 
 
+class _MissesNowAndThen:
+    """A solver that misses the QPs numbered in ``misses`` (from 0) and solves the others."""
+
+    name = "now-and-then"
+
+    def __init__(self, misses: set[int]) -> None:
+        self.misses, self.calls = misses, 0
+        self.inner = make_solver("osqp")
+
+    def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        self.calls += 1
+        if self.calls - 1 in self.misses:
+            return QpResult(np.zeros(problem.n), False, "MAX_ITER_REACHED", 4000)
+        return self.inner.solve(problem, z0)
+
+
+def test_isolated_misses_do_not_send_the_rest_to_the_slow_solver():
+    """OSQP misses a QP now and then and solves the next; dense ProxQP, the fallback, is
+    5-20x slower on the large ones: only misses in a row give the first solver up."""
+    first = _MissesNowAndThen({1, 4, 7})
+    solver = WithFallback(first, make_solver("proxsuite-only"), give_up=2)
+    p = _problem(4)
+    results = [solver.solve(p) for _ in range(10)]
+    assert all(r.ok for r in results)
+    assert first.calls == 10  # asked every time: never two misses in a row
+    assert solver.fallbacks == 3  # only the missed QPs went to the second
+
+
 def _cabinet_pick_qp() -> QpProblem:
     """One SCO QP of the household's can pick from inside the open cabinet (316 variables,
     629 rows), the slowest of that plan for dense ProxQP (recorded 2026-12-18)."""

@@ -161,13 +161,18 @@ def test_only_the_current_epochs_controller_moves_the_robot(client, realtime_tru
 
 
 @pytest.mark.service
-def test_a_command_answering_an_old_state_is_dropped(client, realtime_truths):
+def test_a_command_answering_an_old_state_is_dropped(client, spawn):
     """Realtime, a command computed from a state older than the max age (0.3 s) is not
     applied: a controller seconds behind the world drove the arm into the cabinet it reached
     for. A command answering the present moves the robot."""
     from schemas import VelocityCommand
 
-    truths = realtime_truths
+    truths: list[GroundTruth] = []
+    client.subscribe(topics.GROUND_TRUTH, truths.append)
+    # no command timeout to speak of: only the brake itself can stop the robot below, however
+    # late this process (on a loaded machine) sees the ground truth that shows it
+    spawn("services.sim", "--clock", "realtime", "--command-timeout", "60")
+    wait_for(lambda: truths, 30, "ground truth")
     publisher = client.publisher(topics.MPC_COMMAND)
 
     def drive(age: float) -> None:
@@ -185,9 +190,8 @@ def test_a_command_answering_an_old_state_is_dropped(client, realtime_truths):
     assert moving > start + 0.05
     # the controller's own braking is applied however old the state it answers
     stamp = max(0.0, truths[-1].stamp - 1.0)
-    stopping = time.monotonic()
-    while time.monotonic() - stopping < 0.15:  # inside the 0.25 s command timeout
+    for _ in range(15):
         stop = VelocityCommand(tick=0, stamp=stamp, base=[0, 0, 0], arm=[0] * 6, mode="brake")
         publisher.put(stop)
         time.sleep(0.01)
-    assert abs(truths[-1].robot.base_velocity[0]) < 1e-6  # the stop itself did it
+    wait_for(lambda: abs(truths[-1].robot.base_velocity[0]) < 1e-6, 10, "the brake applied")

@@ -247,8 +247,8 @@ class CollisionModel:
             pin.forwardKinematics(model, data, configurations[t])
             self.geometry.place(data)
             self.geometry.compute(near)
-            for i in near:
-                out[t] += max(0.0, self._margin[i] - self.geometry.distance(int(i)))
+            gap = self._margin[near] - self.geometry.distances(near)
+            out[t] = gap[gap > 0].sum()
         return out
 
     def min_distance(self, x: np.ndarray, horizon: float = 0.05) -> tuple[float, str]:

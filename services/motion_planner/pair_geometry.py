@@ -79,6 +79,12 @@ class PairGeometry:
         """Pair ``pair``'s signed distance (m) from the last :meth:`compute` that included it."""
         return self.data.distanceResults[pair].min_distance
 
+    def distances(self, pairs: np.ndarray) -> np.ndarray:
+        """The signed distances (m) of ``pairs`` from the last :meth:`compute` that included
+        them."""
+        results = self.data.distanceResults
+        return np.array([results[int(i)].min_distance for i in pairs])
+
     def result(self, pair: int) -> DistanceResult:
         """Pair ``pair``'s distance with witness points and normal (from b towards a)."""
         return distance_result(self.data.distanceResults[pair])

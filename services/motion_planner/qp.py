@@ -155,22 +155,30 @@ class WithFallback:
     """The first solver, and the second where the first does not converge.
 
     One instance serves one optimization, whose QPs are much alike: after ``give_up`` misses
-    of the first solver, the rest go straight to the second. (A place-can QP of 459 variables
-    that dense proxsuite could not converge cost it about 1 s each time, 40 times over.)
+    of the first solver in a row, the rest go straight to the second. (A place-can QP of 459
+    variables that dense proxsuite could not converge cost it about 1 s each time, 40 times
+    over.) Misses in a row, not in all: OSQP misses a QP now and then (4000 iterations spent
+    on one that takes 5000-19000) and solves the next ones in 20-50 ms, where dense ProxQP
+    takes 0.25-0.5 s; counting every miss sent the rest of an optimization to ProxQP after
+    its second isolated one (four places into the household's cabinet: 10.0 s of QPs, of
+    which OSQP alone on the same QPs took 3.9 s; 2026-12-20).
     """
 
     def __init__(self, first: QpSolver, second: QpSolver, give_up: int = 2) -> None:
         self.first, self.second = first, second
         self.name = f"{first.name}+{second.name}"
         self.give_up = give_up
-        self.fallbacks = 0
+        self.fallbacks = 0  # QPs the second solver answered
+        self.misses_in_a_row = 0  # of the first solver, up to the last QP
 
     def solve(self, problem: QpProblem, z0: np.ndarray | None = None) -> QpResult:
-        """The first solver's answer while it converges; the second's otherwise."""
-        if self.fallbacks < self.give_up:
+        """The first solver's answer where it converges; the second's otherwise."""
+        if self.misses_in_a_row < self.give_up:
             result = self.first.solve(problem, z0)
             if result.ok:
+                self.misses_in_a_row = 0
                 return result
+            self.misses_in_a_row += 1
         self.fallbacks += 1
         return self.second.solve(problem, z0)
 
@@ -182,8 +190,8 @@ def make_solver(name: str) -> QpSolver:
     """The solver named ``name``:
 
     - ``osqp-proxsuite`` (the default): OSQP to 1e-4 (its "inaccurate" answers refused),
-      dense ProxQP to 1e-6 where it does not converge (after two such QPs, for the rest of
-      the optimization). The SCO's QPs are sparse (a collision row touches one or two
+      dense ProxQP to 1e-6 where it does not converge (after two such QPs in a row, for the
+      rest of the optimization). The SCO's QPs are sparse (a collision row touches one or two
       waypoints' joints) and grow to 360 variables and 1300 rows where the continuous check
       is refined; there dense ProxQP took 1.0-2.4 s a QP against OSQP's 0.03-0.2 s (the 16
       largest QPs of one kitchen drawer place: 23.2 s vs 1.8 s, OSQP's objective within 3e-4
@@ -194,8 +202,8 @@ def make_solver(name: str) -> QpSolver:
       11.9 s and into the drawer (8) 33.0 -> 24.1 s, its picks (5 classes x 8) 105.6 ->
       83.2 s;
     - ``proxsuite``: dense ProxQP to 1e-6, OSQP to 1e-6 where it does not converge (after
-      two such QPs, for the rest of the optimization); faster on the door's small QPs (111
-      variables: 7 vs 43 ms), the default until 2026-12-20;
+      two such QPs in a row, for the rest of the optimization); faster on the door's small
+      QPs (111 variables: 7 vs 43 ms), the default until 2026-12-20;
     - ``proxsuite-only``, ``osqp`` (to 1e-6): each alone.
     """
     if name == "osqp-proxsuite":
