@@ -1,6 +1,7 @@
-"""MPC: solve time (p50, p99, max), iterations and missed 50 ms deadlines over the two Fig. 5
-closed loops at N = 100 (lockstep, in-process), and the RTI's cost gap to converged Ipopt on
-the same problems, sampled along the loop."""
+"""MPC: solve time (p50, p99, max), the whole tick's time, iterations and missed 50 ms
+deadlines over the two Fig. 5 closed loops at N = 100 (lockstep, in-process), the RTI's cost
+gap to converged Ipopt on the same problems, sampled along the loop, and Fig. 5a's pick
+among a crowd of six."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from services.core.scene import load_scene
 from services.mpc.controller import Controller
 from services.mpc.ocp import Ocp
 from services.mpc.solver import HorizonSolver
-from tests.harness.fig5 import run_scenario
+from tests.harness.fig5 import CROWD, run_scenario
 
 GAP_EVERY = 20  # ticks between cost-gap samples
 
@@ -63,17 +64,68 @@ def _cost_gaps(controller: Controller, action: str) -> tuple[list[float], list[f
     return gaps, ipopt_ms
 
 
+def _timed_ticks(controller: Controller) -> list[float]:
+    """Wall time (ms) of each of the controller's ticks from now on: the solve, and what a
+    tick does around it (the detour's search, the references, the arm's clearance)."""
+    ticks: list[float] = []
+    tick = controller.tick
+
+    def timed(*args, **kwargs):
+        start = time.perf_counter()
+        out = tick(*args, **kwargs)
+        ticks.append(1e3 * (time.perf_counter() - start))
+        return out
+
+    controller.tick = timed
+    return ticks
+
+
+def _crowd(controller: Controller) -> list[Result]:
+    """Fig. 5a's pick with five more people around the robot's way (the detour searched
+    most ticks): solve and tick times."""
+    ticks = _timed_ticks(controller)
+    try:
+        run_ = run_scenario("pick", controller, "mpc", crowd=CROWD)
+    finally:
+        del controller.tick
+    t, k = np.array(run_.solve_ms[1:]), np.array(ticks[1:])
+    p50, p99 = percentiles(t, 50, 99)
+    k50, k99 = percentiles(k, 50, 99)
+    name = "mpc.fig5_pick_crowd_of_six.N100"
+    print(
+        f"    pick, crowd of six: solve p50 {p50:.1f} ms p99 {p99:.1f} ms; tick p50 {k50:.1f}"
+        f" ms p99 {k99:.1f} ms, {int((k > 50.0).sum())} ticks past 50 ms",
+        flush=True,
+    )
+    return [
+        Result(name, "solve_time_p50", p50, "ms"),
+        Result(name, "solve_time_p99", p99, "ms"),
+        Result(name, "tick_time_p50", k50, "ms"),
+        Result(name, "tick_time_p99", k99, "ms"),
+        Result(name, "ticks_past_50ms", float((k > 50.0).sum()), "1"),
+        Result(name, "success", float(run_.success), "1"),
+        Result(name, "min_pedestrian_distance", run_.min_distance, "m"),
+    ]
+
+
 def run() -> list[Result]:
     controller = Controller(load_robot(), load_scene("closet"))
     results = []
     for action in ("pick", "place"):
-        run_ = run_scenario(action, controller, "mpc")
+        ticks = _timed_ticks(controller)
+        try:
+            run_ = run_scenario(action, controller, "mpc")
+        finally:
+            del controller.tick
         t = np.array(run_.solve_ms[1:])  # the first, converged solve is made before the loop
         p50, p99 = percentiles(t, 50, 99)
+        k50, k99 = percentiles(ticks[1:], 50, 99)
         name = f"mpc.fig5_{action}.N100"
         results += [
             Result(name, "solve_time_p50", p50, "ms"),
             Result(name, "solve_time_p99", p99, "ms"),
+            Result(name, "tick_time_p50", k50, "ms"),
+            Result(name, "tick_time_p99", k99, "ms"),
             Result(name, "solve_time_max", float(t.max()), "ms"),
             Result(name, "first_solve", run_.solve_ms[0], "ms"),
             Result(name, "iterations_median", float(np.median(run_.iterations[1:])), "1"),
@@ -93,8 +145,9 @@ def run() -> list[Result]:
             Result(name, "rti_over_ipopt_time", p50 / i50, "ratio"),
         ]
         print(
-            f"    {action}: p50 {p50:.1f} ms p99 {p99:.1f} ms max {t.max():.1f} ms, "
-            f"gap median {g50:.2e}; converged Ipopt p50 {i50:.1f} ms ({p50 / i50:.3f}x)",
+            f"    {action}: p50 {p50:.1f} ms p99 {p99:.1f} ms max {t.max():.1f} ms (the tick"
+            f" p50 {k50:.1f} ms p99 {k99:.1f} ms), gap median {g50:.2e}; converged Ipopt p50"
+            f" {i50:.1f} ms ({p50 / i50:.3f}x)",
             flush=True,
         )
-    return results
+    return results + _crowd(controller)

@@ -77,6 +77,27 @@ def test_a_person_walking_through_a_standing_robot_gets_a_detour_that_keeps_the_
     assert standing.min() < 0
 
 
+def test_the_floor_clearance_of_many_points_is_each_points_cell(floor):
+    """``ClearanceGrid.clearance_at`` (the detour's reference, all stages at once) reads the
+    cells :meth:`ClearanceGrid.index` finds one by one, clipped at the grid's edges."""
+    rng = np.random.default_rng(5)
+    lo, hi = floor.origin - 1.0, floor.origin + np.array(floor.shape) * floor.cell + 1.0
+    points = np.column_stack([rng.uniform(lo, hi, size=(300, 2)), rng.normal(size=300)])
+    one_by_one = [floor.clearance[floor.index(p)] for p in points]
+    np.testing.assert_array_equal(floor.clearance_at(points), one_by_one)
+
+
+def test_a_stamp_is_the_same_when_asked_again_and_differs_with_its_reach(robot):
+    """The stamps kept from tick to tick: the same cells for the same heading and reach, the
+    person's reach honoured (a larger one covers more)."""
+    fresh = base_body(robot)  # its own cache
+    first = fresh.stamp(0.3, 0.4, 0.08)
+    assert fresh.stamp(0.3, 0.4, 0.08) is first
+    np.testing.assert_array_equal(first, fresh._stamp(0.3, 0.4, 0.08))
+    wider = fresh.stamp(0.3, 0.6, 0.08)
+    assert wider.sum() > first.sum()
+
+
 def test_a_reference_clear_of_people_does_not_conflict(body):
     ref = _standing_reference(1.5, 0.0)
     passing = _walker([4.0, 2.2], [-0.6, 0.0])  # 2.2 m to the side

@@ -48,6 +48,9 @@ def test_figure_6_story_through_the_rest_api(stack):
     assert not story.collisions(), story.collisions()
 
 
+# the longest story of make test (130-220 s on this machine, 2026-12-20): with the kitchen's,
+# left to make test-full, which .ci/run runs
+@pytest.mark.full
 def test_the_studio_story_through_the_rest_api(tmp_path):
     """Another household, its story from its own file: an L-shaped room with a partition,
     the cabinet facing north, the tea table round the corner of the L; two interventions."""

@@ -20,7 +20,7 @@ from services.mpc.terms.rectangles import box_distance
 from services.mpc.terms.walls import wall_boxes
 from services.perception.tracker import Tracker
 from services.sim.interventions import apply_intervention
-from tests.harness.fig5 import run_scenario, setup
+from tests.harness.fig5 import CROWD, run_scenario, setup
 
 
 @pytest.fixture(scope="module")
@@ -102,17 +102,6 @@ def test_fig5_plain_tracking_collides_and_the_mpc_avoids(controller, action):
         arm = np.array(run.commands)[:, 3:]
         bound = ACCELERATION[3:] * MpcOptions().dt
         assert np.all(np.abs(np.diff(arm, axis=0)) < 0.9 * bound)
-
-
-# Fig. 5a's pedestrian and five more around the robot's way to the closet (m, m/s)
-CROWD = [
-    ((-0.8, 4.2), (0.1, 0.35)),
-    ((0.3, 7.4), (0.0, -0.3)),
-    ((1.0, 3.2), (-0.05, 0.3)),
-    ((-2.4, 4.0), (0.0, 0.0)),
-    ((2.6, 4.4), (-0.2, 0.05)),
-    ((-0.3, 7.2), (0.1, 0.0)),
-]
 
 
 def test_the_ocp_models_every_pedestrian_of_a_crowd_nearest_first(controller):

@@ -80,3 +80,13 @@ class ClearanceGrid:
             np.array(self.shape) - 1,
         )
         return int(ij[0]), int(ij[1])
+
+    def clearance_at(self, points: np.ndarray) -> np.ndarray:
+        """The clearance (m) of the cells that hold ``points`` (k, 2+) (m), clipped to the
+        grid: :meth:`index` for many points at once."""
+        ij = np.clip(
+            ((np.asarray(points)[:, :2] - self.origin) / self.cell).astype(int),
+            0,
+            np.array(self.shape) - 1,
+        )
+        return self.clearance[ij[:, 0], ij[:, 1]]

@@ -21,7 +21,7 @@ reference, so that the side it passes on holds from tick to tick.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -29,6 +29,8 @@ import numpy as np
 from services.core.clearance_grid import ClearanceGrid
 
 __all__ = ["BaseBody", "DetourSettings", "conflicts", "detour"]
+
+MAX_STAMPS = 4096  # cached stamps (each a few hundred bytes); past it, the cache starts over
 
 
 @dataclass(frozen=True)
@@ -38,6 +40,11 @@ class BaseBody:
 
     centres: np.ndarray
     radii: np.ndarray
+    # stamps by (heading, reach, cell), kept from tick to tick: a tick's search asks for
+    # the same few headings as the last one, and computing them took a tenth of its time
+    _stamps: dict[tuple[float, float, float], np.ndarray] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     @cached_property
     def inscribed(self) -> BaseBody:
@@ -70,7 +77,16 @@ class BaseBody:
     def stamp(self, heading: float, reach: float, cell: float) -> np.ndarray:
         """The cells (2K + 1, 2K + 1) about a person's cell where a base centre with
         ``heading`` (rad) brings a sphere within ``reach`` (m, the person's radius and the
-        clearance) of the person's centre, the person anywhere in its cell."""
+        clearance) of the person's centre, the person anywhere in its cell. Kept for the
+        next ask (the caller rounds the heading)."""
+        key = (heading, reach, cell)
+        if key not in self._stamps:
+            if len(self._stamps) >= MAX_STAMPS:
+                self._stamps.clear()
+            self._stamps[key] = self._stamp(heading, reach, cell)
+        return self._stamps[key]
+
+    def _stamp(self, heading: float, reach: float, cell: float) -> np.ndarray:
         slack = cell * np.sqrt(0.5)  # a person off its cell's centre
         k = int(np.ceil((np.hypot(*self.centres.T).max() + self.radii.max() + reach) / cell)) + 1
         da, db = np.mgrid[-k : k + 1, -k : k + 1] * cell
@@ -187,8 +203,8 @@ def _search(
     gx, gy = (c[lo[0] : hi[0], lo[1] : hi[1]] for c in grid.centres())
     walls = grid.clearance[lo[0] : hi[0], lo[1] : hi[1]]
     i0, j0 = np.array(grid.index(start)) - lo
-    along = [grid.clearance[grid.index(p)] for p in base_ref[:, :2]]
-    free_static = walls >= max(s.furniture_floor, min(s.furniture, walls[i0, j0], *along))
+    along = float(grid.clearance_at(base_ref).min())
+    free_static = walls >= max(s.furniture_floor, min(s.furniture, walls[i0, j0], along))
     if not free_static[i0, j0]:
         # pushed nearer a wall than a detour goes: the search starts at the nearest cell
         # where one may (the path still starts at the robot)
@@ -201,17 +217,14 @@ def _search(
     disc = np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * s.cell <= reach + s.cell / 2
     reached = [np.zeros(walls.shape, bool)]
     reached[0][i0, j0] = True
-    stamps: dict[tuple[float, float], np.ndarray] = {}
     for stage in steps[1:]:
         free = free_static.copy()
         heading = round(float(base_ref[stage, 2]), 2)  # the stamp within 0.005 rad
         for px, py, pr in people[stage]:
             if abs(px - start[0]) > span + 2.0 or abs(py - start[1]) > span + 2.0:
                 continue  # out of reach this horizon (an unused slot is 1 km away)
-            key = (heading, round(float(pr), 3))
-            if key not in stamps:
-                stamps[key] = body.stamp(heading, pr + clearance, s.cell)
-            _stamp(free, stamps[key], (px - gx[0, 0]) / s.cell, (py - gy[0, 0]) / s.cell)
+            stamp = body.stamp(heading, float(pr) + clearance, s.cell)
+            _stamp(free, stamp, (px - gx[0, 0]) / s.cell, (py - gy[0, 0]) / s.cell)
         grown = _grown(reached[-1], disc) & free
         if not grown.any():
             break

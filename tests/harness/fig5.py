@@ -22,9 +22,18 @@ from services.perception.tracker import Tracker
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
 
-__all__ = ["FIG5", "Run", "plain_command", "run_scenario", "setup"]
+__all__ = ["CROWD", "FIG5", "Run", "plain_command", "run_scenario", "setup"]
 
 SIM_DT = 0.005
+# Fig. 5a's pedestrian and five more around the robot's way to the closet (m, m/s)
+CROWD = [
+    ((-0.8, 4.2), (0.1, 0.35)),
+    ((0.3, 7.4), (0.0, -0.3)),
+    ((1.0, 3.2), (-0.05, 0.3)),
+    ((-2.4, 4.0), (0.0, 0.0)),
+    ((2.6, 4.4), (-0.2, 0.05)),
+    ((-0.3, 7.2), (0.1, 0.0)),
+]
 # pedestrian start and velocity (m, m/s). Fig. 5a's are the paper's; Fig. 5b keeps the paper's
 # velocity, its start is placed where it crosses this scene's door-opening motion (README).
 FIG5 = {
