@@ -16,11 +16,15 @@ have kept clear of the people as the simulator moves them, furniture and walls i
 (until they all stand, or 30 s past the plan). A crowd the simulator refuses (a person placed
 inside the robot) is set aside too. The bench says how many it set aside, reports the
 collisions of the others and of all, and how many of those it counts touched a wall or the
-furniture (the simulator's check of the links' own geometry)."""
+furniture (the simulator's check of the links' own geometry). The encounters run
+``SMMP_BENCH_WORKERS`` at a time (2), each in a worker process of its own."""
 
 from __future__ import annotations
 
 import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from multiprocessing import get_context
 
 import numpy as np
 
@@ -28,7 +32,7 @@ from benchmarks.avoidability import avoidability
 from benchmarks.common import Result, percentiles
 from schemas import AddPedestrian
 from services.core.robot_model import load_robot
-from services.core.scene import load_scene
+from services.core.scene import Scene, load_scene
 from services.core.table1 import TABLE_I
 from services.motion_planner import MotionPlanner, PlanFailure
 from services.mpc.controller import Controller
@@ -38,6 +42,7 @@ from tests.harness.action_cases import make_pick_from
 from tests.harness.closed_loop import track
 
 ENCOUNTERS = int(os.environ.get("SMMP_BENCH_ENCOUNTERS", "20"))  # 50 in `make bench-full`
+WORKERS = int(os.environ.get("SMMP_BENCH_WORKERS", "2"))  # encounters at a time (processes)
 PERSON_RADIUS = 0.25  # m, the simulator's default
 FOOTPRINT_RADIUS = float(np.hypot(0.48, 0.395))  # m, half the base's diagonal (0.96 x 0.79 m)
 # the motions the people cross: (scene, movable, holder, spot class)
@@ -88,57 +93,92 @@ def _crowd(world: World, base_path: np.ndarray, times: np.ndarray, rng: np.rando
     return people
 
 
+@dataclass(frozen=True)
+class Encounter:
+    """One encounter's outcome: ``plan_failed``, ``refused`` (the simulator refused the
+    crowd), or run: with a pedestrian collision or not, avoidable by the oracle or not, a
+    contact with a wall or the furniture, the goal reached, the nearest sphere-to-person
+    distance (m)."""
+
+    outcome: str  # "plan_failed", "refused" or "run"
+    collided: bool = False
+    avoidable: bool = False
+    scene_contact: bool = False
+    success: bool = False
+    nearest: float = float("nan")
+
+
+_MODELS: dict[str, tuple[Scene, MotionPlanner, Controller]] = {}  # per worker process
+
+
+def run_encounter(scene_name: str, seed: int) -> Encounter:
+    """The ``seed``-th encounter of ``scene_name``: the pick planned, the crowd put on its
+    path, the closed loop run."""
+    if scene_name not in _MODELS:
+        robot, scene = load_robot(), load_scene(scene_name)
+        _MODELS[scene_name] = (scene, MotionPlanner(scene, robot), Controller(robot, scene))
+    scene, planner, controller = _MODELS[scene_name]
+    motions = MOTIONS[scene_name]
+    rng = np.random.default_rng(1000 + seed)
+    movable, holder, kind = motions[seed % len(motions)]
+    case = make_pick_from(scene, movable, holder, kind, seed)
+    try:
+        plan = planner.plan("pick", movable, None, case.world, rng_seed=seed)
+    except PlanFailure:
+        return Encounter("plan_failed")
+    world = World(scene, check_contacts=True)
+    _load(world, case.world)
+    positions = np.asarray(plan.trajectory.positions)
+    times = np.asarray(plan.trajectory.times)
+    try:
+        _crowd(world, positions[:, :2], times, rng)
+    except Refused:
+        return Encounter("refused")
+    avoidable = avoidability(world, controller.robot, positions[0, :2], until=times[-1] + 30.0)
+    out = track(world, controller, plan.trajectory, limit_s=times[-1] + 30.0)
+    return Encounter(
+        "run",
+        collided=any("pedestrian:" in c for c in out.contacts),
+        avoidable=avoidable.avoidable,
+        # a dodge that drives into a wall or the furniture is no dodge
+        scene_contact=any("pedestrian:" not in c for c in out.contacts),
+        success=out.success,
+        nearest=out.nearest_pedestrian,
+    )
+
+
+def _run_in_worker(scene_name: str, seed: int) -> Encounter:
+    from services.core.threads import single_threaded_numerics
+
+    single_threaded_numerics()
+    return run_encounter(scene_name, seed)
+
+
 def run() -> list[Result]:
-    robot = load_robot()
-    results: list[Result] = []
-    counted, set_aside, collided, collided_all, nearest, failed_plans = 0, 0, 0, 0, [], 0
-    success, scene_contacts = 0, 0
-    for scene_name, motions in MOTIONS.items():
-        scene = load_scene(scene_name)
-        planner = MotionPlanner(scene, robot)
-        controller = Controller(robot, scene)
-        for seed in range(ENCOUNTERS // len(MOTIONS)):
-            rng = np.random.default_rng(1000 + seed)
-            movable, holder, kind = motions[seed % len(motions)]
-            case = make_pick_from(scene, movable, holder, kind, seed)
-            try:
-                plan = planner.plan("pick", movable, None, case.world, rng_seed=seed)
-            except PlanFailure:
-                failed_plans += 1
-                continue
-            world = World(scene, check_contacts=True)
-            _load(world, case.world)
-            positions = np.asarray(plan.trajectory.positions)
-            times = np.asarray(plan.trajectory.times)
-            try:
-                _crowd(world, positions[:, :2], times, rng)
-            except Refused:
-                set_aside += 1
-                continue
-            avoidable = avoidability(world, robot, positions[0, :2], until=times[-1] + 30.0)
-            out = track(world, controller, plan.trajectory, limit_s=times[-1] + 30.0)
-            hits = [c for c in out.contacts if "pedestrian:" in c]
-            collided_all += bool(hits)
-            if not avoidable.avoidable:
-                set_aside += 1
-                continue
-            counted += 1
-            collided += bool(hits)
-            # a dodge that drives into a wall or the furniture is no dodge
-            scene_contacts += any("pedestrian:" not in c for c in out.contacts)
-            success += out.success
-            nearest.append(out.nearest_pedestrian)
+    jobs = [(name, seed) for name in MOTIONS for seed in range(ENCOUNTERS // len(MOTIONS))]
+    with ProcessPoolExecutor(WORKERS, mp_context=get_context("spawn")) as pool:
+        outcomes = list(pool.map(_run_in_worker, *zip(*jobs, strict=True)))
+    ran = [o for o in outcomes if o.outcome == "run"]
+    counted = [o for o in ran if o.avoidable]
+    set_aside = sum(o.outcome == "refused" for o in outcomes) + len(ran) - len(counted)
+    failed_plans = sum(o.outcome == "plan_failed" for o in outcomes)
+    collided = sum(o.collided for o in counted)
+    collided_all = sum(o.collided for o in ran)
+    scene_contacts = sum(o.scene_contact for o in counted)
+    success = sum(o.success for o in counted)
+    nearest = [o.nearest for o in counted]
     p5, p50 = percentiles(nearest or [np.nan], 5, 50)
     print(
-        f"    {counted} encounters counted ({set_aside} set aside, {failed_plans} plans failed): "
-        f"{collided} with a collision ({collided_all} of all); nearest sphere-to-person "
-        f"min {min(nearest or [np.nan]):.3f} / p5 {p5:.3f} / p50 {p50:.3f} m; "
-        f"{success} reached their goal; {scene_contacts} touched a wall or the furniture",
+        f"    {len(counted)} encounters counted ({set_aside} set aside, {failed_plans} plans "
+        f"failed): {collided} with a collision ({collided_all} of all); nearest "
+        f"sphere-to-person min {min(nearest or [np.nan]):.3f} / p5 {p5:.3f} / p50 {p50:.3f} m; "
+        f"{success} reached their goal; {scene_contacts} touched a wall or the furniture; "
+        f"{WORKERS} at a time",
         flush=True,
     )
     name = "mpc.encounters"
-    results += [
-        Result(name, "encounters_counted", float(counted), "1"),
+    return [
+        Result(name, "encounters_counted", float(len(counted)), "1"),
         Result(name, "encounters_set_aside", float(set_aside), "1"),
         Result(name, "plans_failed", float(failed_plans), "1"),
         Result(name, "collisions", float(collided), "1"),
@@ -148,8 +188,8 @@ def run() -> list[Result]:
         Result(name, "nearest_distance_p50", p50, "m"),
         Result(name, "goals_reached", float(success), "1"),
         Result(name, "scene_contacts", float(scene_contacts), "1"),
+        Result(name, "encounters_at_a_time", float(WORKERS), "1"),
     ]
-    return results
 
 
 def _load(world: World, truth) -> None:
