@@ -160,8 +160,9 @@ class WithFallback:
     over.) Misses in a row, not in all: OSQP misses a QP now and then (4000 iterations spent
     on one that takes 5000-19000) and solves the next ones in 20-50 ms, where dense ProxQP
     takes 0.25-0.5 s; counting every miss sent the rest of an optimization to ProxQP after
-    its second isolated one (four places into the household's cabinet: 10.0 s of QPs, of
-    which OSQP alone on the same QPs took 3.9 s; 2026-12-20).
+    its second isolated one (the QPs of four places into the household's cabinet: 10.0 s as
+    answered, 3.9 s by OSQP alone; 2026-12-20). In planning time the case is rare: over 16
+    cabinet places and 40 household actions, interleaved with the old rule, no difference.
     """
 
     def __init__(self, first: QpSolver, second: QpSolver, give_up: int = 2) -> None:
