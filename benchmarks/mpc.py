@@ -6,6 +6,8 @@ among a crowd of six."""
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -64,9 +66,10 @@ def _cost_gaps(controller: Controller, action: str) -> tuple[list[float], list[f
     return gaps, ipopt_ms
 
 
-def _timed_ticks(controller: Controller) -> list[float]:
-    """Wall time (ms) of each of the controller's ticks from now on: the solve, and what a
-    tick does around it (the detour's search, the references, the arm's clearance)."""
+@contextmanager
+def _timed_ticks(controller: Controller) -> Iterator[list[float]]:
+    """Wall time (ms) of each of the controller's ticks inside the block: the solve, and what
+    a tick does around it (the detour's search, the references, the arm's clearance)."""
     ticks: list[float] = []
     tick = controller.tick
 
@@ -77,17 +80,17 @@ def _timed_ticks(controller: Controller) -> list[float]:
         return out
 
     controller.tick = timed
-    return ticks
+    try:
+        yield ticks
+    finally:
+        del controller.tick
 
 
 def _crowd(controller: Controller) -> list[Result]:
     """Fig. 5a's pick with five more people around the robot's way (the detour searched
     most ticks): solve and tick times."""
-    ticks = _timed_ticks(controller)
-    try:
+    with _timed_ticks(controller) as ticks:
         run_ = run_scenario("pick", controller, "mpc", crowd=CROWD)
-    finally:
-        del controller.tick
     t, k = np.array(run_.solve_ms[1:]), np.array(ticks[1:])
     p50, p99 = percentiles(t, 50, 99)
     k50, k99 = percentiles(k, 50, 99)
@@ -112,11 +115,8 @@ def run() -> list[Result]:
     controller = Controller(load_robot(), load_scene("closet"))
     results = []
     for action in ("pick", "place"):
-        ticks = _timed_ticks(controller)
-        try:
+        with _timed_ticks(controller) as ticks:
             run_ = run_scenario(action, controller, "mpc")
-        finally:
-            del controller.tick
         t = np.array(run_.solve_ms[1:])  # the first, converged solve is made before the loop
         p50, p99 = percentiles(t, 50, 99)
         k50, k99 = percentiles(ticks[1:], 50, 99)

@@ -109,14 +109,20 @@ def test_realtime_steps_on_the_wall_clock_and_answers_queries(router, client, sp
     assert not reply.accepted and "unknown object 'sofa'" in reply.reason
 
 
+def _realtime_sim(client, spawn, *args: str) -> list[GroundTruth]:
+    """A realtime simulator started with ``args``; its ground truth as it arrives (the list
+    grows)."""
+    truths: list[GroundTruth] = []
+    client.subscribe(topics.GROUND_TRUTH, truths.append)
+    spawn("services.sim", "--clock", "realtime", *args)
+    wait_for(lambda: truths, 30, "ground truth")
+    return truths
+
+
 @pytest.fixture
 def realtime_truths(client, spawn) -> list[GroundTruth]:
     """A realtime simulator's ground truth, as it arrives (the list grows)."""
-    truths: list[GroundTruth] = []
-    client.subscribe(topics.GROUND_TRUTH, truths.append)
-    spawn("services.sim", "--clock", "realtime")
-    wait_for(lambda: truths, 30, "ground truth")
-    return truths
+    return _realtime_sim(client, spawn)
 
 
 @pytest.mark.service
@@ -167,12 +173,9 @@ def test_a_command_answering_an_old_state_is_dropped(client, spawn):
     for. A command answering the present moves the robot."""
     from schemas import VelocityCommand
 
-    truths: list[GroundTruth] = []
-    client.subscribe(topics.GROUND_TRUTH, truths.append)
     # no command timeout to speak of: only the brake itself can stop the robot below, however
     # late this process (on a loaded machine) sees the ground truth that shows it
-    spawn("services.sim", "--clock", "realtime", "--command-timeout", "60")
-    wait_for(lambda: truths, 30, "ground truth")
+    truths = _realtime_sim(client, spawn, "--command-timeout", "60")
     publisher = client.publisher(topics.MPC_COMMAND)
 
     def drive(age: float) -> None:
