@@ -108,16 +108,19 @@ class Encounter:
     nearest: float = float("nan")
 
 
-_MODELS: dict[str, tuple[Scene, MotionPlanner, Controller]] = {}  # per worker process
+_MODELS: dict[str, tuple[Scene, MotionPlanner]] = {}  # per worker process
 
 
 def run_encounter(scene_name: str, seed: int) -> Encounter:
     """The ``seed``-th encounter of ``scene_name``: the pick planned, the crowd put on its
-    path, the closed loop run."""
+    path, the closed loop run by a controller of its own (one carried over from the last
+    encounter the worker ran starts from that one's solution, and the outcome then depended
+    on which worker ran what: one encounter came out 1 mm clear or 7 mm deep)."""
     if scene_name not in _MODELS:
-        robot, scene = load_robot(), load_scene(scene_name)
-        _MODELS[scene_name] = (scene, MotionPlanner(scene, robot), Controller(robot, scene))
-    scene, planner, controller = _MODELS[scene_name]
+        scene = load_scene(scene_name)
+        _MODELS[scene_name] = (scene, MotionPlanner(scene, load_robot()))
+    scene, planner = _MODELS[scene_name]
+    controller = Controller(planner.robot, scene)
     motions = MOTIONS[scene_name]
     rng = np.random.default_rng(1000 + seed)
     movable, holder, kind = motions[seed % len(motions)]

@@ -12,6 +12,7 @@ from schemas import AddPedestrian
 from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
+from services.mpc.box_clearance import BoxClearance, base_box
 from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
 from services.mpc.detouring import base_body
 from services.sim.interventions import apply_intervention
@@ -36,9 +37,11 @@ def household():
 
 
 @pytest.fixture(scope="module")
-def floor(household) -> ClearanceGrid:
+def floor(household, robot) -> BoxClearance:
     world = World(household)
-    return ClearanceGrid.of_scene(household, world.poses, world.joints, 0.08)
+    return BoxClearance(
+        ClearanceGrid.of_scene(household, world.poses, world.joints, 0.08), base_box(robot)
+    )
 
 
 def _walker(start, velocity, radius=0.25) -> np.ndarray:
@@ -66,10 +69,10 @@ def test_a_person_walking_through_a_standing_robot_gets_a_detour_that_keeps_the_
     path = detour(ref[0, :2], ref, person, DT, 0.8, floor, body, settings)
     assert np.allclose(path[0], ref[0, :2])
     gaps = np.array([body.gaps(p, 0.0, ped).min() for p, ped in zip(path, person, strict=True)])
-    assert gaps.min() >= settings.clearance - floor.cell  # the grid's resolution
+    assert gaps.min() >= settings.clearance - floor.grid.cell  # the grid's resolution
     steps = np.linalg.norm(np.diff(path, axis=0), axis=1)
-    assert steps.max() <= 0.8 * settings.speed_fraction * DT + floor.cell
-    assert np.linalg.norm(path[-1] - ref[-1, :2]) <= floor.cell
+    assert steps.max() <= 0.8 * settings.speed_fraction * DT + floor.grid.cell
+    assert np.linalg.norm(path[-1] - ref[-1, :2]) <= floor.grid.cell
     # without the detour the robot would be inside the person
     standing = np.array(
         [body.gaps(r[:2], 0.0, ped).min() for r, ped in zip(ref, person, strict=True)]
@@ -81,10 +84,13 @@ def test_the_floor_clearance_of_many_points_is_each_points_cell(floor):
     """``ClearanceGrid.clearance_at`` (the detour's reference, all stages at once) reads the
     cells :meth:`ClearanceGrid.index` finds one by one, clipped at the grid's edges."""
     rng = np.random.default_rng(5)
-    lo, hi = floor.origin - 1.0, floor.origin + np.array(floor.shape) * floor.cell + 1.0
+    lo, hi = (
+        floor.grid.origin - 1.0,
+        floor.grid.origin + np.array(floor.grid.shape) * floor.grid.cell + 1.0,
+    )
     points = np.column_stack([rng.uniform(lo, hi, size=(300, 2)), rng.normal(size=300)])
-    one_by_one = [floor.clearance[floor.index(p)] for p in points]
-    np.testing.assert_array_equal(floor.clearance_at(points), one_by_one)
+    one_by_one = [floor.grid.clearance[floor.grid.index(p)] for p in points]
+    np.testing.assert_array_equal(floor.grid.clearance_at(points), one_by_one)
 
 
 def test_a_stamp_is_the_same_when_asked_again_and_differs_with_its_reach(robot):
@@ -104,18 +110,24 @@ def test_a_reference_clear_of_people_does_not_conflict(body):
     assert not conflicts(ref, passing, body, DetourSettings().trigger)
 
 
-def test_the_detour_stays_off_the_furniture_and_inside_the_room(body, floor, household):
+def test_the_detour_stays_off_the_furniture_and_inside_the_room(body, floor, household, robot):
     """Backed against the south wall, a person coming straight at the robot along the wall:
-    the detour never takes the base's centre nearer a wall or a footprint than the base
-    fits (the floor of DetourSettings)."""
+    the detour never brings the base's box nearer a wall or a footprint than
+    ``box_margin``, at the reference's heading (the box, not its centre: the box reaches
+    0.40-0.62 m from its centre as it turns)."""
     settings = DetourSettings()
-    y = household.bounds_min[1] + 0.6
-    ref = _standing_reference(1.0, y)
-    person = _walker([3.5, y], [-0.6, 0.0])
-    path = detour(ref[0, :2], ref, person, DT, 0.8, floor, body, settings)
-    clearance = np.array([floor.clearance[floor.index(p)] for p in path])
-    assert clearance.min() >= settings.furniture_floor - floor.cell
-    assert np.all(path[:, 1] >= household.bounds_min[1] + settings.furniture_floor - floor.cell)
+    y = household.bounds_min[1] + 0.75  # the box 0.15-0.36 m off the wall at the start
+    for heading in (0.0, 0.6, np.pi / 2):
+        ref = _standing_reference(1.0, y, heading)
+        person = _walker([3.5, y], [-0.6, 0.0])
+        path = detour(ref[0, :2], ref, person, DT, 0.8, floor, body, settings)
+        assert np.linalg.norm(path - ref[:, :2], axis=1).max() > 0.3  # it did step aside
+        half = base_box(robot)
+        c, s = np.cos(heading), np.sin(heading)
+        corners = np.array([[sx * half[0], sy * half[1]] for sx in (-1, 1) for sy in (-1, 1)])
+        world_corners = path[:, None, :] + corners @ np.array([[c, s], [-s, c]])
+        assert world_corners[..., 1].min() >= household.bounds_min[1] + settings.box_margin
+        assert np.all(floor.at_points(np.column_stack([path, ref[:, 2]])) >= settings.box_margin)
 
 
 def test_with_no_way_out_the_detour_keeps_clear_as_long_as_it_can_then_stands(body, floor):
@@ -223,3 +235,46 @@ def test_the_detour_keeps_the_robot_off_a_person_that_the_barrier_alone_lets_it_
         assert not touched and out.nearest_pedestrian > 0.03, out.nearest_pedestrian
     else:
         assert touched and out.nearest_pedestrian < -0.1, out.nearest_pedestrian
+
+
+@pytest.mark.parametrize("offset", [(0.11, -0.20), (0.05, 0.05), (-0.17, 0.03), (0.3, 0.25)])
+def test_after_a_detour_the_base_rejoins_its_reference_from_any_offset(body, floor, offset):
+    """A detour has left the base ``offset`` (m) off its standing reference, the people
+    gone by: ticking on (the base where the last tick's detour put it a stage later), the
+    detour brings it back within ``rejoined`` of the reference, so that the detour ends.
+    Drawing each tick's path a share of the way from the last one to the reference (on the
+    grid's cells) stalled it for good 0.23 m off in the encounters bench: a fifth of the way
+    was less than half a cell, so the nearest cell stayed the same."""
+    settings = DetourSettings()
+    ref = _standing_reference(1.5, 0.0)
+    far_away = _walker([4.5, 2.5], [0.0, 0.0])  # standing, so the detour is still asked
+    base = ref[0, :2] + np.asarray(offset)
+    last = np.tile(base, (STAGES, 1))
+    for _tick in range(60):  # 3 s
+        if np.linalg.norm(base - ref[0, :2]) <= settings.rejoined:
+            break
+        previous = np.vstack([last[1:], last[-1:]])
+        last = detour(base, ref, far_away, DT, 0.8, floor, body, settings, previous)
+        base = last[1]
+    assert np.linalg.norm(base - ref[0, :2]) <= settings.rejoined, base
+
+
+def test_the_disc_search_is_not_taken_where_the_real_body_finds_a_way(body, floor):
+    """A person stands 0.85 m from the robot's goal, in line with a corner of the base (its
+    spheres reach 0.71 m out there, the inscribed disc 0.52 m): at the goal the base is 0.11 m
+    inside them, the disc 0.08 m clear. The base's own searches get through by backing off,
+    from inside the margin (the clearance they ask opens from the gap they start at); the
+    disc's ends nearer the goal, but only a smaller robot could follow it. Preferring the
+    nearer end took the robot 0.13 m into a person in the encounters bench, and before the
+    opening margin the base's searches could not start from inside a margin at all."""
+    settings = DetourSettings()
+    corner = float(np.arctan2(*body.centres[0][::-1]))  # the heading that points one ahead
+    ref = _standing_reference(1.5, 0.0, corner)
+    standing = _walker([2.35, 0.0], [0.0, 0.0])
+    assert body.gaps(ref[0, :2], corner, standing[0]).min() < -0.1
+    assert body.inscribed.gaps(ref[0, :2], corner, standing[0]).min() > 0.05
+    path = detour(ref[0, :2], ref, standing, DT, 0.8, floor, body, settings)
+    gaps = np.array(
+        [body.gaps(p, corner, ped).min() for p, ped in zip(path, standing, strict=True)]
+    )
+    assert gaps[20:].min() >= settings.tight_clearance, gaps[20:].min()  # clear within 1 s

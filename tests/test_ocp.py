@@ -129,3 +129,28 @@ def test_the_linearization_is_the_gauss_newton_model_of_the_horizon(robot, base_
     np.testing.assert_allclose(cost.item(), 0.5 * float(r.ravel() @ r.ravel()), rtol=1e-12)
     np.testing.assert_allclose(A, A_ref, atol=1e-12)
     np.testing.assert_allclose(gap.ravel(), c.ravel(), atol=1e-12)
+
+
+def test_a_base_guide_moves_a_straying_warm_start_onto_it_and_leaves_a_near_one(robot):
+    """The detour's path as the solve's starting point (solver.BaseGuide): a warm start whose
+    base stays put, 1.5 m off a path to the side, gets that path's positions and the inputs
+    that drive along it (the dynamics' gaps closed); one within the tolerance is kept."""
+    from services.mpc.solver import BaseGuide, HorizonSolver
+
+    solver = HorizonSolver(Ocp(robot, MpcOptions()))
+    L, dt = solver.L, solver.ocp.opts.dt
+    xi = np.zeros(L.nx)
+    xi[:3] = [1.0, 0.0, 0.7]
+    W = np.zeros(L.nw)
+    W[solver.x_idx] = np.tile(xi, L.N + 1)
+    t = dt * np.arange(L.N + 1)
+    path = np.column_stack([1.0 + 0.1 * t, 0.3 * t])
+    guided = solver._guided(W, BaseGuide(path, tolerance=0.25))
+    xs = guided[solver.x_idx].reshape(L.N + 1, L.nx)
+    us = guided[solver.u_idx].reshape(L.N, L.nu)
+    np.testing.assert_allclose(xs[:, :2], path)
+    following = np.array([np.array(solver.ocp.dyn(xs[k], us[k])).ravel() for k in range(L.N)])
+    np.testing.assert_allclose(following[:, :2], xs[1:, :2], atol=1e-9)
+    np.testing.assert_allclose(following[:, L.nz :], xs[1:, L.nz :], atol=1e-12)
+    near = np.column_stack([np.full(L.N + 1, 1.2), np.zeros(L.N + 1)])
+    assert solver._guided(W, BaseGuide(near, tolerance=0.25)) is W

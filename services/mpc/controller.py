@@ -27,13 +27,14 @@ from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 from services.mpc.arm_clearance import MovingShape
+from services.mpc.box_clearance import base_box
 from services.mpc.detouring import Detouring, base_body
 from services.mpc.follower import follow_arm
 from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp
 from services.mpc.options import MpcOptions
 from services.mpc.references import Reference
-from services.mpc.solver import HorizonSolver, SolveResult
+from services.mpc.solver import BaseGuide, HorizonSolver, SolveResult
 from services.mpc.terms import StageWorld, door_footprints, predict_pedestrians
 
 __all__ = ["Controller", "PlanReplay", "TickOutput"]
@@ -145,6 +146,7 @@ class Controller:
         self.plan_inputs: np.ndarray | None = None
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
         self._base_body = base_body(robot)
+        self._base_box = base_box(robot)
 
     # --- actions -------------------------------------------------------------------------
     def start(self, action_id: str, trajectory: Trajectory) -> None:
@@ -158,7 +160,9 @@ class Controller:
         act = _Action(action_id, ref, trajectory.articulated, linear)
         if self.opts.detour is not None and not act.articulated:
             o = self.opts
-            act.detouring = Detouring(self._base_body, o.detour, o.max_pedestrians, o.dt)
+            act.detouring = Detouring(
+                self._base_body, self._base_box, o.detour, o.max_pedestrians, o.dt
+            )
         act.final_tcp = self.robot.tcp_pose(ref.positions[-1, :ROBOT_DOF])
         self.action = act
         self.plan_inputs = None  # the last action's plan is not this one's
@@ -325,7 +329,10 @@ class Controller:
         assert act is not None
         path = act.detouring.apply(world, act.linear) if act.detouring is not None else None
         xi0 = np.concatenate([world.z, self.last_command])
-        res = self.whole.solve(xi0, self._stage_parameters(self.whole, world))
+        guide = None
+        if path is not None and self.opts.detour is not None:
+            guide = BaseGuide(path, self.opts.detour.guide_tolerance)
+        res = self.whole.solve(xi0, self._stage_parameters(self.whole, world), guide)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res, detour=path)
         out.min_distance = self._min_distance(res.states, world.state, world.times, False)
         u = self._input_now(res, out)

@@ -10,23 +10,26 @@ then tracks the detour instead of the reference's base path, its barriers refini
 The search is over the base's centre (x, y) in time, on a grid about the robot, the heading
 the reference's: the set of cells reachable from the robot's position at ``speed`` without
 a base sphere coming within ``clearance`` of any person predicted at constant velocity
-(Eq. 6), nor the centre nearer the furniture and walls than the reference and the start
-come (``ClearanceGrid``), is carried forward stage by stage. The detour ends
+(Eq. 6), nor the base's box nearer the furniture and walls than ``box_margin`` or than the
+reference and the start bring it (``BoxClearance``: the box at the stage's heading, not its
+centre, since a 0.96 x 0.79 m box reaches 0.40-0.62 m from its centre as it turns), is carried
+forward stage by stage. The detour ends
 at the reached cell nearest the reference's last stage and is traced back through the sets,
 each stage's cell the reachable one nearest the reference there within a step of the next;
 while a detour goes on, nearest the last tick's detour drawn a share of the way back to the
-reference, so that the side it passes on holds from tick to tick.
+reference (at least a cell a tick, so that it does rejoin), so that the side it passes on
+holds from tick to tick.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
-from services.core.clearance_grid import ClearanceGrid
+from services.mpc.box_clearance import BoxClearance
 
 __all__ = ["BaseBody", "DetourSettings", "conflicts", "detour"]
 
@@ -110,14 +113,16 @@ class DetourSettings:
     # each tick's detour keeps to the last one, drawn this share of the way to the reference:
     # the side it passes on holds, and once the way is free it rejoins within about 1 s
     rejoin_share: float = 0.2
-    # the centre to the nearest footprint, or as near as the start or the reference comes,
-    # but never nearer than ``furniture_floor``: the base is 0.79 m wide
-    furniture: float = 0.45
-    furniture_floor: float = 0.4
+    # the base's box to the nearest wall or footprint (on top of half a cell's diagonal that
+    # the grid adds), or as near as the start or the reference bring it if nearer
+    box_margin: float = 0.05
     cell: float = 0.08  # m
     # search steps of 0.15 s at the MPC's 0.05 s stages: a step's reach is about a cell
     stages_per_step: int = 3
     speed_fraction: float = 0.7  # of the action's speed limit: room for the acceleration
+    # the OCP's warm start is moved onto the detour where it strays further than this from
+    # it (solver.BaseGuide): one real-time iteration does not change sides
+    guide_tolerance: float = 0.25
 
 
 def conflicts(base_ref: np.ndarray, people: np.ndarray, body: BaseBody, trigger: float) -> bool:
@@ -133,7 +138,7 @@ def detour(
     people: np.ndarray,
     dt: float,
     speed: float,
-    grid: ClearanceGrid,
+    floor: BoxClearance,
     body: BaseBody,
     settings: DetourSettings,
     previous: np.ndarray | None = None,
@@ -142,9 +147,10 @@ def detour(
     keeps ``settings.clearance`` (or, failing that, ``tight_clearance``) from every
     predicted person (K, count, 3) at every stage, at up to ``speed * speed_fraction``
     (m/s), stages ``dt`` (s) apart, ending as near the reference ``base_ref`` (K, 3: x, y,
-    heading) as it can. Where neither clearance leaves a way through the whole horizon, a
-    third search for the disc the base covers at any heading (the OCP then turns the base as
-    the barriers need); failing all, the path that keeps clear longest, and then stands.
+    heading) as it can (the tight clearance's path where it ends nearer). Where neither
+    clearance leaves a way through the whole horizon, a third search for the disc the base
+    covers at any heading (the OCP then turns the base as the barriers need); failing all,
+    the path that keeps clear longest, and then stands.
 
     ``previous``: the last tick's detour, shifted to this tick's stages. The search then
     keeps to it where it can, so that a tie between passing left and right is not decided
@@ -157,8 +163,10 @@ def detour(
         (body.inscribed, settings.tight_clearance),
     ]
     for shape, clearance in searches:
+        if shape is body.inscribed and through is not None:
+            break  # the base's own searches got through: the disc is no body to follow
         path, survived = _search(
-            start, base_ref, people, dt, speed, grid, shape, settings, clearance, previous
+            start, base_ref, people, dt, speed, floor, shape, settings, clearance, previous
         )
         if survived == len(base_ref) - 1:
             # through the horizon: done if it ends at the reference, else a tighter search
@@ -183,7 +191,7 @@ def _search(
     people: np.ndarray,
     dt: float,
     speed: float,
-    grid: ClearanceGrid,
+    floor: BoxClearance,
     body: BaseBody,
     s: DetourSettings,
     clearance: float,
@@ -195,37 +203,37 @@ def _search(
     steps = list(range(0, n_stages, s.stages_per_step))
     if steps[-1] != n_stages - 1:
         steps.append(n_stages - 1)
-    reach = speed * s.speed_fraction * dt * s.stages_per_step  # m per search step
-    span = reach * len(steps) + s.cell
+    reaches = speed * s.speed_fraction * dt * np.diff(steps)  # m per search step
+    span = float(reaches.sum()) + s.cell
     # the window the robot can reach within the horizon, cut from the clearance grid
+    grid = floor.grid
     lo = np.maximum(np.array(grid.index(start - span)), 0)
     hi = np.minimum(np.array(grid.index(start + span)) + 1, np.array(grid.shape))
-    gx, gy = (c[lo[0] : hi[0], lo[1] : hi[1]] for c in grid.centres())
-    walls = grid.clearance[lo[0] : hi[0], lo[1] : hi[1]]
+    window = (slice(lo[0], hi[0]), slice(lo[1], hi[1]))
+    gx, gy = (c[window] for c in grid.centres())
     i0, j0 = np.array(grid.index(start)) - lo
-    along = float(grid.clearance_at(base_ref).min())
-    free_static = walls >= max(s.furniture_floor, min(s.furniture, walls[i0, j0], along))
-    if not free_static[i0, j0]:
+    free_static = _static_free(floor, window, (i0, j0), base_ref, s.box_margin)
+    if not free_static(base_ref[0, 2])[i0, j0]:
         # pushed nearer a wall than a detour goes: the search starts at the nearest cell
         # where one may (the path still starts at the robot)
-        ii, jj = np.nonzero(free_static)
+        ii, jj = np.nonzero(free_static(base_ref[0, 2]))
         if ii.size == 0:
             return np.tile(start[:2], (n_stages, 1)), 0
         nearest = int(np.argmin((ii - i0) ** 2 + (jj - j0) ** 2))
         i0, j0 = ii[nearest], jj[nearest]
-    k = int(np.ceil(reach / s.cell))
-    disc = np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * s.cell <= reach + s.cell / 2
-    reached = [np.zeros(walls.shape, bool)]
+    k = int(np.ceil(reaches.max() / s.cell))
+    reached = [np.zeros(gx.shape, bool)]
     reached[0][i0, j0] = True
-    for stage in steps[1:]:
-        free = free_static.copy()
+    margins = _escape_margins(start, base_ref[0, 2], people[0], body, clearance, reaches, s.cell)
+    for stage, reach, margin in zip(steps[1:], reaches, margins, strict=True):
         heading = round(float(base_ref[stage, 2]), 2)  # the stamp within 0.005 rad
+        free = free_static(heading).copy()
         for px, py, pr in people[stage]:
             if abs(px - start[0]) > span + 2.0 or abs(py - start[1]) > span + 2.0:
                 continue  # out of reach this horizon (an unused slot is 1 km away)
-            stamp = body.stamp(heading, float(pr) + clearance, s.cell)
+            stamp = body.stamp(heading, float(pr) + margin, s.cell)
             _stamp(free, stamp, (px - gx[0, 0]) / s.cell, (py - gy[0, 0]) / s.cell)
-        grown = _grown(reached[-1], disc) & free
+        grown = _grown(reached[-1], _disc(float(reach), s.cell)) & free
         if not grown.any():
             break
         reached.append(grown)
@@ -237,11 +245,12 @@ def _search(
     for n in range(len(reached) - 1, -1, -1):
         mask = reached[n][box]
         if here is not None:
-            mask = mask & (np.hypot(gx[box] - here[0], gy[box] - here[1]) <= reach + s.cell)
+            step = reaches[n] + s.cell  # from this step's cell to the next one's
+            mask = mask & (np.hypot(gx[box] - here[0], gy[box] - here[1]) <= step)
         ii, jj = np.nonzero(mask)
         target = base_ref[steps[n], :2]
-        if previous is not None:  # drawn back to the reference by a share a tick
-            target = previous[steps[n]] + s.rejoin_share * (target - previous[steps[n]])
+        if previous is not None:
+            target = _drawn_back(previous[steps[n]], target, s.rejoin_share, s.cell)
         bx, by = gx[box][ii, jj], gy[box][ii, jj]
         best = int(np.argmin(np.hypot(bx - target[0], by - target[1])))
         here = np.array([bx[best], by[best]])
@@ -255,6 +264,69 @@ def _search(
     for axis in range(2):  # held at the last cell that stays clear
         out[:, axis] = np.interp(np.arange(n_stages), steps[: len(reached)], cells[:, axis])
     return out, survived
+
+
+def _escape_margins(
+    start: np.ndarray,
+    heading: float,
+    people_now: np.ndarray,
+    body: BaseBody,
+    clearance: float,
+    reaches: np.ndarray,
+    cell: float,
+) -> np.ndarray:
+    """The clearance (m) each search step asks of ``body``: ``clearance``, or, for a base
+    already nearer a person than that, a margin that opens from its gap now (less the
+    stamp's half-cell slack) by half of each step's reach, leaving the other half for the
+    cells' coarseness and a sideways step, until it is ``clearance``. A search asking the
+    full clearance from the first step cannot start from inside it: each such tick the
+    base's own searches failed, and only the inscribed disc's, which the base's corners
+    cannot follow, went on. Rounded down to 1 cm, so that the stamps are reused."""
+    gap = float(body.gaps(np.asarray(start[:2]), heading, people_now).min())
+    if gap >= clearance:
+        return np.full(len(reaches), clearance)
+    opening = gap - cell * np.sqrt(0.5) + 0.5 * np.cumsum(reaches)
+    return np.floor(np.minimum(clearance, opening) * 100.0) / 100.0
+
+
+def _static_free(
+    floor: BoxClearance,
+    window: tuple[slice, slice],
+    start: tuple[int, int],
+    base_ref: np.ndarray,
+    margin: float,
+):
+    """The cells of ``window`` where the base, at a heading, keeps off the walls and the
+    furniture: its box ``margin`` (m) off them, or as near as the start (its cell in the
+    window) and the reference (K, 3) bring it. Where the plan itself brings the box onto a
+    footprint (the base under a desk's top; the grid's half-cell growth), the cells where
+    the box is clear, and those whose centre is as far from the footprints as the plan's
+    nearest. Returns the mask for a heading (rad)."""
+    along = float(floor.at_points(base_ref).min())
+    least = min(margin, float(floor.at(base_ref[0, 2])[window][start]), along)
+    if least > 0.0:
+        return lambda heading: floor.at(heading)[window] >= least
+    centre = floor.grid.clearance[window]
+    near = centre >= min(centre[start], float(floor.grid.clearance_at(base_ref).min()))
+    return lambda heading: (floor.at(heading)[window] > 0.0) | near
+
+
+def _drawn_back(previous: np.ndarray, reference: np.ndarray, share: float, cell: float):
+    """The point ``share`` of the way from ``previous`` to ``reference`` (m), but at least a
+    cell's length (or all the way): a share of a short gap is less than half a cell, and the
+    nearest cell to it would then stay the same from tick to tick, the detour with it."""
+    gap = reference - previous
+    length = float(np.hypot(*gap))
+    if length == 0.0:
+        return reference
+    return previous + gap * max(share, min(1.0, cell / length))
+
+
+@lru_cache(maxsize=64)
+def _disc(reach: float, cell: float) -> np.ndarray:
+    """The cells (2k + 1 square) a step of ``reach`` (m) reaches from the centre one."""
+    k = int(np.ceil(reach / cell))
+    return np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * cell <= reach + cell / 2
 
 
 def _grown(mask: np.ndarray, disc: np.ndarray) -> np.ndarray:

@@ -7,6 +7,7 @@ import numpy as np
 
 from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import RobotModel
+from services.mpc.box_clearance import BoxClearance
 from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
 from services.mpc.terms import StageWorld, predict_pedestrians
 
@@ -23,11 +24,17 @@ class Detouring:
     """One action's detours: :meth:`apply` each tick before the whole-body solve."""
 
     def __init__(
-        self, body: BaseBody, settings: DetourSettings, max_pedestrians: int, dt: float
+        self,
+        body: BaseBody,
+        box: np.ndarray,
+        settings: DetourSettings,
+        max_pedestrians: int,
+        dt: float,
     ) -> None:
         self.body = body  # shared between actions: its inscribed disc is computed once
         self.settings, self.max_pedestrians, self.dt = settings, max_pedestrians, dt
-        self.floor: ClearanceGrid | None = None  # the furniture's clearance, at the first need
+        self.box = box  # the base's collision box, half its extents (m)
+        self.floor: BoxClearance | None = None  # the base box's clearance, at the first need
         self.last: np.ndarray | None = None  # the last tick's detour (K, 2); None: on the plan
 
     def apply(self, world: StageWorld, speed: float) -> np.ndarray | None:
@@ -50,7 +57,8 @@ class Detouring:
         if not walks_into and not (self.last is not None and off):
             return None
         if self.floor is None:
-            self.floor = ClearanceGrid.of_scene(world.scene, world.poses, world.joints, s.cell)
+            grid = ClearanceGrid.of_scene(world.scene, world.poses, world.joints, s.cell)
+            self.floor = BoxClearance(grid, self.box)
         previous = None
         if self.last is not None:  # one tick on: its stages shifted, the last held
             previous = np.vstack([self.last[1:], self.last[-1:]])

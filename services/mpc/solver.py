@@ -14,7 +14,7 @@ import numpy as np
 
 from services.mpc.ocp import Ocp
 
-__all__ = ["HorizonSolver", "SolveResult"]
+__all__ = ["BaseGuide", "HorizonSolver", "SolveResult"]
 
 
 @dataclass
@@ -30,6 +30,21 @@ class SolveResult:
     solve_time: float  # s
     states: np.ndarray  # (N+1, nz) predicted
     inputs: np.ndarray  # (N, nu)
+
+
+@dataclass(frozen=True)
+class BaseGuide:
+    """A base path (N + 1, 2: x, y in m) for the solve to start from where the warm start
+    strays more than ``tolerance`` (m) from it at any stage.
+
+    The real-time iteration takes one Gauss-Newton step from the last solution. When the
+    detour (detour.py) chooses a side that solution does not take, one step does not cross
+    over: inside a person's margin Eq. 5's barrier pulls towards the near side, and the
+    encounters bench traced a prediction that stayed in three people for 1.5 s (barrier
+    cost 150 at 3 s) while the detour it was to track led clear of them."""
+
+    path: np.ndarray
+    tolerance: float
 
 
 class HorizonSolver:
@@ -108,8 +123,11 @@ class HorizonSolver:
             return W, False, "non-finite step", float(cost)
         return W + step, ok, str(stats.get("return_status", "ok")), float(cost)
 
-    def solve(self, xi0: np.ndarray, P: np.ndarray) -> SolveResult:
-        """Solve from the initial stage state ``xi0`` with the stage parameters ``P``."""
+    def solve(
+        self, xi0: np.ndarray, P: np.ndarray, base_guide: BaseGuide | None = None
+    ) -> SolveResult:
+        """Solve from the initial stage state ``xi0`` with the stage parameters ``P``;
+        ``base_guide``: a base path the warm start is moved onto where it strays from it."""
         L = self.L
         t0 = time.perf_counter()
         cold = self.W is None
@@ -118,6 +136,8 @@ class HorizonSolver:
             W[self.x_idx] = np.tile(xi0, L.N + 1)
         else:
             W = self._shift(self.W)
+        if base_guide is not None:
+            W = self._guided(W, base_guide)
         lo, hi = self._bounds(xi0)
         W = np.clip(W, lo, hi)
         if self.method == "ipopt":
@@ -152,6 +172,27 @@ class HorizonSolver:
         return SolveResult(
             u0, ok, status, iterations, cost, time.perf_counter() - t0, states, inputs
         )
+
+    def _guided(self, W: np.ndarray, guide: BaseGuide) -> np.ndarray:
+        """``W`` with its base positions on ``guide.path`` and its base inputs those that
+        drive it there (at W's headings), if its base path strays further than
+        ``guide.tolerance`` from it; else ``W``."""
+        L, dt = self.L, self.ocp.opts.dt
+        xs = W[self.x_idx].reshape(L.N + 1, L.nx).copy()
+        path = np.asarray(guide.path, float)
+        if np.linalg.norm(xs[:, :2] - path, axis=1).max() <= guide.tolerance:
+            return W
+        us = W[self.u_idx].reshape(L.N, L.nu).copy()
+        xs[:, :2] = path
+        velocity = np.diff(path, axis=0) / dt  # world frame
+        theta = xs[:-1, 2] + 0.5 * dt * us[:, 2]  # the dynamics' midpoint heading
+        c, s = np.cos(theta), np.sin(theta)
+        us[:, 0] = c * velocity[:, 0] + s * velocity[:, 1]
+        us[:, 1] = -s * velocity[:, 0] + c * velocity[:, 1]
+        xs[1:, L.nz : L.nz + 2] = us[:, :2]  # a state carries the input before it
+        out = W.copy()
+        out[self.x_idx], out[self.u_idx] = xs.ravel(), us.ravel()
+        return out
 
     def cost(self, W: np.ndarray, P: np.ndarray) -> float:
         """The OCP's cost at decision vector ``W`` with parameters ``P``."""
