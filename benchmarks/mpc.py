@@ -29,8 +29,8 @@ def _cost_gaps(controller: Controller, action: str) -> tuple[list[float], list[f
     for solver in (controller.whole, controller.base):
         original = solver.solve
 
-        def wrapped(xi0, P, _orig=original, _solver=solver):
-            res = _orig(xi0, P)
+        def wrapped(xi0, P, guide=None, *, _orig=original, _solver=solver):
+            res = _orig(xi0, P, guide)
             if res.ok and len(samples) < 1000 and (len(samples) % 1 == 0):
                 samples.append((_solver, xi0.copy(), P.copy(), _solver.cost(_solver.W, P)))
             return res

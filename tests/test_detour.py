@@ -278,3 +278,18 @@ def test_the_disc_search_is_not_taken_where_the_real_body_finds_a_way(body, floo
         [body.gaps(p, corner, ped).min() for p, ped in zip(path, standing, strict=True)]
     )
     assert gaps[20:].min() >= settings.tight_clearance, gaps[20:].min()  # clear within 1 s
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scene_name, seed", [("household", 4), ("household", 8)])
+def test_a_crowd_converging_on_the_robot_is_kept_off(scene_name, seed):
+    """Five (seed 4) and three (seed 8) people walking from all sides through the base's
+    planned pick by the tea table, as the encounters bench puts them; the oracle counts both
+    avoidable. Every sphere stays off every person. Before the detour took the base's own
+    searches over the inscribed disc's and the OCP's warm start was moved onto the detour,
+    the robot ended 0.165 m and 0.158 m inside a person."""
+    from benchmarks.encounters import run_encounter
+
+    out = run_encounter(scene_name, seed)
+    assert out.outcome == "run" and out.avoidable
+    assert not out.collided and out.nearest > 0.0, out.nearest

@@ -329,8 +329,14 @@ class Controller:
         assert act is not None
         path = act.detouring.apply(world, act.linear) if act.detouring is not None else None
         xi0 = np.concatenate([world.z, self.last_command])
-        guide = None
-        if path is not None and self.opts.detour is not None:
+        guide, warm = None, self.whole.warm_start()
+        # the detour's side, where the last solution's walks into a person
+        if (
+            path is not None
+            and warm is not None
+            and self.opts.detour is not None
+            and act.detouring.walks_into(warm[:, :3])
+        ):
             guide = BaseGuide(path, self.opts.detour.guide_tolerance)
         res = self.whole.solve(xi0, self._stage_parameters(self.whole, world), guide)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res, detour=path)

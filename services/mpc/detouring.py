@@ -36,6 +36,7 @@ class Detouring:
         self.box = box  # the base's collision box, half its extents (m)
         self.floor: BoxClearance | None = None  # the base box's clearance, at the first need
         self.last: np.ndarray | None = None  # the last tick's detour (K, 2); None: on the plan
+        self.people: np.ndarray | None = None  # this tick's predicted people (K, count, 3)
 
     def apply(self, world: StageWorld, speed: float) -> np.ndarray | None:
         """Where the reference's base path walks into a predicted person, or while the base
@@ -47,9 +48,15 @@ class Detouring:
             world.z_ref[:, :2] = path
         return path
 
+    def walks_into(self, base_path: np.ndarray) -> bool:
+        """Does ``base_path`` (K, 3: x, y, heading) bring a base sphere within the trigger
+        of a person predicted this tick?"""
+        people = self.people
+        return people is not None and conflicts(base_path, people, self.body, self.settings.trigger)
+
     def _search(self, world: StageWorld, speed: float) -> np.ndarray | None:
         s = self.settings
-        people = predict_pedestrians(
+        self.people = people = predict_pedestrians(
             world.state.pedestrians, world.z, world.times - world.times[0], self.max_pedestrians
         )
         off = float(np.linalg.norm(world.z[:2] - world.z_ref[0, :2])) > s.rejoined

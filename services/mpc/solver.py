@@ -35,13 +35,16 @@ class SolveResult:
 @dataclass(frozen=True)
 class BaseGuide:
     """A base path (N + 1, 2: x, y in m) for the solve to start from where the warm start
-    strays more than ``tolerance`` (m) from it at any stage.
+    strays more than ``tolerance`` (m) from it at any stage (the controller gives one only
+    while the warm start walks into a person).
 
     The real-time iteration takes one Gauss-Newton step from the last solution. When the
     detour (detour.py) chooses a side that solution does not take, one step does not cross
     over: inside a person's margin Eq. 5's barrier pulls towards the near side, and the
     encounters bench traced a prediction that stayed in three people for 1.5 s (barrier
-    cost 150 at 3 s) while the detour it was to track led clear of them."""
+    cost 150 at 3 s) while the detour it was to track led clear of them. Given at every
+    detour instead, it moved Fig. 5a's pick off a solution that was clear anyway: the RTI's
+    worst cost gap to converged Ipopt there went from 0.001 to 2.7."""
 
     path: np.ndarray
     tolerance: float
@@ -172,6 +175,13 @@ class HorizonSolver:
         return SolveResult(
             u0, ok, status, iterations, cost, time.perf_counter() - t0, states, inputs
         )
+
+    def warm_start(self) -> np.ndarray | None:
+        """The states (N + 1, nz) the next solve starts from (the last solution shifted a
+        stage); None before a first solve."""
+        if self.W is None:
+            return None
+        return self._shift(self.W)[self.z_idx].reshape(self.L.N + 1, self.L.nz)
 
     def _guided(self, W: np.ndarray, guide: BaseGuide) -> np.ndarray:
         """``W`` with its base positions on ``guide.path`` and its base inputs those that
