@@ -293,3 +293,36 @@ def test_a_crowd_converging_on_the_robot_is_kept_off(scene_name, seed):
     out = run_encounter(scene_name, seed)
     assert out.outcome == "run" and out.avoidable
     assert not out.collided and out.nearest > 0.0, out.nearest
+
+
+def test_the_box_clearance_is_the_base_boxs_distance_to_the_furniture(floor, robot):
+    """``BoxClearance``: where it reads clear by 0.1 m, every point of the base's box at that
+    pose lies in free cells; where it reads 0, some point of the box grown by half a cell's
+    diagonal (and half a cell more for the sampling) lies in an obstacle's cell; and many
+    poses at once read as one by one."""
+    rng = np.random.default_rng(3)
+    grid, half = floor.grid, base_box(robot)
+    lo, hi = grid.origin + 0.5, grid.origin + np.array(grid.shape) * grid.cell - 0.5
+    poses = np.column_stack([rng.uniform(lo, hi, size=(400, 2)), rng.uniform(-4, 4, 400)])
+    field = floor.at_points(poses)
+    one_by_one = [floor.at(h)[grid.index(p[:2])] for p, h in zip(poses, poses[:, 2], strict=True)]
+    np.testing.assert_array_equal(field, one_by_one)
+    u, v = np.meshgrid(np.linspace(-1, 1, 25), np.linspace(-1, 1, 25))
+    clear = far = 0
+    for (x, y, h), d in zip(poses, field, strict=True):
+        i, j = grid.index([x, y])
+        centre = grid.origin + (np.array([i, j]) + 0.5) * grid.cell  # the field is per cell
+        for grow, expect_free in ((0.0, True), (grid.cell * (np.sqrt(0.5) + 0.5), False)):
+            if (expect_free and d < 0.1) or (not expect_free and d > 0.0):
+                continue
+            c, s = np.cos(h), np.sin(h)
+            a, b = u.ravel() * (half[0] + grow), v.ravel() * (half[1] + grow)
+            points = centre + np.column_stack([c * a - s * b, s * a + c * b])
+            inside = grid.clearance_at(points) > 0.0
+            if expect_free:
+                assert inside.all()
+                clear += 1
+            else:
+                assert not inside.all()
+                far += 1
+    assert clear > 50 and far > 20  # both kinds of pose were checked

@@ -72,18 +72,18 @@ class ClearanceGrid:
         """The cells' centres (x, y), each (nx, ny) m."""
         return self._centres(self.origin, self.cell, self.shape)
 
-    def _cells(self, xy: np.ndarray) -> np.ndarray:
+    def cells(self, xy: np.ndarray) -> np.ndarray:
         """(..., 2) the cells that hold the points ``xy`` (..., 2+) (m), clipped to the grid."""
         xy = np.asarray(xy)[..., :2]
         return np.clip(((xy - self.origin) / self.cell).astype(int), 0, np.array(self.shape) - 1)
 
     def index(self, xy: np.ndarray) -> tuple[int, int]:
         """The cell that holds point ``xy`` (m), clipped to the grid."""
-        ij = self._cells(xy)
+        ij = self.cells(xy)
         return int(ij[0]), int(ij[1])
 
     def clearance_at(self, points: np.ndarray) -> np.ndarray:
         """The clearance (m) of the cells that hold ``points`` (k, 2+) (m): :meth:`index` for
         many points at once."""
-        ij = self._cells(points)
+        ij = self.cells(points)
         return self.clearance[ij[:, 0], ij[:, 1]]

@@ -47,7 +47,7 @@ class BoxClearance:
 
     def at(self, heading: float) -> np.ndarray:
         """The field for ``heading`` (rad), from its bin's (computed at the first ask)."""
-        key = round(float(np.mod(heading, np.pi)) / HEADING_BIN)  # the box is symmetric
+        key = int(np.rint(np.mod(heading, np.pi) / HEADING_BIN))  # the box is symmetric
         if key not in self._fields:
             self._fields[key] = self._field(key * HEADING_BIN)
         return self._fields[key]
@@ -55,12 +55,13 @@ class BoxClearance:
     def at_points(self, points: np.ndarray) -> np.ndarray:
         """The field at each of ``points`` (k, 3: x, y, heading): the box's clearance there."""
         points = np.asarray(points, float)
-        ij = np.clip(
-            ((points[:, :2] - self.grid.origin) / self.grid.cell).astype(int),
-            0,
-            np.array(self.grid.shape) - 1,
-        )
-        return np.array([self.at(h)[i, j] for (i, j), h in zip(ij, points[:, 2], strict=True)])
+        i, j = self.grid.cells(points).T
+        keys = np.rint(np.mod(points[:, 2], np.pi) / HEADING_BIN).astype(int)
+        out = np.empty(len(points))
+        for key in np.unique(keys):  # a reference turns through a few bins
+            at = keys == key
+            out[at] = self.at(key * HEADING_BIN)[i[at], j[at]]
+        return out
 
     def _field(self, heading: float) -> np.ndarray:
         cell = self.grid.cell
