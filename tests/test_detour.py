@@ -281,13 +281,16 @@ def test_the_disc_search_is_not_taken_where_the_real_body_finds_a_way(body, floo
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("scene_name, seed", [("household", 4), ("household", 8)])
+@pytest.mark.parametrize(
+    "scene_name, seed", [("household", 4), ("household", 8), ("household", 14)]
+)
 def test_a_crowd_converging_on_the_robot_is_kept_off(scene_name, seed):
-    """Five (seed 4) and three (seed 8) people walking from all sides through the base's
-    planned pick by the tea table, as the encounters bench puts them; the oracle counts both
-    avoidable. Every sphere stays off every person. Before the detour took the base's own
-    searches over the inscribed disc's and the OCP's warm start was moved onto the detour,
-    the robot ended 0.165 m and 0.158 m inside a person."""
+    """Five (seed 4), three (seed 8) and four (seed 14) people walking from all sides through
+    the base's planned pick by the tea table, as the encounters bench puts them; the oracle
+    counts them avoidable. Every sphere stays off every person. Before the detour took the
+    base's own searches over the inscribed disc's and the OCP's warm start was moved onto the
+    detour, the robot ended 0.165 m and 0.158 m inside a person (seeds 4, 8); before the
+    search at the full speed limit was tried ahead of the disc's, 0.60 m (seed 14)."""
     from benchmarks.encounters import run_encounter
 
     out = run_encounter(scene_name, seed)

@@ -148,25 +148,29 @@ def detour(
     predicted person (K, count, 3) at every stage, at up to ``speed * speed_fraction``
     (m/s), stages ``dt`` (s) apart, ending as near the reference ``base_ref`` (K, 3: x, y,
     heading) as it can (the tight clearance's path where it ends nearer). Where neither
-    clearance leaves a way through the whole horizon, a third search for the disc the base
-    covers at any heading (the OCP then turns the base as the barriers need); failing all,
-    the path that keeps clear longest, and then stands.
+    clearance leaves a way through the whole horizon, the tight one at the full speed limit
+    (the OCP's acceleration bound then lags the first steps; searching at it always made
+    more robots collide, as a last resort it got one out of four people converging on it);
+    then the disc the base covers at any heading (the OCP then turns the base as the
+    barriers need); failing all, the path that keeps clear longest, and then stands.
 
     ``previous``: the last tick's detour, shifted to this tick's stages. The search then
     keeps to it where it can, so that a tie between passing left and right is not decided
     afresh each tick (a detour that flipped sides from tick to tick led the robot into the
     person); and where no search gets a step ahead, it is kept."""
     best, lasted, through = None, -1, None
-    searches = [
-        (body, settings.clearance),
-        (body, settings.tight_clearance),
-        (body.inscribed, settings.tight_clearance),
+    flat_out = speed / settings.speed_fraction  # the search's speed at the speed limit
+    searches = [  # (body, clearance, speed, a last resort)
+        (body, settings.clearance, speed, False),
+        (body, settings.tight_clearance, speed, False),
+        (body, settings.tight_clearance, flat_out, True),
+        (body.inscribed, settings.tight_clearance, speed, True),
     ]
-    for shape, clearance in searches:
-        if shape is body.inscribed and through is not None:
-            break  # the base's own searches got through: the disc is no body to follow
+    for shape, clearance, pace, last_resort in searches:
+        if last_resort and through is not None:
+            break  # a search got through: no (further) last resort
         path, survived = _search(
-            start, base_ref, people, dt, speed, floor, shape, settings, clearance, previous
+            start, base_ref, people, dt, pace, floor, shape, settings, clearance, previous
         )
         if survived == len(base_ref) - 1:
             # through the horizon: done if it ends at the reference, else a tighter search
