@@ -149,8 +149,9 @@ def detour(
     (m/s), stages ``dt`` (s) apart, ending as near the reference ``base_ref`` (K, 3: x, y,
     heading) as it can (the tight clearance's path where it ends nearer). Where neither
     clearance leaves a way through the whole horizon, the tight one at the full speed limit
-    (the OCP's acceleration bound then lags the first steps; searching at it always made
-    more robots collide, as a last resort it got one out of four people converging on it);
+    (the OCP's acceleration bound lags such a path's first steps: tried first, it made more
+    robots collide in the encounters bench; as a last resort it got one out from among four
+    people converging on it);
     then the disc the base covers at any heading (the OCP then turns the base as the
     barriers need); failing all, the path that keeps clear longest, and then stands.
 
