@@ -10,6 +10,7 @@ obstacle; the field is computed once per heading bin and kept for the action.
 
 from __future__ import annotations
 
+import coal
 import numpy as np
 from scipy import ndimage
 
@@ -24,8 +25,6 @@ HEADING_BIN = 0.05  # rad: the box's corner (0.62 m out) moves 3 cm within a bin
 def base_box(robot: RobotModel) -> np.ndarray:
     """Half the extents (m, x and y in the base frame) of the base link's collision box, which
     the simulator checks against the scene."""
-    import coal
-
     for obj in robot.geom.geometryObjects:
         if obj.name.startswith("base_link") and isinstance(obj.geometry, coal.Box):
             offset = obj.placement.translation[:2]
@@ -33,6 +32,12 @@ def base_box(robot: RobotModel) -> np.ndarray:
                 raise ValueError(f"the base box {obj.name} is off the base's centre: {offset}")
             return np.asarray(obj.geometry.halfSide[:2], float).copy()
     raise ValueError(f"{robot.urdf}: no collision box on base_link")
+
+
+def _bins(heading):
+    """The heading bin(s) of ``heading`` (rad, a float or an array): the box is symmetric,
+    so headings a half turn apart share one."""
+    return np.rint(np.mod(heading, np.pi) / HEADING_BIN).astype(int)
 
 
 class BoxClearance:
@@ -47,7 +52,7 @@ class BoxClearance:
 
     def at(self, heading: float) -> np.ndarray:
         """The field for ``heading`` (rad), from its bin's (computed at the first ask)."""
-        key = int(np.rint(np.mod(heading, np.pi) / HEADING_BIN))  # the box is symmetric
+        key = int(_bins(heading))
         if key not in self._fields:
             self._fields[key] = self._field(key * HEADING_BIN)
         return self._fields[key]
@@ -56,7 +61,7 @@ class BoxClearance:
         """The field at each of ``points`` (k, 3: x, y, heading): the box's clearance there."""
         points = np.asarray(points, float)
         i, j = self.grid.cells(points).T
-        keys = np.rint(np.mod(points[:, 2], np.pi) / HEADING_BIN).astype(int)
+        keys = _bins(points[:, 2])
         out = np.empty(len(points))
         for key in np.unique(keys):  # a reference turns through a few bins
             at = keys == key

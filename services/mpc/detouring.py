@@ -42,6 +42,7 @@ class Detouring:
         """Where the reference's base path walks into a predicted person, or while the base
         has not yet rejoined it after a detour, replace the path in ``world.z_ref`` by a
         detour at up to ``speed`` (m/s) and return it (K, 2); None: the plan as it is."""
+        self.people = None  # predicted in the search, when there is anyone to predict
         self.last = path = self._search(world, speed) if world.state.pedestrians else None
         if path is not None:
             world.z_ref = world.z_ref.copy()
@@ -60,8 +61,7 @@ class Detouring:
             world.state.pedestrians, world.z, world.times - world.times[0], self.max_pedestrians
         )
         off = float(np.linalg.norm(world.z[:2] - world.z_ref[0, :2])) > s.rejoined
-        walks_into = conflicts(world.z_ref[:, :3], people, self.body, s.trigger)
-        if not walks_into and not (self.last is not None and off):
+        if not self.walks_into(world.z_ref[:, :3]) and not (self.last is not None and off):
             return None
         if self.floor is None:
             grid = ClearanceGrid.of_scene(world.scene, world.poses, world.joints, s.cell)
