@@ -22,14 +22,12 @@ furniture (the simulator's check of the links' own geometry). The encounters run
 from __future__ import annotations
 
 import os
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from multiprocessing import get_context
 
 import numpy as np
 
 from benchmarks.avoidability import avoidability
-from benchmarks.common import Result, percentiles
+from benchmarks.common import WORKERS, Result, fan_out, percentiles
 from schemas import AddPedestrian
 from services.core.robot_model import load_robot
 from services.core.scene import Scene, load_scene
@@ -42,7 +40,6 @@ from tests.harness.action_cases import make_pick_from
 from tests.harness.closed_loop import track
 
 ENCOUNTERS = int(os.environ.get("SMMP_BENCH_ENCOUNTERS", "20"))  # 50 in `make bench-full`
-WORKERS = int(os.environ.get("SMMP_BENCH_WORKERS", "2"))  # encounters at a time (processes)
 PERSON_RADIUS = 0.25  # m, the simulator's default
 FOOTPRINT_RADIUS = float(np.hypot(0.48, 0.395))  # m, half the base's diagonal (0.96 x 0.79 m)
 # the motions the people cross: (scene, movable, holder, spot class)
@@ -150,17 +147,9 @@ def run_encounter(scene_name: str, seed: int) -> Encounter:
     )
 
 
-def _run_in_worker(scene_name: str, seed: int) -> Encounter:
-    from services.core.threads import single_threaded_numerics
-
-    single_threaded_numerics()
-    return run_encounter(scene_name, seed)
-
-
 def run() -> list[Result]:
     jobs = [(name, seed) for name in MOTIONS for seed in range(ENCOUNTERS // len(MOTIONS))]
-    with ProcessPoolExecutor(WORKERS, mp_context=get_context("spawn")) as pool:
-        outcomes = list(pool.map(_run_in_worker, *zip(*jobs, strict=True)))
+    outcomes = list(fan_out([(run_encounter, job) for job in jobs]))
     ran = [o for o in outcomes if o.outcome == "run"]
     counted = [o for o in ran if o.avoidable]
     set_aside = sum(o.outcome == "refused" for o in outcomes) + len(ran) - len(counted)

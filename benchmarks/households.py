@@ -11,10 +11,8 @@ from __future__ import annotations
 import os
 import time
 import uuid
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from multiprocessing import get_context
 
-from benchmarks.common import Result, percentiles
+from benchmarks.common import WORKERS, Result, fan_out, percentiles
 from schemas import GoalState, GoalStatus
 from services.core.household_generator import HouseholdOptions, generate_household
 from services.core.scene import build_scene
@@ -24,7 +22,6 @@ from services.task_planner.fast_downward import FastDownward
 from tests.harness.in_process import InProcessPorts
 
 HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "20"))
-WORKERS = int(os.environ.get("SMMP_BENCH_WORKERS", "2"))
 OPTIONS = HouseholdOptions(movables=(2, 4))
 
 
@@ -50,29 +47,24 @@ def run_household(seed: int) -> tuple[GoalStatus, float, list[str], list[str]]:
 
 def _run_in_worker(seed: int) -> tuple[int, GoalState, str | None, float, int, list[str], int]:
     """``run_household`` in a worker process, its answer as plain values."""
-    from services.core.threads import single_threaded_numerics
-
-    single_threaded_numerics()
     status, wall, contacts, goal = run_household(seed)
     return seed, status.status, status.reason, wall, len(contacts), goal, len(status.plans)
 
 
 def run() -> list[Result]:
     succeeded, walls, contact_goals = 0, [], 0
-    with ProcessPoolExecutor(WORKERS, mp_context=get_context("spawn")) as pool:
-        futures = [pool.submit(_run_in_worker, seed) for seed in range(HOUSEHOLDS)]
-        for future in as_completed(futures):
-            seed, state, reason, wall, contacts, goal, plans = future.result()
-            ok = state is GoalState.succeeded
-            succeeded += ok
-            walls.append(wall)
-            contact_goals += bool(contacts)
-            why = "" if ok else f": {reason}"
-            print(
-                f"    household {seed}: {state.value} in {wall:.0f} s, {' '.join(goal)}, "
-                f"{plans} plan(s), {contacts} contact step(s){why}",
-                flush=True,
-            )
+    for answer in fan_out([(_run_in_worker, (seed,)) for seed in range(HOUSEHOLDS)]):
+        seed, state, reason, wall, contacts, goal, plans = answer
+        ok = state is GoalState.succeeded
+        succeeded += ok
+        walls.append(wall)
+        contact_goals += bool(contacts)
+        why = "" if ok else f": {reason}"
+        print(
+            f"    household {seed}: {state.value} in {wall:.0f} s, {' '.join(goal)}, "
+            f"{plans} plan(s), {contacts} contact step(s){why}",
+            flush=True,
+        )
     p50, p95 = percentiles(walls, 50, 95)
     name = "households"
     return [

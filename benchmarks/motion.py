@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 
-from benchmarks.common import Result, percentiles
+from benchmarks.common import Result, fan_out, percentiles
 from benchmarks.graspability import GraspabilityOracle
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner, PlanFailure, PlannerOptions
@@ -30,6 +30,7 @@ SOLVER_SEEDS = int(os.environ.get("SMMP_BENCH_SOLVER_SEEDS", "10"))
 SPOT_SEEDS = int(os.environ.get("SMMP_BENCH_SPOT_SEEDS", "50"))
 SUPPORTS = ("tea_table", "desk")
 PLACE_SEEDS = int(os.environ.get("SMMP_BENCH_PLACE_SEEDS", "20"))
+REFERENCE_SOLVERS = (("osqp", "qp_osqp"), ("proxsuite", "qp_proxsuite"))
 
 
 def _plan(planner: MotionPlanner, case) -> tuple[float, int | None]:
@@ -82,62 +83,63 @@ def _spot_cases(
     return results
 
 
-def _run(scene, solver: str, seeds: int, prefix: str) -> tuple[list[Result], dict]:
-    """Each action from ``seeds`` seeded starts: the figures, and the times (s) per action."""
+def _action_times(solver: str, action: str, seeds: int) -> tuple[list[float], list[int]]:
+    """One action of the household from ``seeds`` seeded starts with ``solver``'s QP path:
+    the wall times (s) of all, the SCO iterations of those planned (a worker's job)."""
+    scene = load_scene("household")
     planner = MotionPlanner(scene, options=PlannerOptions(sco=ScoOptions(solver=solver)))
-    results, times_of = [], {}
-    for action in ACTIONS:
-        times, iterations = [], []
-        for seed in range(seeds):
-            elapsed, its = _plan(planner, make_case(scene, action, seed))
-            times.append(elapsed)
-            if its is not None:
-                iterations.append(its)
-        results += _summary(f"{prefix}.{action}", times, iterations, seeds)
-        times_of[action] = times
-    return results, times_of
+    times, iterations = [], []
+    for seed in range(seeds):
+        elapsed, its = _plan(planner, make_case(scene, action, seed))
+        times.append(elapsed)
+        if its is not None:
+            iterations.append(its)
+    return times, iterations
 
 
-def _run_spots(scene, seeds: int) -> list[Result]:
-    """The can picked from each spot class of each support, from seeded random free starts
+def _spots_of(support: str, kind: str, seeds: int) -> list[Result]:
+    """The can picked from one spot class of one support, from seeded random free starts
     (those where no grasp of the can is clear set aside, :mod:`benchmarks.graspability`)."""
-    planner, oracle = MotionPlanner(scene), GraspabilityOracle(scene)
-    results = []
-    for support in SUPPORTS:
-        for kind in SPOT_CLASSES:
-            cases = (make_pick_from_support(scene, support, kind, seed) for seed in range(seeds))
-            name = f"motion_planner.pick_from.{support}.{kind}"
-            results += _spot_cases(planner, oracle, name, cases)
-    return results
+    scene = load_scene("household")
+    cases = (make_pick_from_support(scene, support, kind, seed) for seed in range(seeds))
+    name = f"motion_planner.pick_from.{support}.{kind}"
+    return _spot_cases(MotionPlanner(scene), GraspabilityOracle(scene), name, cases)
 
 
-def _run_places(scene, seeds: int) -> list[Result]:
-    """The can placed on each target (each support's top, the open cabinet's inside) from the
-    end of a pick from another support at a random spot class: the executive's pick-place
-    pairs. Starts whose pick fails are counted apart, not as failed places."""
+def _places_on(target: str, starts: list[tuple[int, str, str]]) -> list[Result]:
+    """The can placed on ``target`` (a support's top, the open cabinet's inside) from the end
+    of a pick from ``(seed, source support, spot class)``: the executive's pick-place pairs.
+    Starts whose pick fails are counted apart, not as failed places."""
+    scene = load_scene("household")
     planner = MotionPlanner(scene)
+    times, iterations, skipped = [], [], 0
+    for seed, source, kind in starts:
+        start = make_place_after_pick(scene, source, kind, seed, planner)
+        if start is None:
+            skipped += 1
+            continue
+        case = ActionCase(f"place-on-{target}", "place", "tea_can", target, start)
+        elapsed, its = _plan(planner, case)
+        times.append(elapsed)
+        if its is not None:
+            iterations.append(its)
+    name = f"motion_planner.place_on.{target}"
+    results = _summary(name, times, iterations, len(times))
+    return [*results, Result(name, "starts_whose_pick_failed", float(skipped), "1")]
+
+
+def _place_starts(seeds: int) -> dict[str, list[tuple[int, str, str]]]:
+    """Per place target, the seeded starts' (seed, source support, spot class)."""
     rng = np.random.default_rng(0)
-    results = []
+    out: dict[str, list[tuple[int, str, str]]] = {}
     for target in PLACE_TARGETS:
-        times, iterations, skipped = [], [], 0
+        out[target] = []
         for seed in range(seeds):
-            source = [s for s in SUPPORTS if s != target][
-                int(rng.integers(0, 1 + (target == "cabinet")))
-            ]
+            sources = [s for s in SUPPORTS if s != target]
+            source = sources[int(rng.integers(0, 1 + (target == "cabinet")))]
             kind = SPOT_CLASSES[int(rng.integers(0, len(SPOT_CLASSES)))]
-            start = make_place_after_pick(scene, source, kind, seed, planner)
-            if start is None:
-                skipped += 1
-                continue
-            case = ActionCase(f"place-on-{target}", "place", "tea_can", target, start)
-            elapsed, its = _plan(planner, case)
-            times.append(elapsed)
-            if its is not None:
-                iterations.append(its)
-        name = f"motion_planner.place_on.{target}"
-        results += _summary(name, times, iterations, len(times))
-        results.append(Result(name, "starts_whose_pick_failed", float(skipped), "1"))
-    return results
+            out[target].append((seed, source, kind))
+    return out
 
 
 def _ratios(ours: dict, reference: dict, prefix: str, tag: str) -> list[Result]:
@@ -152,13 +154,29 @@ def _ratios(ours: dict, reference: dict, prefix: str, tag: str) -> list[Result]:
 
 
 def run() -> list[Result]:
-    scene = load_scene("household")
-    results, ours = _run(scene, ScoOptions().solver, SEEDS, "motion_planner")
+    """Every group of starts is a job of its own, ``WORKERS`` at a time (2: the plans are
+    timed beside another plan, as the households' goals are)."""
+    ours = ScoOptions().solver
     # the QP path against OSQP alone, and against dense ProxQP first (the default until
     # 2026-12-20)
-    for solver, tag in (("osqp", "qp_osqp"), ("proxsuite", "qp_proxsuite")):
-        other, times = _run(scene, solver, SOLVER_SEEDS, f"motion_planner.{tag}")
-        results += other + _ratios(ours, times, "motion_planner", tag)
-    results += _run_spots(scene, SPOT_SEEDS)
-    results += _run_places(scene, PLACE_SEEDS)
+    runs = [(ours, "", SEEDS)] + [(s, t, SOLVER_SEEDS) for s, t in REFERENCE_SOLVERS]
+    action_jobs = [(solver, action, seeds) for solver, _, seeds in runs for action in ACTIONS]
+    spot_jobs = [(support, kind, SPOT_SEEDS) for support in SUPPORTS for kind in SPOT_CLASSES]
+    place_jobs = list(_place_starts(PLACE_SEEDS).items())
+    jobs = [(_action_times, j) for j in action_jobs] + [(_spots_of, j) for j in spot_jobs]
+    jobs += [(_places_on, j) for j in place_jobs]
+    answers = fan_out(jobs)
+    results: list[Result] = []
+    times_of: dict[str, dict[str, list[float]]] = {}
+    for _, tag, seeds in runs:
+        prefix = f"motion_planner.{tag}" if tag else "motion_planner"
+        times_of[tag] = {}
+        for action in ACTIONS:
+            times, iterations = next(answers)
+            results += _summary(f"{prefix}.{action}", times, iterations, seeds)
+            times_of[tag][action] = times
+        if tag:
+            results += _ratios(times_of[""], times_of[tag], "motion_planner", tag)
+    for answer in answers:
+        results += answer
     return results

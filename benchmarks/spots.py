@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from benchmarks.common import Result
+from benchmarks.common import Result, fan_out
 from benchmarks.graspability import GraspabilityOracle
 from benchmarks.motion import _plan, _spot_cases, _summary
 from services.core.scene import load_scene
@@ -25,48 +25,55 @@ from tests.harness.action_cases import (
 
 # starts per class: 20 in `make bench`, 50 in `make bench-full`
 SEEDS = int(os.environ.get("SMMP_BENCH_KITCHEN_SEEDS", "20"))
-KITCHEN_SEEDS = SEEDS
 SUPPORTS = ("tea_table", "desk", "counter")
 # (class, movable, holder): the containers' classes
 HOLDERS = (("shelf", "coffee_can", "shelf"), ("drawer", "tea_box", "drawer_unit"))
 
 
-def _cases(planner: MotionPlanner, name: str, cases) -> list[Result]:
-    times, iterations = [], []
-    for case in cases:
+def _picks_from(kind: str, movable: str, holder: str, seeds: int) -> list[Result]:
+    """``movable`` picked from ``holder`` at spot class ``kind`` (a container's classes) or,
+    where ``kind`` is None, at a class drawn per start (a support's)."""
+    scene = load_scene("kitchen")
+    name = f"kitchen.pick_from.{kind}" if kind else f"kitchen.pick_box_from.{holder}"
+    cases = (
+        make_pick_from(scene, movable, holder, kind or SPOT_CLASSES[seed % 3], seed)
+        for seed in range(seeds)
+    )
+    return _spot_cases(MotionPlanner(scene), GraspabilityOracle(scene), name, cases)
+
+
+def _places_in(kind: str, movable: str, holder: str, starts: list[tuple[int, str, str]]):
+    """``movable`` placed into ``holder`` from where its pick from ``(seed, support, spot
+    class)`` ended (that pick told where the object goes next)."""
+    scene = load_scene("kitchen")
+    planner = MotionPlanner(scene)
+    times, iterations, skipped = [], [], 0
+    for seed, source, spot in starts:
+        world = make_place_after_pick(scene, source, spot, seed, planner, movable, holder)
+        if world is None:
+            skipped += 1
+            continue
+        case = ActionCase(f"place-in-{kind}", "place", movable, holder, world)
         elapsed, its = _plan(planner, case)
         times.append(elapsed)
         if its is not None:
             iterations.append(its)
-    return _summary(name, times, iterations, len(times))
+    name = f"kitchen.place_in.{kind}"
+    results = _summary(name, times, iterations, len(times))
+    return [*results, Result(name, "starts_whose_pick_failed", float(skipped), "1")]
 
 
 def run() -> list[Result]:
-    scene = load_scene("kitchen")
-    planner = MotionPlanner(scene)
-    results: list[Result] = []
-    oracle = GraspabilityOracle(scene)
-    for kind, movable, holder in HOLDERS:
-        cases = (make_pick_from(scene, movable, holder, kind, seed) for seed in range(SEEDS))
-        results += _spot_cases(planner, oracle, f"kitchen.pick_from.{kind}", cases)
-    for support in SUPPORTS:
-        cases = (
-            make_pick_from(scene, "tea_box", support, SPOT_CLASSES[seed % 3], seed)
-            for seed in range(KITCHEN_SEEDS)
-        )
-        results += _spot_cases(planner, oracle, f"kitchen.pick_box_from.{support}", cases)
+    """Every class is a job of its own, ``WORKERS`` at a time (the plans timed beside another
+    plan)."""
+    calls: list = [(_picks_from, (kind, m, holder, SEEDS)) for kind, m, holder in HOLDERS]
+    calls += [(_picks_from, (None, "tea_box", support, SEEDS)) for support in SUPPORTS]
     rng = np.random.default_rng(0)
     for kind, movable, holder in HOLDERS:
-        starts, skipped = [], 0
-        for seed in range(KITCHEN_SEEDS):
+        starts = []
+        for seed in range(SEEDS):
             source = SUPPORTS[int(rng.integers(0, len(SUPPORTS)))]
             spot = SPOT_CLASSES[int(rng.integers(0, len(SPOT_CLASSES)))]
-            world = make_place_after_pick(scene, source, spot, seed, planner, movable, holder)
-            if world is None:
-                skipped += 1
-                continue
-            starts.append(ActionCase(f"place-in-{kind}", "place", movable, holder, world))
-        name = f"kitchen.place_in.{kind}"
-        results += _cases(planner, name, starts)
-        results.append(Result(name, "starts_whose_pick_failed", float(skipped), "1"))
-    return results
+            starts.append((seed, source, spot))
+        calls.append((_places_in, (kind, movable, holder, starts)))
+    return [result for results in fan_out(calls) for result in results]
