@@ -2,8 +2,8 @@
 is not on sys.path: the package must come from site-packages, with its data, and plan.
 
 Plans a pick of the cabinet's handle with the motion planner's default options, then again
-with proxsuite made to fail every QP so that the OSQP fallback must carry the plan (the
-image once had no osqp). Prints one JSON line of what it saw; exits non-zero on a failure.
+with PIQP (the default QP solver) made to fail every QP so that the OSQP fallback must carry
+the plan (the image once had no osqp). Prints one JSON line of what it saw; exits non-zero on a failure.
 """
 
 from __future__ import annotations
@@ -33,17 +33,17 @@ def main() -> int:
 
     osqp_calls = 0
     osqp_solve = qp.Osqp.solve
-    proxsuite_solve = qp.ProxsuiteDense.solve
+    piqp_solve = qp.Piqp.solve
 
     def refuse(self, problem, z0=None):
-        return dataclasses.replace(proxsuite_solve(self, problem, z0), ok=False)
+        return dataclasses.replace(piqp_solve(self, problem, z0), ok=False)
 
     def count(self, problem, z0=None):
         nonlocal osqp_calls
         osqp_calls += 1
         return osqp_solve(self, problem, z0)
 
-    qp.ProxsuiteDense.solve, qp.Osqp.solve = refuse, count
+    qp.Piqp.solve, qp.Osqp.solve = refuse, count
     fallback_s = plan_pick(scene)
     print(
         json.dumps(

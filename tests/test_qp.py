@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from services.motion_planner.qp import QpProblem, QpResult, WithFallback, make_solver
+from services.motion_planner.sco import ScoOptions
 
 
 def _problem(seed: int, n: int = 12, m: int = 8) -> QpProblem:
@@ -33,13 +34,14 @@ def _row_violation(p: QpProblem, z: np.ndarray) -> float:
 def test_backends_agree_and_respect_the_constraints(seed):
     p = _problem(seed)
     answers = {}
-    for name in ("proxsuite-only", "osqp"):
+    for name in ("proxsuite-only", "osqp", "piqp"):
         result = make_solver(name).solve(p)
         assert result.ok, (name, result.status)
         assert _row_violation(p, result.z) < 1e-4
         assert np.all(result.z >= p.lb - 1e-4) and np.all(result.z <= p.ub + 1e-4)
         answers[name] = result.z
     assert np.allclose(answers["proxsuite-only"], answers["osqp"], atol=1e-3)
+    assert np.allclose(answers["proxsuite-only"], answers["piqp"], atol=1e-5)
     # the answer is a minimizer: no feasible random perturbation lowers the cost
     z = answers["proxsuite-only"]
     cost = 0.5 * z @ p.H @ z + p.g @ z
@@ -99,14 +101,14 @@ def test_isolated_misses_do_not_send_the_rest_to_the_slow_solver():
     assert solver.fallbacks == 3  # only the missed QPs went to the second
 
 
-def _cabinet_pick_qp() -> QpProblem:
-    """One SCO QP of the household's can pick from inside the open cabinet (316 variables,
-    629 rows), the slowest of that plan for dense ProxQP (recorded 2026-12-18)."""
+def _recorded_qp(name: str) -> QpProblem:
+    """An SCO QP recorded from a plan (``tests/scenes/requests/<name>.npz``: the matrices as
+    COO triplets)."""
     from pathlib import Path
 
     import scipy.sparse as sp
 
-    data = np.load(Path(__file__).parent / "scenes" / "requests" / "cabinet_pick_qp.npz")
+    data = np.load(Path(__file__).parent / "scenes" / "requests" / f"{name}.npz")
 
     def matrix(k: str) -> np.ndarray:
         shape = tuple(data[f"{k}_shape"])
@@ -130,7 +132,9 @@ def test_the_fast_osqp_path_solves_a_cabinet_pick_qp_as_proxqp_does():
     """``osqp-proxsuite``, OSQP to 1e-4 first: it gets at least 98 % of the decrease ProxQP
     (to 1e-6) gets from z = 0 (the SCO's predicted merit reduction, which its trust-region
     test compares with the actual one), and its rows hold to 0.5 mm."""
-    p = _cabinet_pick_qp()
+    # one SCO QP of the household's can pick from inside the open cabinet (316 variables, 629
+    # rows), the slowest of that plan for dense ProxQP (recorded 2026-12-18)
+    p = _recorded_qp("cabinet_pick_qp")
     solver = make_solver("osqp-proxsuite")
     fast = solver.solve(p)
     exact = make_solver("proxsuite-only").solve(p)
@@ -144,3 +148,24 @@ def test_the_fast_osqp_path_solves_a_cabinet_pick_qp_as_proxqp_does():
     assert cost(fast.z) <= 0.98 * cost(exact.z)
     assert _row_violation(p, fast.z) < 5e-4
     assert np.all(fast.z >= p.lb - 5e-4) and np.all(fast.z <= p.ub + 5e-4)
+
+
+def test_the_default_path_solves_a_place_qp_that_osqp_does_not_without_a_fallback():
+    """One SCO QP of a place into the household's cabinet (365 variables, 1018 rows; seed 8
+    of the motion bench's places, recorded 2026-12-21): OSQP to 1e-4 spends its 4000
+    iterations on it, and the old default then handed it, and every QP after it, to dense
+    ProxQP (3.6 s for this one). The default, PIQP, solves it itself, to ProxQP's optimum."""
+    p = _recorded_qp("cabinet_place_qp")
+    assert not make_solver("osqp-proxsuite").first.solve(p).ok  # the miss that was
+    solver = make_solver(ScoOptions().solver)
+    result = solver.solve(p)
+    assert result.ok and solver.fallbacks == 0, result.status
+    assert result.iterations < 100
+    exact = make_solver("proxsuite-only").solve(p)
+    assert exact.ok
+
+    def cost(z: np.ndarray) -> float:
+        return float(0.5 * z @ p.H @ z + p.g @ z)
+
+    assert abs(cost(result.z) - cost(exact.z)) <= 1e-5 * abs(cost(exact.z))
+    assert _row_violation(p, result.z) < 1e-5

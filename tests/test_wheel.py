@@ -97,6 +97,7 @@ def test_the_wheel_carries_the_robots_the_scenes_and_the_domain(installed):
     )
     assert b"License-Expression: Apache-2.0" in metadata
     assert b"Requires-Dist: osqp" in metadata
+    assert b"Requires-Dist: piqp" in metadata
 
 
 def test_the_installed_package_plans_with_its_defaults_and_with_the_fallback_forced(installed):

@@ -2,8 +2,9 @@
 
     min 1/2 z'Hz + g'z   s.t.  A z = b,  l <= C z <= u,  lb <= z <= ub
 
-Backends: proxsuite (dense, with box constraints, warm-started) and OSQP (sparse ADMM).
-:func:`make_solver` and the README give the measurements behind the default.
+Backends: PIQP (sparse proximal interior point), proxsuite (dense ProxQP, with box
+constraints, warm-started) and OSQP (sparse ADMM). :func:`make_solver` and the README give the
+measurements behind the default.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from typing import Protocol
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["QpProblem", "QpResult", "QpSolver", "make_solver"]
+__all__ = ["Osqp", "Piqp", "ProxsuiteDense", "QpProblem", "QpResult", "QpSolver", "make_solver"]
 
 
 @dataclass
@@ -105,6 +106,52 @@ class ProxsuiteDense:
         )
 
 
+def _infinite(bound: np.ndarray) -> np.ndarray:
+    """The problem's +-1e20 "no bound" as the infinities PIQP takes."""
+    out = np.asarray(bound, dtype=float).copy()
+    out[out >= 1e19] = np.inf
+    out[out <= -1e19] = -np.inf
+    return out
+
+
+class Piqp:
+    """PIQP (a proximal interior point method, sparse LDL'): its iterations barely grow with
+    the problem's conditioning, where an ADMM's do (the SCO's QPs mix slack penalties up to
+    2e4 with a 1e-3 proximal term)."""
+
+    name = "piqp"
+
+    def __init__(self, eps_abs: float = 1e-6, max_iter: int = 100) -> None:
+        import piqp
+
+        self._piqp = piqp
+        self.eps_abs, self.max_iter = eps_abs, max_iter
+
+    def solve(self, p: QpProblem, z0: np.ndarray | None = None) -> QpResult:
+        """Solve ``p`` with PIQP (an interior point method: ``z0`` is not used)."""
+        piqp = self._piqp
+        solver = piqp.SparseSolver()
+        solver.settings.verbose = False
+        solver.settings.eps_abs = self.eps_abs
+        solver.settings.eps_rel = 1e-9  # the absolute tolerance governs, as with ProxQP
+        solver.settings.max_iter = self.max_iter
+        solver.setup(
+            sp.triu(sp.csc_matrix(p.H), format="csc"),
+            p.g,
+            sp.csc_matrix(p.A) if p.b.size else None,
+            p.b if p.b.size else None,
+            sp.csc_matrix(p.C) if p.l.size else None,
+            _infinite(p.l) if p.l.size else None,
+            _infinite(p.u) if p.l.size else None,
+            _infinite(p.lb),
+            _infinite(p.ub),
+        )
+        status = solver.solve()
+        z = np.array(solver.result.x)
+        ok = status == piqp.PIQP_SOLVED and bool(np.all(np.isfinite(z)))
+        return QpResult(z, ok, str(status).split(".")[-1], int(solver.result.info.iter))
+
+
 class Osqp:
     """OSQP (ADMM on the sparse problem) to ``eps`` absolute and relative."""
 
@@ -190,7 +237,15 @@ FAST_OSQP_EPS = 1e-4  # m or rad in the SCO's steps; see make_solver
 def make_solver(name: str) -> QpSolver:
     """The solver named ``name``:
 
-    - ``osqp-proxsuite`` (the default): OSQP to 1e-4 (its "inaccurate" answers refused),
+    - ``piqp`` (the default): PIQP to 1e-6, OSQP to 1e-4 where it does not converge (after
+      two such QPs in a row, for the rest of the optimization). On the 131 QPs of three
+      places into the household's cabinet (with their picks), each solver alone, 2026-12-21:
+      PIQP solved all 131 in 1.11 s (p50 7.3 ms, max 21 ms, 19 iterations p50); OSQP to 1e-4
+      113 in 5.99 s (p50 27 ms, max 165 ms, 1100 iterations p50), its objective within 5e-5
+      (median; 3e-2 at worst) of PIQP's; dense ProxQP took 0.09-3.6 s on each of the 18 OSQP
+      left, and those 18 had made one place 15 s. On 105 QPs of the household's five actions:
+      0.18 s against OSQP's 0.42 s;
+    - ``osqp-proxsuite`` (the default until 2026-12-21): OSQP to 1e-4 (its "inaccurate" answers refused),
       dense ProxQP to 1e-6 where it does not converge (after two such QPs in a row, for the
       rest of the optimization). The SCO's QPs are sparse (a collision row touches one or two
       waypoints' joints) and grow to 360 variables and 1300 rows where the continuous check
@@ -207,6 +262,8 @@ def make_solver(name: str) -> QpSolver:
       QPs (111 variables: 7 vs 43 ms), the default until 2026-12-20;
     - ``proxsuite-only``, ``osqp`` (to 1e-6): each alone.
     """
+    if name == "piqp":
+        return WithFallback(Piqp(), Osqp(eps=FAST_OSQP_EPS))
     if name == "osqp-proxsuite":
         return WithFallback(Osqp(eps=FAST_OSQP_EPS, inaccurate_ok=False), ProxsuiteDense())
     if name == "proxsuite":
@@ -216,5 +273,6 @@ def make_solver(name: str) -> QpSolver:
     if name == "osqp":
         return Osqp()
     raise ValueError(
-        f"unknown QP solver {name!r}; choose osqp-proxsuite, proxsuite, proxsuite-only or osqp"
+        f"unknown QP solver {name!r}; choose piqp, osqp-proxsuite, proxsuite, proxsuite-only "
+        "or osqp"
     )

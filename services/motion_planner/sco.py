@@ -68,7 +68,7 @@ class ScoOptions:
     slack_regularization: float = 1e-3
     proximal_weight: float = 1e-3
     row_range: float = 0.06  # a distance row enters the QP when a step this long can reach it
-    solver: str = "osqp-proxsuite"  # see qp.make_solver
+    solver: str = "piqp"  # see qp.make_solver
     sweep_step: float = 0.03  # m a point may move between continuous-collision samples
     max_interior: int = 4  # samples inside one segment at most
     # QP solves after which the optimization gives up (None: no cap); a count, not seconds,
