@@ -3,7 +3,8 @@ is not on sys.path: the package must come from site-packages, with its data, and
 
 Plans a pick of the cabinet's handle with the motion planner's default options, then again
 with PIQP (the default QP solver) made to fail every QP so that the OSQP fallback must carry
-the plan (the image once had no osqp). Prints one JSON line of what it saw; exits non-zero on a failure.
+the plan (the image once had no osqp). Prints one JSON line of what it saw; exits non-zero on
+a failure.
 """
 
 from __future__ import annotations

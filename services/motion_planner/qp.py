@@ -245,18 +245,17 @@ def make_solver(name: str) -> QpSolver:
       (median; 3e-2 at worst) of PIQP's; dense ProxQP took 0.09-3.6 s on each of the 18 OSQP
       left, and those 18 had made one place 15 s. On 105 QPs of the household's five actions:
       0.18 s against OSQP's 0.42 s;
-    - ``osqp-proxsuite`` (the default until 2026-12-21): OSQP to 1e-4 (its "inaccurate" answers refused),
-      dense ProxQP to 1e-6 where it does not converge (after two such QPs in a row, for the
-      rest of the optimization). The SCO's QPs are sparse (a collision row touches one or two
-      waypoints' joints) and grow to 360 variables and 1300 rows where the continuous check
-      is refined; there dense ProxQP took 1.0-2.4 s a QP against OSQP's 0.03-0.2 s (the 16
-      largest QPs of one kitchen drawer place: 23.2 s vs 1.8 s, OSQP's objective within 3e-4
-      of ProxQP's, its rows within 8e-5; 2026-12-20). Planning time summed over the same
-      starts, the two back to back on 2026-12-20, ProxQP first -> OSQP first, all planned in
-      both: household actions (5 x 6) 36.7 -> 30.4 s, places into the household cabinet (12)
-      89.7 -> 62.0 s (p50 5.64 -> 2.74 s), the kitchen's places into the shelf (8) 16.5 ->
-      11.9 s and into the drawer (8) 33.0 -> 24.1 s, its picks (5 classes x 8) 105.6 ->
-      83.2 s;
+    - ``osqp-proxsuite`` (the default until 2026-12-21): OSQP to 1e-4 (its "inaccurate" answers
+      refused), dense ProxQP to 1e-6 where it does not converge (after two such QPs in a row, for
+      the rest of the optimization). The SCO's QPs are sparse (a collision row touches one or two
+      waypoints' joints) and grow to 360 variables and 1300 rows where the continuous check is
+      refined; there dense ProxQP took 1.0-2.4 s a QP against OSQP's 0.03-0.2 s (the 16 largest QPs
+      of one kitchen drawer place: 23.2 s vs 1.8 s, OSQP's objective within 3e-4 of ProxQP's, its
+      rows within 8e-5; 2026-12-20). Planning time summed over the same starts, the two back to back
+      on 2026-12-20, ProxQP first -> OSQP first, all planned in both: household actions (5 x 6) 36.7
+      -> 30.4 s, places into the household cabinet (12) 89.7 -> 62.0 s (p50 5.64 -> 2.74 s), the
+      kitchen's places into the shelf (8) 16.5 -> 11.9 s and into the drawer (8) 33.0 -> 24.1 s, its
+      picks (5 classes x 8) 105.6 -> 83.2 s;
     - ``proxsuite``: dense ProxQP to 1e-6, OSQP to 1e-6 where it does not converge (after
       two such QPs in a row, for the rest of the optimization); faster on the door's small
       QPs (111 variables: 7 vs 43 ms), the default until 2026-12-20;
