@@ -72,6 +72,11 @@ def test_distances_rows_and_penalty_are_coals_on_every_pair_within_range(househo
         np.testing.assert_allclose(
             model.pair_distances(x, horizon), np.minimum(exact, horizon), atol=1e-5
         )
+        # the base placements' test: the base spheres against the scene, up to the range
+        spheres = set(model.vkc.base_sphere_geoms)
+        base = [i for i, pair in enumerate(model.pairs) if pair.a in spheres and pair.b < 0]
+        expected_base = min(reach, float(np.min(exact[base] - model.margins[base])))
+        assert model.base_clearance(x) == pytest.approx(expected_base, abs=1e-5)
         # rows: exactly the pairs within margin + range, their distances and gradients
         rows = model.rows(x)
         within = set(np.flatnonzero(exact <= model.margins + reach).tolist())

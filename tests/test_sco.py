@@ -6,9 +6,10 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 import numpy as np
+import pytest
 
 from services.core.robot_model import load_robot
-from services.motion_planner.goals import FrameGoal, GoalSet, residual
+from services.motion_planner.goals import FrameGoal, GoalSet, residual, residual_and_jacobian
 from services.motion_planner.sco import ScoOptions, _null_space, _Problem
 from services.motion_planner.vkc import build_vkc
 
@@ -119,3 +120,47 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
     assert info["m"] == 1  # the row has its slack
     for solver in ("proxsuite", "osqp"):
         assert make_solver(solver).solve(qp, None).ok, solver
+
+
+def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
+    """``_build_qp`` assembles its rows sparse: for random z, each distance row of the QP is
+    (1 - w) grad . delta_t + w grad . delta_{t+1} with delta = P + B z (x_0 fixed), its
+    bound margin - distance less that at delta = 0, and each slack enters only its own row."""
+    from services.motion_planner.collisions import DistanceRow
+    from services.motion_planner.sco import _build_qp
+
+    problem, vkc, x_goal, _ = _pick_problem(T=6)
+    T, n = problem.T, problem.n
+    rng = np.random.default_rng(3)
+    X = np.tile(x_goal, (T, 1)) + rng.normal(scale=0.05, size=(T, n))
+    X[-1] = x_goal
+    term = problem.terms[0][1]
+    r, J = residual_and_jacobian(term, vkc.kinematics(X[-1], jacobians=True))
+    # waypoint rows (w = 0), interior rows (0 < w < 1, one at t = 0), violated and not
+    spec = [(1, 0.0, 0.005), (2, 0.0, 0.05), (0, 0.5, -0.01), (3, 0.25, 0.02), (4, 0.75, -0.03)]
+    rows = [
+        (t, w, DistanceRow(d, rng.normal(size=n), 0.01, f"pair {k}", k))
+        for k, (t, w, d) in enumerate(spec)
+    ]
+    lin = (rows, [r], [J], [T - 1])
+    qp, info = _build_qp(problem, X, lin, mu=20.0, trust=0.3)
+    P, B, Z = info["P"], info["B"], info["B"].shape[1]
+    assert info["rows"] == len(rows) and info["m"] >= 2  # the two violated rows have slacks
+    C = qp.C.toarray()
+
+    def linearized(full: np.ndarray, t: int, w: float, gradient: np.ndarray) -> float:
+        """The row's change for the step ``full`` (T x n, row 0 the fixed start's zeros)."""
+        return float(gradient @ ((1 - w) * full[t] + (w * full[t + 1] if w else 0.0)))
+
+    at_p = np.vstack([np.zeros(n), P.reshape(T - 1, n)])
+    for _ in range(5):
+        z = rng.normal(scale=0.1, size=Z)
+        step = np.vstack([np.zeros(n), (P + B @ z).reshape(T - 1, n)])
+        values = C[:, :Z] @ z
+        for i, (t, w, row) in enumerate(rows):
+            moved_by_p = linearized(at_p, t, w, row.gradient)
+            # C z >= l is grad . delta >= margin - distance, less the part P already takes
+            assert values[i] == pytest.approx(linearized(step, t, w, row.gradient) - moved_by_p)
+            assert qp.l[i] == pytest.approx(row.margin - row.distance - moved_by_p)
+    slacks = C[:, Z:]
+    assert np.all(slacks.sum(axis=0) == 1) and set(np.flatnonzero(slacks.sum(axis=1))) >= {2, 4}

@@ -61,6 +61,10 @@ class PairBounds:
             else np.zeros((0, 3))
         )
         self._box_half = np.array(half).reshape(-1, 3)[k] if len(k) else np.zeros((0, 3))
+        # the scene shapes' rotations side by side (3 x 3S): c @ [R_1 ... R_S] is R_s^T c for
+        # every shape s at once; per scene pair, its (chain geometry, scene shape)
+        self._all_axes = rotation.transpose(1, 0, 2).reshape(3, -1)
+        self._scene_geom, self._scene_shape = self.a[self.scene_pairs], k
         self._scene_radius = self.radius[self.a[self.scene_pairs]]
         self._chain_radius = (
             self.radius[self.a[self.chain_pairs]] + self.radius[self.b[self.chain_pairs]]
@@ -71,22 +75,19 @@ class PairBounds:
         lead = centres.shape[:-2]
         out = np.empty((*lead, len(self.a)))
         if len(self.scene_pairs):
-            c = centres[..., self.a[self.scene_pairs], :]
-            axes = self._box_axes  # R^T c, written out: einsum is slower on these shapes
-            local = (
-                c[..., 0:1] * axes[:, 0]
-                + c[..., 1:2] * axes[:, 1]
-                + c[..., 2:3] * axes[:, 2]
-                - self._box_offset
-            )
-            outside = np.maximum(np.abs(local) - self._box_half, 0.0)
-            out[..., self.scene_pairs] = (
-                np.sqrt((outside * outside).sum(axis=-1)) - self._scene_radius
-            )
+            # every chain origin in every box's frame in one product, then the pairs' own
+            ng, ns = centres.shape[-2], self._all_axes.shape[1] // 3
+            local = (centres.reshape(-1, 3) @ self._all_axes).reshape(*lead, ng, ns, 3)
+            local = local[..., self._scene_geom, self._scene_shape, :]
+            local -= self._box_offset  # in place: these arrays are a trajectory's, not a point's
+            np.abs(local, out=local)
+            local -= self._box_half
+            np.maximum(local, 0.0, out=local)
+            squared = np.einsum("...i,...i->...", local, local)
+            out[..., self.scene_pairs] = np.sqrt(squared) - self._scene_radius
         if len(self.chain_pairs):
-            gap = (
-                centres[..., self.a[self.chain_pairs], :]
-                - centres[..., self.b[self.chain_pairs], :]
-            )
-            out[..., self.chain_pairs] = np.sqrt((gap * gap).sum(axis=-1)) - self._chain_radius
+            gap = centres[..., self.a[self.chain_pairs], :]
+            gap -= centres[..., self.b[self.chain_pairs], :]
+            squared = np.einsum("...i,...i->...", gap, gap)
+            out[..., self.chain_pairs] = np.sqrt(squared) - self._chain_radius
         return out

@@ -133,6 +133,14 @@ class CollisionModel:
             self._a, self._b, [g.geometry for g in vkc.geom.geometryObjects], scene
         )
         self.geometry = PairGeometry(vkc.model, vkc.geom, scene, self._a, self._b)
+        # the base spheres against the scene: the base placements' test, bounded on its own
+        self._base_pairs = np.flatnonzero(np.isin(self._a, vkc.base_sphere_geoms) & (self._b < 0))
+        self._base_bounds = PairBounds(
+            self._a[self._base_pairs],
+            self._b[self._base_pairs],
+            [g.geometry for g in vkc.geom.geometryObjects],
+            scene,
+        )
         self._joint = [g.parentJoint for g in vkc.geom.geometryObjects]
         self._centres = np.zeros((len(self._joint), 3))
         # the forward passes of batch queries: the chain's own data holds its Kinematics
@@ -261,13 +269,18 @@ class CollisionModel:
         return worst, label
 
     def base_clearance(self, x: np.ndarray) -> float:
-        """Smallest (distance - margin) of the base spheres to the scene at ``x`` (m)."""
-        spheres = set(self.vkc.base_sphere_geoms)
-        worst = self.opts.check_range
-        for i in self._near(x, self.opts.check_range):
-            if self.pairs[i].a in spheres and self.pairs[i].b < 0:
-                worst = min(worst, self.geometry.distance(int(i)) - self.pairs[i].margin)
-        return worst
+        """Smallest (distance - margin) of the base spheres to the scene at ``x`` (m), up to
+        ``check_range``. Only those pairs are bounded and asked of coal: a base placement is
+        tested before the arm is placed, a hundred times per goal."""
+        self._update(x, jacobians=False)
+        pairs = self._base_pairs
+        margin = self._margin[pairs]
+        near = pairs[self._base_bounds.lower_bounds(self._centres) < margin + self.opts.check_range]
+        if not len(near):
+            return self.opts.check_range
+        self.geometry.compute(near)
+        gap = self.geometry.distances(near) - self._margin[near]
+        return float(min(self.opts.check_range, gap.min()))
 
     def clearance(self, x: np.ndarray) -> tuple[float, str]:
         """Smallest (distance - margin) at ``x`` over pairs within range, and its pair."""

@@ -20,13 +20,14 @@ __all__ = ["Osqp", "Piqp", "ProxsuiteDense", "QpProblem", "QpResult", "QpSolver"
 
 @dataclass
 class QpProblem:
-    """min 1/2 z'Hz + g'z s.t. Az = b, l <= Cz <= u, lb <= z <= ub."""
+    """min 1/2 z'Hz + g'z s.t. Az = b, l <= Cz <= u, lb <= z <= ub (``C`` dense or a scipy
+    sparse matrix: the SCO assembles its rows sparse)."""
 
     H: np.ndarray
     g: np.ndarray
     A: np.ndarray
     b: np.ndarray
-    C: np.ndarray
+    C: np.ndarray | sp.spmatrix
     l: np.ndarray
     u: np.ndarray
     lb: np.ndarray
@@ -83,7 +84,7 @@ class ProxsuiteDense:
             else proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
         )
         A = p.A if p.b.size else None
-        C = p.C if p.l.size else None
+        C = (p.C.toarray() if sp.issparse(p.C) else p.C) if p.l.size else None
         qp.init(
             p.H,
             p.g,

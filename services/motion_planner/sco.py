@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 import numpy as np
+import scipy.sparse as sp
 
 from services.core.robot_model import ROBOT_DOF
 from services.motion_planner.collisions import CollisionModel, DistanceRow
@@ -62,7 +63,7 @@ class ScoOptions:
     mu_factor: float = 10.0
     mu_max: float = 2e4
     max_iterations: int = 40
-    relative_tolerance: float = 3e-3
+    relative_tolerance: float = 1e-2  # an accepted step gaining less ends the penalty stage
     equality_tolerance: float = 2e-4
     collision_tolerance: float = 1e-3
     slack_regularization: float = 1e-3
@@ -134,6 +135,7 @@ class _Problem:
         self.Q_f0 = Q[n:, :n]
         self.Q_00 = Q[:n, :n]
         self.H = 2 * self.Q_ff
+        self.H_sparse = sp.csr_matrix(self.H)  # banded: the products with B are sparse
         # interior samples (t, s) of segments near obstacles, as last linearized
         self._interior: list[tuple[int, float]] = [(t, 0.5) for t in range(T - 1)]
         self.terms: list[tuple[int, FrameGoal | JointGoal]] = []
@@ -301,27 +303,31 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
 
     A distance row that holds at z = 0 (delta = P) is a hard row. Only rows violated there get
     a slack (l1 penalty mu), and rows that a step inside the trust region cannot reach are
-    left out; this keeps the QP small and well conditioned.
+    left out; this keeps the QP small and well conditioned. The rows are assembled sparse (a
+    distance row touches one or two waypoints, B is block diagonal, the cost is banded): the
+    dense products B'HB and GB were a third of a cabinet place's build time.
     """
     rows, eq_r, eq_J, eq_t = lin
     n, T = p.n, p.T
     N = (T - 1) * n
     P, B = _null_space(eq_r, eq_J, eq_t, T, n)
+    Bs = sp.csr_matrix(B)
     Z = B.shape[1]
     reach = min(trust, p.opts.row_range)
-    keep = [
-        (t, w, r)
-        for t, w, r in rows
-        if r.distance - r.margin < reach * max(np.abs(r.gradient).sum(), 1e-9)
-    ]
-    violated = sorted(
-        (r.distance - r.margin, i) for i, (_, _, r) in enumerate(keep) if r.distance < r.margin
-    )
+    if rows:
+        gradients = np.array([r.gradient for _, _, r in rows])
+        gaps = np.array([r.distance - r.margin for _, _, r in rows])
+        kept = np.flatnonzero(gaps < reach * np.maximum(np.abs(gradients).sum(axis=1), 1e-9))
+    else:
+        gradients, gaps, kept = np.zeros((0, n)), np.zeros(0), np.zeros(0, int)
+    violated = kept[gaps[kept] < 0]
     if len(violated) > MAX_SLACKS:
         # the worst violations get slacks now; the rest wait for the next iteration (they
         # are left out, not made hard, which could make the QP infeasible)
-        dropped = {i for _, i in violated[MAX_SLACKS:]}
-        keep = [row for i, row in enumerate(keep) if i not in dropped]
+        dropped = violated[np.argsort(gaps[violated], kind="stable")[MAX_SLACKS:]]
+        kept = np.setdiff1d(kept, dropped)
+    ts = np.array([rows[i][0] for i in kept], dtype=int)
+    ws = np.array([rows[i][1] for i in kept])
     steps = np.diff(X, axis=0)
     near = np.argwhere(np.abs(steps) > 0.6 * p.step_limit)
     flat = X[1:].ravel()
@@ -333,54 +339,63 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     upper = np.tile(p.vkc.upper - inset, T - 1) - flat - P
     bounded = np.flatnonzero((lower > -2 * trust) | (upper < 2 * trust))
     # rows of the full space: distance rows, step rows, joint limits near their bound
-    n_rows = len(keep) + len(near) + len(bounded)
-    G = np.zeros((n_rows, N))
+    n_keep, n_near = len(kept), len(near)
+    n_rows = n_keep + n_near + len(bounded)
     lo = np.zeros(n_rows)
     hi = np.full(n_rows, 1e20)
-    for i, (t, w, row) in enumerate(keep):
-        if t >= 1:  # x_0 is fixed: it has no columns
-            G[i, (t - 1) * n : t * n] = (1 - w) * row.gradient
-        if w > 0:
-            G[i, t * n : (t + 1) * n] = w * row.gradient
-        lo[i] = row.margin - row.distance
-    for j, (t, d) in enumerate(near):
+    lo[:n_keep] = -gaps[kept]
+    # a distance row at (t, w) is (1 - w) grad . delta_t + w grad . delta_{t+1} (x_0 is fixed:
+    # it has no columns); its columns (t - 1) n + k and t n + k
+    k = np.arange(n)
+    first, second = ts >= 1, ws > 0
+    parts_i = [np.repeat(np.flatnonzero(first), n), np.repeat(np.flatnonzero(second), n)]
+    parts_j = [((ts[first] - 1) * n)[:, None] + k, (ts[second] * n)[:, None] + k]
+    parts_v = [
+        ((1 - ws[first])[:, None] * gradients[kept[first]]),
+        (ws[second][:, None] * gradients[kept[second]]),
+    ]
+    if n_near:
         # |step| <= limit as one row on the side the step leans to
-        i = len(keep) + j
-        sign = 1.0 if steps[t, d] > 0 else -1.0
-        G[i, t * n + d] = -sign
-        if t > 0:
-            G[i, (t - 1) * n + d] = sign
-        lo[i] = -p.step_limit[d] + sign * steps[t, d]
-    for j, c in enumerate(bounded):
-        i = len(keep) + len(near) + j
-        G[i, c] = 1.0
-        lo[i], hi[i] = lower[c] + P[c], upper[c] + P[c]
-    lo -= G @ P
-    hi = np.where(hi < 1e19, hi - G @ P, hi)
+        t_near, d_near = near[:, 0], near[:, 1]
+        sign = np.where(steps[t_near, d_near] > 0, 1.0, -1.0)
+        i_near = n_keep + np.arange(n_near)
+        later = t_near > 0
+        parts_i += [i_near, i_near[later]]
+        parts_j += [t_near * n + d_near, (t_near[later] - 1) * n + d_near[later]]
+        parts_v += [-sign, sign[later]]
+        lo[i_near] = -p.step_limit[d_near] + sign * steps[t_near, d_near]
+    i_bound = n_keep + n_near + np.arange(len(bounded))
+    parts_i.append(i_bound)
+    parts_j.append(bounded)
+    parts_v.append(np.ones(len(bounded)))
+    lo[i_bound], hi[i_bound] = lower[bounded] + P[bounded], upper[bounded] + P[bounded]
+    v, i, j = (np.concatenate([a.ravel() for a in parts]) for parts in (parts_v, parts_i, parts_j))
+    G = sp.csr_matrix((v, (i, j)), shape=(n_rows, N))
+    GP = G @ P
+    lo -= GP
+    hi = np.where(hi < 1e19, hi - GP, hi)
     # z = 0 is delta = P, not 0: a row that holds now but that P (the goals' linearized
     # correction) breaks by a hair needs a slack too, or the QP is infeasible at every trust
     # radius when the row's gradient lies in the goals' span (the palm at its margin from
     # the can it grasps, at the waypoint the 6-D grasp pins)
-    slack_of = [i for i, (_, _, r) in enumerate(keep) if r.distance < r.margin or lo[i] > 0]
-    slack_of += [
-        len(keep) + j for j, (t, d) in enumerate(near) if abs(steps[t, d]) > p.step_limit[d]
-    ]
+    slack_of = np.flatnonzero((gaps[kept] < 0) | (lo[:n_keep] > 0))
+    if n_near:
+        over = np.abs(steps[near[:, 0], near[:, 1]]) > p.step_limit[near[:, 1]]
+        slack_of = np.concatenate([slack_of, n_keep + np.flatnonzero(over)])
     m = len(slack_of)
     nz = Z + m
     H = np.zeros((nz, nz))
     # a small proximal term keeps the QP strictly convex (the door's q_O costs nothing) and
     # the solver's iterations few
-    H[:Z, :Z] = B.T @ p.H @ B + p.opts.proximal_weight * np.eye(Z)
+    H[:Z, :Z] = (Bs.T @ (p.H_sparse @ Bs)).toarray() + p.opts.proximal_weight * np.eye(Z)
     H[Z:, Z:] = p.opts.slack_regularization * np.eye(m)
     g = np.concatenate([B.T @ (p.H @ P + p.cost_gradient(X)), np.full(m, mu)])
-    C = np.zeros((n_rows, nz))
-    C[:, :Z] = G @ B
-    for j, i in enumerate(slack_of):
-        C[i, Z + j] = 1.0
+    slacks = sp.csr_matrix((np.ones(m), (slack_of, np.arange(m))), shape=(n_rows, m))
+    C = sp.hstack([G @ Bs, slacks], format="csc")
     lb = np.concatenate([np.full(Z, -trust), np.zeros(m)])
     ub = np.concatenate([np.full(Z, trust), np.full(m, 1e20)])
     qp = QpProblem(H, g, np.zeros((0, nz)), np.zeros(0), C, lo, hi, lb, ub)
-    return qp, {"m": m, "N": N, "P": P, "B": B, "rows": len(keep)}
+    return qp, {"m": m, "N": N, "P": P, "B": B, "rows": n_keep}
 
 
 def _model_merit(p: _Problem, X: np.ndarray, lin, delta: np.ndarray, mu: float) -> float:
