@@ -125,9 +125,10 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
 def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
     """``_build_qp`` assembles its rows sparse: for random z, each distance row of the QP is
     (1 - w) grad . delta_t + w grad . delta_{t+1} with delta = P + B z (x_0 fixed), its
-    bound margin - distance less that at delta = 0, and each slack enters only its own row."""
+    bound margin - distance less that at delta = 0, and each slack enters only its own row;
+    ``_model_merit`` (vectorized) is the same model's merit, row by row."""
     from services.motion_planner.collisions import DistanceRow
-    from services.motion_planner.sco import _build_qp
+    from services.motion_planner.sco import _build_qp, _model_merit
 
     problem, vkc, x_goal, _ = _pick_problem(T=6)
     T, n = problem.T, problem.n
@@ -162,5 +163,14 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
             # C z >= l is grad . delta >= margin - distance, less the part P already takes
             assert values[i] == pytest.approx(linearized(step, t, w, row.gradient) - moved_by_p)
             assert qp.l[i] == pytest.approx(row.margin - row.distance - moved_by_p)
+        # the merit the model predicts for that step: every row's shortfall, one by one
+        shortfall = sum(
+            max(0.0, row.margin - row.distance - linearized(step, t, w, row.gradient))
+            for t, w, row in rows
+        )
+        Xn = X + step
+        goal = float(np.abs(r + J @ step[-1]).sum())
+        expected = problem.cost(Xn) + 20.0 * (shortfall + problem.step_violation(Xn) + goal)
+        assert _model_merit(problem, X, lin, step[1:].ravel(), 20.0) == pytest.approx(expected)
     slacks = C[:, Z:]
     assert np.all(slacks.sum(axis=0) == 1) and set(np.flatnonzero(slacks.sum(axis=1))) >= {2, 4}

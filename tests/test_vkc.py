@@ -115,3 +115,31 @@ def test_kinematics_are_a_value_that_refuses_to_be_read_once_stale(models):
     with pytest.raises(ValueError, match="without Jacobians"):
         b.frame_jacobian(vkc.tcp_frame)
     assert not np.allclose(b.frame_pose(vkc.tcp_frame).translation, tcp_a.translation)
+
+
+def test_ik_gives_up_on_a_target_out_of_reach_once_its_error_stalls(models):
+    """With ``stall_iterations`` the IK stops when its best error has not fallen by 1 % for
+    that many iterations: a target 3 m above the arm ends long before ``max_iterations``
+    (the goal search tried many such placements at 150 iterations each); a reachable target
+    converges as without it."""
+    from services.core.ik import IkOptions, solve_ik
+
+    robot = load_robot()
+    vkc = build_vkc(robot)
+    x = np.array([0.0, 0.0, 0.0, 0.2, -1.3, 1.9, -0.6, 1.5, 0.1])
+    reachable = vkc.frame_pose(x, vkc.tcp_frame)
+    far = vkc.frame_pose(x, vkc.tcp_frame)
+    far.translation[2] += 3.0
+    x0 = x.copy()
+    x0[3:] += 0.3
+    active = np.ones(vkc.nq, bool)
+    active[:3] = False
+    options = IkOptions(max_iterations=150, damping=1e-4, stall_iterations=20)
+    patient = IkOptions(max_iterations=150, damping=1e-4)
+    gave_up = solve_ik(vkc.model, vkc.ik_data, vkc.tcp_frame, far, x0, options, active)
+    assert not gave_up.success and gave_up.iterations < 60
+    assert not solve_ik(vkc.model, vkc.ik_data, vkc.tcp_frame, far, x0, patient, active).success
+    reached = solve_ik(vkc.model, vkc.ik_data, vkc.tcp_frame, reachable, x0, options, active)
+    assert reached.success
+    same = solve_ik(vkc.model, vkc.ik_data, vkc.tcp_frame, reachable, x0, patient, active)
+    np.testing.assert_array_equal(reached.q, same.q)

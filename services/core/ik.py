@@ -23,6 +23,9 @@ class IkOptions:
     position_tolerance: float = 1e-4  # m
     rotation_tolerance: float = 1e-3  # rad
     posture_weight: float = 0.0  # pull toward the seed, in the null space of the task
+    # give up once the error's best has not fallen by 1 % over this many iterations (None:
+    # never): a target out of reach ends at a stretched arm long before max_iterations
+    stall_iterations: int | None = None
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,7 @@ def solve_ik(
     lo, hi = model.lowerPositionLimit, model.upperPositionLimit
     err = np.zeros(6)
     it = 0
+    best, best_at = np.inf, 0
     for it in range(1, opts.max_iterations + 1):
         pin.framesForwardKinematics(model, data, q)
         current = data.oMf[frame_id]
@@ -64,6 +68,12 @@ def solve_ik(
         rot_err = np.linalg.norm(err[3:][rows[3:]])
         if pos_err < opts.position_tolerance and rot_err < opts.rotation_tolerance:
             return IkResult(q, True, float(pos_err), float(rot_err), it)
+        if opts.stall_iterations is not None:
+            size = float(np.linalg.norm(e))
+            if size < 0.99 * best:
+                best, best_at = size, it
+            elif it - best_at >= opts.stall_iterations:
+                break
         J = pin.computeFrameJacobian(model, data, q, frame_id, pin.ReferenceFrame.LOCAL)
         J = pin.Jlog6(current.actInv(target)) @ J  # derivative of the log error
         J = J[rows][:, active]

@@ -43,7 +43,11 @@ ARM_MOUNT_X = 0.25  # m, the arm's base ahead of the base centre
 DEFAULT_ANNULUS = (0.45, 0.85)  # m from the arm's base: where bases are sampled at most
 VERTICAL = 0.26  # an approach whose horizontal part is shorter than this comes from above
 IK_OPTIONS = IkOptions(
-    max_iterations=150, damping=1e-4, position_tolerance=2e-4, rotation_tolerance=2e-3
+    max_iterations=150,
+    damping=1e-4,
+    position_tolerance=2e-4,
+    rotation_tolerance=2e-3,
+    stall_iterations=20,
 )
 
 

@@ -314,20 +314,15 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     Bs = sp.csr_matrix(B)
     Z = B.shape[1]
     reach = min(trust, p.opts.row_range)
-    if rows:
-        gradients = np.array([r.gradient for _, _, r in rows])
-        gaps = np.array([r.distance - r.margin for _, _, r in rows])
-        kept = np.flatnonzero(gaps < reach * np.maximum(np.abs(gradients).sum(axis=1), 1e-9))
-    else:
-        gradients, gaps, kept = np.zeros((0, n)), np.zeros(0), np.zeros(0, int)
+    all_ts, all_ws, gradients, gaps = _row_arrays(rows, n)
+    kept = np.flatnonzero(gaps < reach * np.maximum(np.abs(gradients).sum(axis=1), 1e-9))
     violated = kept[gaps[kept] < 0]
     if len(violated) > MAX_SLACKS:
         # the worst violations get slacks now; the rest wait for the next iteration (they
         # are left out, not made hard, which could make the QP infeasible)
         dropped = violated[np.argsort(gaps[violated], kind="stable")[MAX_SLACKS:]]
         kept = np.setdiff1d(kept, dropped)
-    ts = np.array([rows[i][0] for i in kept], dtype=int)
-    ws = np.array([rows[i][1] for i in kept])
+    ts, ws = all_ts[kept], all_ws[kept]
     steps = np.diff(X, axis=0)
     near = np.argwhere(np.abs(steps) > 0.6 * p.step_limit)
     flat = X[1:].ravel()
@@ -398,20 +393,29 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     return qp, {"m": m, "N": N, "P": P, "B": B, "rows": n_keep}
 
 
+def _row_arrays(rows, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The linearized distance rows as arrays: waypoints t, weights w, gradients (k x n) and
+    distance - margin (m)."""
+    if not rows:
+        return np.zeros(0, int), np.zeros(0), np.zeros((0, n)), np.zeros(0)
+    ts = np.fromiter((t for t, _, _ in rows), int, len(rows))
+    ws = np.fromiter((w for _, w, _ in rows), float, len(rows))
+    gradients = np.array([r.gradient for _, _, r in rows])
+    gaps = np.fromiter((r.distance - r.margin for _, _, r in rows), float, len(rows))
+    return ts, ws, gradients, gaps
+
+
 def _model_merit(p: _Problem, X: np.ndarray, lin, delta: np.ndarray, mu: float) -> float:
+    """The merit the linearized model predicts for the step ``delta``."""
     rows, eq_r, eq_J, eq_t = lin
-    n = p.n
+    n, T = p.n, p.T
     Xn = X.copy()
-    Xn[1:] += delta.reshape(p.T - 1, n)
-    viol = 0.0
-    full = np.concatenate([np.zeros(n), delta])
-    for t, w, row in rows:
-        step = (
-            (1 - w) * full[t * n : (t + 1) * n] + w * full[(t + 1) * n : (t + 2) * n]
-            if w
-            else full[t * n : (t + 1) * n]
-        )
-        viol += max(0.0, row.margin - row.distance - row.gradient @ step)
+    Xn[1:] += delta.reshape(T - 1, n)
+    steps = np.vstack([np.zeros(n), delta.reshape(T - 1, n)])
+    ts, ws, gradients, gaps = _row_arrays(rows, n)
+    # a waypoint's row (w = 0) at the last waypoint has no next one: its weight is zero
+    move = (1 - ws)[:, None] * steps[ts] + ws[:, None] * steps[np.minimum(ts + 1, T - 1)]
+    viol = float(np.maximum(-gaps - np.einsum("ij,ij->i", gradients, move), 0.0).sum())
     eq = 0.0
     for r, J, t in zip(eq_r, eq_J, eq_t, strict=True):
         eq += float(np.abs(r + J @ delta[(t - 1) * n : t * n]).sum())
