@@ -302,3 +302,30 @@ def test_a_drawers_volume_slides_out_with_it():
     assert np.linalg.norm(centre_out - centre_shut) == pytest.approx(0.38)
     assert chest.moving_body == "drawer"
     assert not scene.objects["desk"].contains(centre_shut, chest.pose, {})
+
+
+def test_a_place_lifts_the_object_off_the_support_it_rests_on_without_its_margin(kitchen):
+    """The kitchen bench's place into the drawer from seed 1: the box rests on the tea table
+    when the place starts. Every candidate failed (constraints unmet, 0.017-0.02 m) with the
+    samples early in the first segment 4.6 mm above the table, inside the box's 1 cm margin: a
+    penalty no step removes, since the start is fixed. Along the first segment a pair already
+    inside its margin at the start is now held to its start distance, and to its margin from
+    the first free waypoint on."""
+    from services.motion_planner.sco import ScoOptions, _Problem
+    from tests.harness.action_cases import make_place_after_pick
+
+    planner = MotionPlanner(kitchen)
+    world = make_place_after_pick(kitchen, "tea_table", "centre", 1, planner, "tea_box", DRAWER)
+    assert world is not None
+    problem = planner.problem("place", "tea_box", DRAWER, world)
+    collisions = problem.collisions
+    sco = _Problem(problem.vkc, collisions, problem.goals[0], 10, ScoOptions())
+    first = sco.first_margins(np.tile(problem.x0, (10, 1)))
+    start = collisions.pair_distances(problem.x0, 0.1)
+    on_table = "tea_box/tea_box|tea_table/tea_table"
+    resting = [i for i, p in enumerate(collisions.pairs) if p.label == on_table]
+    assert resting and start[resting[0]] < collisions.margins[resting[0]]
+    assert first[resting[0]] == pytest.approx(max(start[resting[0]], 0.0))
+    clear = start >= collisions.margins
+    np.testing.assert_array_equal(first[clear], collisions.margins[clear])
+    planner.plan("place", "tea_box", DRAWER, world)  # raises PlanFailure if no candidate does

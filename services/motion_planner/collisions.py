@@ -244,8 +244,10 @@ class CollisionModel:
         """Sum over pairs of max(0, margin - distance) (m): the optimizer's penalty term."""
         return float(self.violations([x])[0])
 
-    def violations(self, configurations) -> np.ndarray:
-        """:meth:`violation` at each of ``configurations``."""
+    def violations(self, configurations, margins: np.ndarray | None = None) -> np.ndarray:
+        """:meth:`violation` at each of ``configurations``, with the pairs' own margins or,
+        if given, ``margins`` (per pair, none above the pair's own)."""
+        margins = self._margin if margins is None else margins
         out = np.zeros(len(configurations))
         model, data = self.vkc.model, self._scratch
         # only pairs whose broadphase bound is inside their margin can be violated
@@ -255,7 +257,7 @@ class CollisionModel:
             pin.forwardKinematics(model, data, configurations[t])
             self.geometry.place(data)
             self.geometry.compute(near)
-            gap = self._margin[near] - self.geometry.distances(near)
+            gap = margins[near] - self.geometry.distances(near)
             out[t] = gap[gap > 0].sum()
         return out
 

@@ -11,7 +11,7 @@ step is kept when the true merit improves by a fair share of what the model prom
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 import numpy as np
@@ -138,6 +138,7 @@ class _Problem:
         self.H_sparse = sp.csr_matrix(self.H)  # banded: the products with B are sparse
         # interior samples (t, s) of segments near obstacles, as last linearized
         self._interior: list[tuple[int, float]] = [(t, 0.5) for t in range(T - 1)]
+        self._first_margins: np.ndarray | None = None  # see first_margins
         self.terms: list[tuple[int, FrameGoal | JointGoal]] = []
         for term in goals.final:
             self.terms.append((T - 1, term))
@@ -215,12 +216,23 @@ class _Problem:
         points = [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior]
         candidates = self.collisions.candidates_along(points, check_range)
         for (t, w), point, near_point in zip(self._interior, points, candidates, strict=True):
-            rows.extend(
-                (t, w, r)
-                for r in self.collisions.rows(point, near_point)
-                if r.distance < r.margin + NEAR_RANGE
-            )
+            found = self.collisions.rows(point, near_point)
+            if t == 0:
+                found = [replace(r, margin=self.first_margins(X)[r.pair]) for r in found]
+            rows.extend((t, w, r) for r in found if r.distance < r.margin + NEAR_RANGE)
         return rows, eq_r, eq_J, eq_t
+
+    def first_margins(self, X: np.ndarray) -> np.ndarray:
+        """Per pair, the margin (m) inside the first segment: a pair already inside its
+        margin at the fixed start (the object resting on the support it is lifted from) is
+        held there to the distance it starts at, no deeper, and to its margin from the first
+        free waypoint on. Its full margin so near the start is a penalty no step can remove
+        (the box 4.6 mm above the table an eighth of the way up its lift)."""
+        if self._first_margins is None:
+            margins = self.collisions.margins
+            start = self.collisions.pair_distances(X[0], float(margins.max()))
+            self._first_margins = np.minimum(margins, np.maximum(start, 0.0))
+        return self._first_margins
 
     def correct(self, X: np.ndarray, iterations: int = 2) -> np.ndarray:
         """Second-order correction: pull each constrained waypoint back onto its equality
@@ -249,8 +261,12 @@ class _Problem:
 
     def violation(self, X: np.ndarray) -> float:
         points = [X[t] for t in range(1, self.T)]
-        points += [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior]
-        return float(self.collisions.violations(points).sum())
+        points += [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior if t > 0]
+        first = [(1 - w) * X[0] + w * X[1] for t, w in self._interior if t == 0]
+        total = self.collisions.violations(points).sum()
+        if first:
+            total += self.collisions.violations(first, self.first_margins(X)).sum()
+        return float(total)
 
     def step_violation(self, X: np.ndarray) -> float:
         steps = np.abs(np.diff(X, axis=0)) - self.step_limit
