@@ -30,7 +30,7 @@ SOLVER_SEEDS = int(os.environ.get("SMMP_BENCH_SOLVER_SEEDS", "10"))
 SPOT_SEEDS = int(os.environ.get("SMMP_BENCH_SPOT_SEEDS", "50"))
 SUPPORTS = ("tea_table", "desk")
 PLACE_SEEDS = int(os.environ.get("SMMP_BENCH_PLACE_SEEDS", "20"))
-REFERENCE_SOLVERS = (("osqp", "qp_osqp"), ("proxsuite", "qp_proxsuite"))
+REFERENCE_SOLVERS = (("osqp", "qp_osqp"), ("osqp-proxsuite", "qp_osqp_proxsuite"))
 
 
 def _plan(planner: MotionPlanner, case) -> tuple[float, int | None]:
@@ -157,8 +157,8 @@ def run() -> list[Result]:
     """Every group of starts is a job of its own, ``WORKERS`` at a time (2: the plans are
     timed beside another plan, as the households' goals are)."""
     ours = ScoOptions().solver
-    # the QP path against OSQP alone, and against dense ProxQP first (the default until
-    # 2026-12-20)
+    # the QP path against OSQP alone, and against OSQP with dense ProxQP behind it (the
+    # default until 2026-12-21)
     runs = [(ours, "", SEEDS)] + [(s, t, SOLVER_SEEDS) for s, t in REFERENCE_SOLVERS]
     action_jobs = [(solver, action, seeds) for solver, _, seeds in runs for action in ACTIONS]
     spot_jobs = [(support, kind, SPOT_SEEDS) for support in SUPPORTS for kind in SPOT_CLASSES]
