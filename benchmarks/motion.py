@@ -106,24 +106,29 @@ def _spots_of(support: str, kind: str, seeds: int) -> list[Result]:
     return _spot_cases(MotionPlanner(scene), GraspabilityOracle(scene), name, cases)
 
 
-def _places_on(target: str, starts: list[tuple[int, str, str]]) -> list[Result]:
-    """The can placed on ``target`` (a support's top, the open cabinet's inside) from the end
-    of a pick from ``(seed, source support, spot class)``: the executive's pick-place pairs.
+def places_after_picks(
+    scene_name: str,
+    name: str,
+    movable: str,
+    target: str,
+    starts: list[tuple[int, str, str]],
+    then_target: str | None = None,
+) -> list[Result]:
+    """``movable`` placed on or into ``target`` from where its pick from ``(seed, source
+    support, spot class)`` ended (told ``then_target``): the executive's pick-place pairs.
     Starts whose pick fails are counted apart, not as failed places."""
-    scene = load_scene("household")
+    scene = load_scene(scene_name)
     planner = MotionPlanner(scene)
     times, iterations, skipped = [], [], 0
     for seed, source, kind in starts:
-        start = make_place_after_pick(scene, source, kind, seed, planner)
+        start = make_place_after_pick(scene, source, kind, seed, planner, movable, then_target)
         if start is None:
             skipped += 1
             continue
-        case = ActionCase(f"place-on-{target}", "place", "tea_can", target, start)
-        elapsed, its = _plan(planner, case)
+        elapsed, its = _plan(planner, ActionCase(name, "place", movable, target, start))
         times.append(elapsed)
         if its is not None:
             iterations.append(its)
-    name = f"motion_planner.place_on.{target}"
     results = _summary(name, times, iterations, len(times))
     return [*results, Result(name, "starts_whose_pick_failed", float(skipped), "1")]
 
@@ -164,7 +169,10 @@ def run() -> list[Result]:
     spot_jobs = [(support, kind, SPOT_SEEDS) for support in SUPPORTS for kind in SPOT_CLASSES]
     place_jobs = list(_place_starts(PLACE_SEEDS).items())
     jobs = [(_action_times, j) for j in action_jobs] + [(_spots_of, j) for j in spot_jobs]
-    jobs += [(_places_on, j) for j in place_jobs]
+    jobs += [
+        (places_after_picks, ("household", f"motion_planner.place_on.{t}", "tea_can", t, st))
+        for t, st in place_jobs
+    ]
     answers = fan_out(jobs)
     results: list[Result] = []
     times_of: dict[str, dict[str, list[float]]] = {}

@@ -13,14 +13,12 @@ import numpy as np
 
 from benchmarks.common import Result, fan_out
 from benchmarks.graspability import GraspabilityOracle
-from benchmarks.motion import _plan, _spot_cases, _summary
+from benchmarks.motion import _spot_cases, places_after_picks
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
 from tests.harness.action_cases import (
     SPOT_CLASSES,
-    ActionCase,
     make_pick_from,
-    make_place_after_pick,
 )
 
 # starts per class: 20 in `make bench`, 50 in `make bench-full`
@@ -42,27 +40,6 @@ def _picks_from(kind: str, movable: str, holder: str, seeds: int) -> list[Result
     return _spot_cases(MotionPlanner(scene), GraspabilityOracle(scene), name, cases)
 
 
-def _places_in(kind: str, movable: str, holder: str, starts: list[tuple[int, str, str]]):
-    """``movable`` placed into ``holder`` from where its pick from ``(seed, support, spot
-    class)`` ended (that pick told where the object goes next)."""
-    scene = load_scene("kitchen")
-    planner = MotionPlanner(scene)
-    times, iterations, skipped = [], [], 0
-    for seed, source, spot in starts:
-        world = make_place_after_pick(scene, source, spot, seed, planner, movable, holder)
-        if world is None:
-            skipped += 1
-            continue
-        case = ActionCase(f"place-in-{kind}", "place", movable, holder, world)
-        elapsed, its = _plan(planner, case)
-        times.append(elapsed)
-        if its is not None:
-            iterations.append(its)
-    name = f"kitchen.place_in.{kind}"
-    results = _summary(name, times, iterations, len(times))
-    return [*results, Result(name, "starts_whose_pick_failed", float(skipped), "1")]
-
-
 def run() -> list[Result]:
     """Every class is a job of its own, ``WORKERS`` at a time (the plans timed beside another
     plan)."""
@@ -75,5 +52,6 @@ def run() -> list[Result]:
             source = SUPPORTS[int(rng.integers(0, len(SUPPORTS)))]
             spot = SPOT_CLASSES[int(rng.integers(0, len(SPOT_CLASSES)))]
             starts.append((seed, source, spot))
-        calls.append((_places_in, (kind, movable, holder, starts)))
+        name = f"kitchen.place_in.{kind}"
+        calls.append((places_after_picks, ("kitchen", name, movable, holder, starts, holder)))
     return [result for results in fan_out(calls) for result in results]
