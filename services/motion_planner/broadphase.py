@@ -51,9 +51,8 @@ class PairBounds:
             hi = np.array(shape.shape.aabb_local.max_)
             centre.append((lo + hi) / 2)
             half.append((hi - lo) / 2)
-        # per scene pair: the box's frame (rows: its axes), its centre in the world, its half
-        # sizes; R^T (c - p) - m = R^T c - (R^T p + m)
-        self._box_axes = rotation[k] if len(k) else np.zeros((0, 3, 3))
+        # per scene pair: R^T p + m (its box's origin and centre in the box's frame) and the
+        # half sizes; R^T (c - p) - m = R^T c - (R^T p + m)
         box_centre = np.array(centre).reshape(-1, 3)
         self._box_offset = (
             np.einsum("nji,nj->ni", rotation[k], origin[k]) + box_centre[k]
