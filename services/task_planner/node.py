@@ -34,6 +34,7 @@ class TaskPlannerNode(Node):
         scene = load_scene(self.settings.scene)
         self.domain = VkcDomain(scene)
         self.planner = FastDownward(self.domain.path)
+        self.planner.prestart()  # the first goal's searches load while we wait for it
         # keyed by the scene's name: ``--scene`` may be a path to a file of the user's
         self.store = GoalStore(self.settings.data_dir / "goals" / scene.name)
         self.lock = threading.Lock()
@@ -56,6 +57,9 @@ class TaskPlannerNode(Node):
             self.log.info("resuming %d goal(s) from disk: %s", len(self.queue), list(self.queue))
         self.worker = threading.Thread(target=self._work, name="executive", daemon=True)
         self.worker.start()
+
+    def teardown(self) -> None:
+        self.planner.close()
 
     # --- queries -------------------------------------------------------------------------
     @on_bus_thread  # under self.lock; answered while the executive's thread plans
