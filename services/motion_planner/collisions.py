@@ -16,6 +16,7 @@ import pinocchio as pin
 
 from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
+from services.motion_planner.batch_kinematics import GeometryOrigins, UnsupportedJoint
 from services.motion_planner.broadphase import PairBounds
 from services.motion_planner.kinematics import Kinematics
 from services.motion_planner.pair_geometry import PairGeometry
@@ -145,6 +146,12 @@ class CollisionModel:
         self._centres = np.zeros((len(self._joint), 3))
         # the forward passes of batch queries: the chain's own data holds its Kinematics
         self._scratch = vkc.model.createData()
+        try:  # the broadphase's centres along a trajectory, in one numpy pass
+            self._origins: GeometryOrigins | None = GeometryOrigins(
+                vkc.model, list(vkc.geom.geometryObjects)
+            )
+        except UnsupportedJoint:
+            self._origins = None
         self.sweep_weights = self._sweep_weights()
 
     def _sweep_weights(self) -> np.ndarray:
@@ -207,13 +214,17 @@ class CollisionModel:
         bounds of a whole trajectory in one evaluation."""
         if not len(configurations):
             return []
-        model, data = self.vkc.model, self._scratch
-        centres = []
-        for x in configurations:
-            pin.forwardKinematics(model, data, x)
-            self.geometry.place(data)
-            centres.append(self.geometry.centres())
-        near = self.bounds.lower_bounds(np.stack(centres)) < self._margin + extra
+        if self._origins is not None:
+            centres = self._origins(np.asarray(configurations))
+        else:
+            model, data = self.vkc.model, self._scratch
+            placed = []
+            for x in configurations:
+                pin.forwardKinematics(model, data, x)
+                self.geometry.place(data)
+                placed.append(self.geometry.centres())
+            centres = np.stack(placed)
+        near = self.bounds.lower_bounds(centres) < self._margin + extra
         return [np.flatnonzero(row) for row in near]
 
     def rows(
