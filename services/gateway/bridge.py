@@ -70,7 +70,7 @@ class GatewayBridge:
         self.bus, self.scene, self.query_timeout = bus, scene, query_timeout
         self.lock = threading.Lock()
         self.facts: FactSet | None = None
-        self.tracked: TrackedState | None = None
+        self._last_tracked: TrackedState | None = None
         self.goal_status: GoalStatus | None = None  # the latest goal's, as it changes
         self.action_id: str | None = None
         self.plan_path: list[list[float]] = []  # the executed action's base path (m)
@@ -82,7 +82,8 @@ class GatewayBridge:
         self.history: deque[tuple[int, StreamItem]] = deque(maxlen=history)
         bus.subscribe(topics.EVENTS, self._on_event)
         bus.subscribe(topics.FACTS, self._on_facts)
-        bus.subscribe(topics.TRACKED, self._on_tracked)
+        # decoded when a request reads it, not 200 times a second (9 CPU s of a story)
+        self._newest_tracked = bus.latest(topics.TRACKED)
         bus.subscribe(topics.GOAL_STATUS, self._on_status)
         bus.subscribe(topics.EXECUTE, self._on_execute)
         bus.subscribe(topics.MPC_PREDICTION, self._on_prediction)
@@ -99,8 +100,13 @@ class GatewayBridge:
     def _on_facts(self, facts: FactSet) -> None:
         self.facts = facts
 
-    def _on_tracked(self, state: TrackedState) -> None:
-        self.tracked = state
+    @property
+    def tracked(self) -> TrackedState | None:
+        """The newest tracked state perception has published (None before the first)."""
+        newest = self._newest_tracked.take()
+        if newest is not None:
+            self._last_tracked = newest
+        return self._last_tracked
 
     def _on_execute(self, execute: ExecuteAction) -> None:
         if execute.cancel:
