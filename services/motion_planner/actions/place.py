@@ -1,5 +1,6 @@
 """Place of a rigid object: the carried object upright at a free spot on a support or in a
-container, through a pre-place above it."""
+container, through a pre-place above it (and, in a container that opens at a side, in front
+of its opening)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.failures import PlanFailure
 from services.motion_planner.goal_ik import arm_base
 from services.motion_planner.goals import FrameGoal, GoalSet
+from services.motion_planner.grasps import APPROACH_DISTANCE
 from services.motion_planner.options import PlannerOptions
 from services.motion_planner.placements import placement_candidates
 from services.motion_planner.problem import PlanJob, PlanProblem
@@ -20,9 +22,13 @@ from services.motion_planner.reachability import reachability_of
 from services.motion_planner.vkc import build_vkc
 from services.motion_planner.world import WorldSnapshot, obstacles
 
-__all__ = ["PRE_PLACE_HEIGHT", "RETREAT_LIFT", "place_problem"]
+__all__ = ["PRE_PLACE_BACKOFF", "PRE_PLACE_HEIGHT", "RETREAT_LIFT", "place_problem"]
 
 PRE_PLACE_HEIGHT = 0.06  # m above the spot the object passes through
+# m the pre-place stands back out of a container that opens at a side, as a pick's pre-grasp
+# stands back from the object: straight above the spot it was inside the container already,
+# and the transit swept the object through the container's side on its way in
+PRE_PLACE_BACKOFF = APPROACH_DISTANCE
 PRE_PLACE_WAYPOINTS = 4  # waypoints from the pre-place to the place
 RETREAT_LIFT = 0.04  # m the carried object rises while the gripper backs off the support
 
@@ -72,7 +78,10 @@ def place_problem(
         inward = container_inward(scene, name, spot.translation, snap)
         toward = np.array([*inward, 0.0]) if inward is not None else spot.translation - base
         turned = _facing(spot, grasp, toward)
-        above = pin.SE3(turned.rotation, turned.translation + np.array([0, 0, PRE_PLACE_HEIGHT]))
+        lift = np.array([0.0, 0.0, PRE_PLACE_HEIGHT])
+        if inward is not None:  # in through the side it opens on
+            lift[:2] -= PRE_PLACE_BACKOFF * np.asarray(inward)
+        above = pin.SE3(turned.rotation, turned.translation + lift)
         goals.append(
             GoalSet(
                 [FrameGoal(vkc.object_frame, turned, "upright")],
