@@ -12,7 +12,9 @@ from services.gateway.bridge import GatewayBridge
 from services.gateway.settings import GatewaySettings
 from services.node import Node
 
-__all__ = ["GatewayNode"]
+__all__ = ["SHUTDOWN_GRACE", "GatewayNode"]
+
+SHUTDOWN_GRACE = 1  # s an open request (an event stream) may hold up the shutdown
 
 
 class GatewayNode(Node):
@@ -35,7 +37,15 @@ class GatewayNode(Node):
         bridge = GatewayBridge(self.bus, load_scene(self.settings.scene))
         app = create_app(bridge, s)
         config = uvicorn.Config(
-            app, host=s.host, port=s.port, log_level="warning", access_log=False
+            app,
+            host=s.host,
+            port=s.port,
+            log_level="warning",
+            access_log=False,
+            # an event stream never ends by itself: on shutdown, cancel what is still open
+            # after this long (s) instead of waiting for every client to hang up (the demo
+            # waited out the 5 s join below on its own story's stream)
+            timeout_graceful_shutdown=SHUTDOWN_GRACE,
         )
         self.server = uvicorn.Server(config)
         self.thread = threading.Thread(target=self.server.run, name="uvicorn", daemon=True)
