@@ -7,12 +7,15 @@ from __future__ import annotations
 import gc
 import os
 import signal
+import subprocess
+import sys
 
 import pytest
 
 from services.core.scene import load_scene
 from services.task_planner.domain import VkcDomain
 from services.task_planner.fast_downward import SATISFICING, FastDownward, _Search
+from tests import REPO_ROOT
 
 GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
 START = ["(closed cabinet)", "(handempty)", "(inside tea_can cabinet)"]
@@ -102,3 +105,20 @@ def test_a_search_waits_for_its_task_and_its_exit_is_seen(domain, tmp_path):
     assert code is not None and code != 0
     assert "end of task" in broken.failure().args[0]
     broken.stop()
+
+
+def test_the_task_planner_starts_without_loading_unified_planning():
+    """Only the search binary's path is needed from up-fast-downward; importing the package
+    loads unified-planning's engines, 1.5 s of the stack's slowest start-up."""
+    loaded = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import sys, services.task_planner.node; print('unified_planning' in sys.modules)",
+        ],
+        cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.strip()
+    assert loaded == "False"

@@ -21,6 +21,7 @@ search and not for the binary's start-up (household replan 20 -> 7 ms, measured 
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import io
 import os
 import select
@@ -34,13 +35,11 @@ from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
-import up_fast_downward
-
 from services.task_planner.grounding import GroundedTask, ProblemKey, problem_key
 
 __all__ = ["OPTIMAL", "SATISFICING", "FastDownward", "PlannerError", "SearchResult"]
 
-BINARY = Path(up_fast_downward.__file__).parent / "downward/builds/release/bin/downward"
+
 _TRANSLATOR_LOCK = threading.Lock()  # the translator keeps its options in a module global
 OPTIMAL = "astar(hmax())"
 SATISFICING = "lazy_greedy([ff()], preferred=[ff()])"
@@ -49,6 +48,19 @@ _UNSOLVABLE = (11, 12)  # the search's exit codes: proved unsolvable / unsolved,
 
 class PlannerError(RuntimeError):
     """Fast Downward could not be run, or failed for another reason than unsolvability."""
+
+
+def _package_dir(name: str) -> Path:
+    """Where an installed package lives, without importing it: ``import up_fast_downward``
+    loads unified-planning's engines (1.5 s, the task planner's slowest start-up step) for
+    a path."""
+    spec = importlib.util.find_spec(name)
+    if spec is None or not spec.submodule_search_locations:
+        raise PlannerError(f"the package {name} is not installed")
+    return Path(next(iter(spec.submodule_search_locations)))
+
+
+BINARY = _package_dir("up_fast_downward") / "downward/builds/release/bin/downward"
 
 
 @dataclass(frozen=True)
@@ -277,6 +289,14 @@ class FastDownward:
         searches, prestarted = self._searches()
         try:
             return self._plan(problem, searches, prestarted)
+        except PlannerError:
+            if not prestarted:
+                raise
+            # a search started ahead died while it waited (killed, out of memory) or as it
+            # was given the task: once more, on searches started now
+            searches.close()
+            searches = _Searches()
+            return self._plan(problem, searches, prestarted=False)
         finally:
             self.prestart(used=searches)
 
