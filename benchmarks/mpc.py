@@ -1,7 +1,7 @@
 """MPC: solve time (p50, p99, max), the whole tick's time, iterations and missed 50 ms
 deadlines over the two Fig. 5 closed loops at N = 100 (lockstep, in-process), the RTI's cost
 gap to converged Ipopt on the same problems, sampled along the loop, and Fig. 5a's pick
-among a crowd of six."""
+among crowds of six and eight."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ from services.core.scene import load_scene
 from services.mpc.controller import Controller
 from services.mpc.ocp import Ocp
 from services.mpc.solver import HorizonSolver
-from tests.harness.fig5 import CROWD, run_scenario
+from tests.harness.fig5 import CROWD, CROWD_OF_EIGHT, run_scenario
 
 GAP_EVERY = 20  # ticks between cost-gap samples
 
@@ -86,18 +86,20 @@ def _timed_ticks(controller: Controller) -> Iterator[list[float]]:
         del controller.tick
 
 
-def _crowd(controller: Controller) -> list[Result]:
-    """Fig. 5a's pick with five more people around the robot's way (the detour searched
-    most ticks): solve and tick times."""
+def _crowd(controller: Controller, crowd: list, label: str) -> list[Result]:
+    """Fig. 5a's pick with more people around the robot's way (the detour searched most
+    ticks): solve and tick times."""
     with _timed_ticks(controller) as ticks:
-        run_ = run_scenario("pick", controller, "mpc", crowd=CROWD)
+        run_ = run_scenario("pick", controller, "mpc", crowd=crowd)
     t, k = np.array(run_.solve_ms[1:]), np.array(ticks[1:])
     p50, p99 = percentiles(t, 50, 99)
     k50, k99 = percentiles(k, 50, 99)
-    name = "mpc.fig5_pick_crowd_of_six.N100"
+    name = f"mpc.fig5_pick_crowd_of_{label}.N100"
     print(
-        f"    pick, crowd of six: solve p50 {p50:.1f} ms p99 {p99:.1f} ms; tick p50 {k50:.1f}"
-        f" ms p99 {k99:.1f} ms, {int((k > 50.0).sum())} ticks past 50 ms",
+        f"    pick, crowd of {label}: solve p50 {p50:.1f} ms p99 {p99:.1f} ms; tick p50 {k50:.1f}"
+        f" ms p99 {k99:.1f} ms, {int((k > 50.0).sum())} ticks past 50 ms; "
+        f"{'reached the goal' if run_.success else 'did not reach the goal'}, nearest person "
+        f"{run_.min_distance:.3f} m",
         flush=True,
     )
     return [
@@ -150,4 +152,4 @@ def run() -> list[Result]:
             f" {i50:.1f} ms ({p50 / i50:.3f}x)",
             flush=True,
         )
-    return results + _crowd(controller)
+    return results + _crowd(controller, CROWD, "six") + _crowd(controller, CROWD_OF_EIGHT, "eight")

@@ -22,7 +22,7 @@ from services.perception.tracker import Tracker
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
 
-__all__ = ["CROWD", "FIG5", "Run", "plain_command", "run_scenario", "setup"]
+__all__ = ["CROWD", "CROWD_OF_EIGHT", "FIG5", "Run", "plain_command", "run_scenario", "setup"]
 
 SIM_DT = 0.005
 # Fig. 5a's pedestrian and five more around the robot's way to the closet (m, m/s)
@@ -34,6 +34,9 @@ CROWD = [
     ((2.6, 4.4), (-0.2, 0.05)),
     ((-0.3, 7.2), (0.1, 0.0)),
 ]
+# the crowd and two more, walking across the robot's way from ahead of it: the eight people
+# issue 14's MPC figure asks for
+CROWD_OF_EIGHT = [*CROWD, ((0.8, 5.0), (-0.2, 0.15)), ((2.2, 6.0), (-0.3, 0.0))]
 # pedestrian start and velocity (m, m/s). Fig. 5a's are the paper's; Fig. 5b keeps the paper's
 # velocity, its start is placed where it crosses this scene's door-opening motion (README).
 FIG5 = {
