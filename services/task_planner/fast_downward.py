@@ -39,7 +39,6 @@ from services.task_planner.grounding import GroundedTask, ProblemKey, problem_ke
 
 __all__ = ["OPTIMAL", "SATISFICING", "FastDownward", "PlannerError", "SearchResult"]
 
-
 _TRANSLATOR_LOCK = threading.Lock()  # the translator keeps its options in a module global
 OPTIMAL = "astar(hmax())"
 SATISFICING = "lazy_greedy([ff()], preferred=[ff()])"
