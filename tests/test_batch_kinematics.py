@@ -16,6 +16,7 @@ from services.motion_planner.actions.pick import bar_axis
 from services.motion_planner.batch_kinematics import GeometryOrigins, UnsupportedJoint
 from services.motion_planner.grasps import handle_grasps
 from services.motion_planner.vkc import build_vkc
+from tests.test_collision_model import _configurations
 
 
 @pytest.fixture(scope="module")
@@ -61,3 +62,17 @@ def test_a_joint_it_does_not_model_is_refused_by_name():
     model.addJoint(0, pin.JointModelPlanar(), pin.SE3.Identity(), "planar")
     with pytest.raises(UnsupportedJoint, match="JointModelPlanar"):
         GeometryOrigins(model, [])
+
+
+def test_the_collision_models_candidates_are_those_of_the_pinocchio_pass(robot):
+    """``candidates_along`` with the batch pass and with the per-configuration pinocchio pass
+    it falls back to for another joint type: the same pairs at every configuration."""
+    for action in ("open-door", "place-can-on-table"):
+        model, configurations = _configurations(load_scene("household"), action, 40)
+        assert model._origins is not None
+        batch = model.candidates_along(configurations, model.opts.check_range)
+        model._origins = None  # what a chain with an unsupported joint does
+        loop = model.candidates_along(configurations, model.opts.check_range)
+        assert sum(len(c) for c in batch) > 0
+        for a, b in zip(batch, loop, strict=True):
+            np.testing.assert_array_equal(a, b)

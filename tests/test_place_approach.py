@@ -6,6 +6,7 @@ container's side to reach it. A place on a support or into a drawer still comes 
 from __future__ import annotations
 
 import time
+from functools import cache
 
 import numpy as np
 import pytest
@@ -15,24 +16,27 @@ from services.motion_planner import MotionPlanner
 from services.motion_planner.actions.place import PRE_PLACE_BACKOFF, PRE_PLACE_HEIGHT
 from tests.harness.action_cases import make_place_after_pick
 
+# (scene, where it goes): the movable, the support it is picked from, spot class, seed. The
+# kitchen bench's start of seed 9 for its shelf (opening +x in the world), cabinets that open
+# -x (the household's) and another way again (the studio's)
+SIDE_OPENINGS = {
+    ("kitchen", "shelf"): ("coffee_can", "desk", "corner", 9),
+    ("household", "cabinet"): ("tea_can", "desk", "centre", 0),
+    ("studio", "cabinet"): ("tea_can", "desk", "centre", 1),
+}
+# and the kitchen bench's start of seed 1 for its drawer (open at the top)
+HOLDING = {**SIDE_OPENINGS, ("kitchen", "drawer_unit"): ("tea_box", "tea_table", "centre", 1)}
 
-@pytest.fixture(scope="module")
-def kitchen():
-    return load_scene("kitchen")
 
-
-@pytest.fixture(scope="module")
-def planner(kitchen):
-    return MotionPlanner(kitchen)
-
-
-@pytest.fixture(scope="module")
-def holding_the_coffee_can(kitchen, planner):
-    """The coffee can taken from the desk's corner (the kitchen bench's start of seed 9),
-    told it goes into the shelf next."""
-    world = make_place_after_pick(kitchen, "desk", "corner", 9, planner, "coffee_can", "shelf")
-    assert world is not None
-    return world
+@cache
+def _holding(scene_name: str, target: str):
+    """(scene, planner, the world at the end of the pick that was told ``target``)."""
+    movable, support, kind, seed = HOLDING[(scene_name, target)]
+    scene = load_scene(scene_name)
+    planner = MotionPlanner(scene)
+    world = make_place_after_pick(scene, support, kind, seed, planner, movable, target)
+    assert world is not None, "the pick before the place failed"
+    return scene, planner, world, movable
 
 
 def _pre_and_spot(problem):
@@ -40,32 +44,47 @@ def _pre_and_spot(problem):
         yield goal.pre[0].target.translation, goal.final[0].target.translation
 
 
-def test_a_pre_place_for_a_shelf_stands_in_front_of_its_opening(
-    kitchen, planner, holding_the_coffee_can
-):
-    shelf = kitchen.object("shelf")
-    problem = planner.problem("place", "coffee_can", "shelf", holding_the_coffee_can)
-    outward = shelf.pose.rotation @ shelf.container.opening  # world: out of the opening
-    assert outward[0] == pytest.approx(1.0)  # the kitchen's shelf opens into the room (+x)
+@pytest.mark.parametrize(("scene_name", "target"), sorted(SIDE_OPENINGS))
+def test_a_pre_place_in_a_side_opening_stands_in_front_of_it(scene_name, target):
+    scene, planner, world, movable = _holding(scene_name, target)
+    container = scene.object(target)
+    problem = planner.problem("place", movable, target, world)
+    frame = container.container_frame(container.pose, {})
+    outward = frame.rotation @ container.container.opening  # world: out of the opening
+    assert abs(outward[2]) < 1e-9, "an opening at a side"
+    expected = PRE_PLACE_BACKOFF * outward + np.array([0.0, 0.0, PRE_PLACE_HEIGHT])
+    assert problem.goals
     for pre, spot in _pre_and_spot(problem):
-        assert shelf.contains(spot, shelf.pose, {})
-        np.testing.assert_allclose(pre - spot, [PRE_PLACE_BACKOFF, 0, PRE_PLACE_HEIGHT], atol=1e-12)
+        assert container.contains(spot, container.pose, {})
+        np.testing.assert_allclose(pre - spot, expected, atol=1e-12)
 
 
-def test_a_pre_place_on_a_support_or_into_a_drawer_is_straight_above(
-    kitchen, planner, holding_the_coffee_can
-):
-    for target in ("tea_table", "counter"):
-        problem = planner.problem("place", "coffee_can", target, holding_the_coffee_can)
-        for pre, spot in _pre_and_spot(problem):
-            np.testing.assert_allclose(pre - spot, [0, 0, PRE_PLACE_HEIGHT], atol=1e-12)
+def test_the_openings_face_three_ways():
+    """The cases above are not one orientation three times."""
+    faces = set()
+    for scene_name, target in SIDE_OPENINGS:
+        container = load_scene(scene_name).object(target)
+        out = container.container_frame(container.pose, {}).rotation @ container.container.opening
+        faces.add(tuple(np.round(out, 6)))
+    assert len(faces) == 3
 
 
-def test_the_coffee_can_goes_into_the_shelf_from_the_desks_corner(planner, holding_the_coffee_can):
-    """Every candidate of this place ended 5-10 cm deep in the shelf's side with the
-    pre-place inside the shelf."""
-    outcome = planner.plan(
-        "place", "coffee_can", "shelf", holding_the_coffee_can, deadline=time.monotonic() + 60
-    )
+@pytest.mark.parametrize(
+    ("held_for", "target"),
+    [("shelf", "tea_table"), ("shelf", "counter"), ("drawer_unit", "drawer_unit")],
+)
+def test_a_pre_place_on_a_support_or_into_a_drawer_is_straight_above(held_for, target):
+    _, planner, world, movable = _holding("kitchen", held_for)
+    problem = planner.problem("place", movable, target, world)
+    assert problem.goals
+    for pre, spot in _pre_and_spot(problem):
+        np.testing.assert_allclose(pre - spot, [0, 0, PRE_PLACE_HEIGHT], atol=1e-12)
+
+
+def test_the_coffee_can_goes_into_the_shelf_from_the_desks_corner():
+    """Every candidate of this place ended 3-25 cm deep in the shelf's side, in the transit's
+    last segment, with the pre-place inside the shelf."""
+    _, planner, world, movable = _holding("kitchen", "shelf")
+    outcome = planner.plan("place", movable, "shelf", world, deadline=time.monotonic() + 60)
     assert outcome.attempts <= 2
     assert outcome.trajectory.positions

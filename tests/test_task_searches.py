@@ -14,7 +14,7 @@ import pytest
 
 from services.core.scene import load_scene
 from services.task_planner.domain import VkcDomain
-from services.task_planner.fast_downward import SATISFICING, FastDownward, _Search
+from services.task_planner.fast_downward import SATISFICING, FastDownward, _Search, _Searches
 from tests import REPO_ROOT
 
 GOAL = ["(on tea_can tea_table)", "(closed cabinet)"]
@@ -76,11 +76,32 @@ def test_the_planner_stops_its_spares_when_closed_or_dropped(domain):
     assert gone and not any(_running(pid) for pid in gone)
 
 
+def _kill_spares(planner: FastDownward) -> None:
+    pids = _spare_pids(planner)
+    for pid in pids:
+        os.kill(pid, signal.SIGKILL)
+    for searches in planner._spares:
+        for search in (searches.satisficing, searches.optimal):
+            search.process.wait(10)
+
+
 def test_a_spare_that_died_waiting_is_replaced_by_a_fresh_search(domain):
     planner = FastDownward(domain.path)
     planner.prestart().join()
-    for pid in _spare_pids(planner):
-        os.kill(pid, signal.SIGKILL)
+    _kill_spares(planner)
+    result = planner.plan(domain.problem(MOVED, GOAL))
+    assert result.solved and not result.prestarted
+    assert _names(result) == ["pick tea_can", "place tea_can tea_table"]
+    planner.close()
+
+
+def test_a_spare_that_dies_as_it_is_given_the_task_is_planned_again(domain, monkeypatch):
+    """Dead after the planner looked: the search fails, and the plan is made on fresh
+    searches instead of failing the goal."""
+    planner = FastDownward(domain.path)
+    planner.prestart().join()
+    _kill_spares(planner)
+    monkeypatch.setattr(_Searches, "alive", lambda self: True)  # as it looked a moment before
     result = planner.plan(domain.problem(MOVED, GOAL))
     assert result.solved and not result.prestarted
     assert _names(result) == ["pick tea_can", "place tea_can tea_table"]
