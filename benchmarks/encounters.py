@@ -34,6 +34,7 @@ from services.core.scene import Scene, load_scene
 from services.core.table1 import TABLE_I
 from services.motion_planner import MotionPlanner, PlanFailure
 from services.mpc.controller import Controller
+from services.mpc.options import MpcOptions
 from services.sim.interventions import apply_intervention
 from services.sim.world import Refused, World
 from tests.harness.action_cases import make_pick_from
@@ -108,7 +109,7 @@ class Encounter:
 _MODELS: dict[str, tuple[Scene, MotionPlanner]] = {}  # per worker process
 
 
-def run_encounter(scene_name: str, seed: int) -> Encounter:
+def run_encounter(scene_name: str, seed: int, options: MpcOptions | None = None) -> Encounter:
     """The ``seed``-th encounter of ``scene_name``: the pick planned, the crowd put on its
     path, the closed loop run by a controller of its own (one carried over from the last
     encounter the worker ran starts from that one's solution, and the outcome then depended
@@ -117,7 +118,7 @@ def run_encounter(scene_name: str, seed: int) -> Encounter:
         scene = load_scene(scene_name)
         _MODELS[scene_name] = (scene, MotionPlanner(scene, load_robot()))
     scene, planner = _MODELS[scene_name]
-    controller = Controller(planner.robot, scene)
+    controller = Controller(planner.robot, scene, options)
     motions = MOTIONS[scene_name]
     rng = np.random.default_rng(1000 + seed)
     movable, holder, kind = motions[seed % len(motions)]

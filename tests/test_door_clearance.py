@@ -94,21 +94,24 @@ def _fig5b_door_contacts(opts: MpcOptions) -> dict[tuple[str, str], float]:
 
 
 @pytest.mark.slow
-def test_fig5b_the_base_dodges_the_pedestrian_without_walking_into_the_door():
+def test_fig5b_the_robot_dodges_the_pedestrian_without_touching_the_door():
     """Fig. 5b with its pedestrian and the default options: the base leaves its plan to let
     the pedestrian by. The furniture barrier was faded out wherever the plan ran within
     0.12 m of a piece, which is the whole of a door's place: the base went 8.5 cm into the
-    closet's door. The barrier that moves with the plan's own clearance keeps it off. (The
-    arm is not guarded by default: see the next test.)"""
+    closet's door; the barrier that moves with the plan's own clearance keeps it off. The
+    follower's arm did not know the door: the forearm went 10 cm and the upper arm 12 cm
+    into it; the arm's dampers (on by default since 2026-12-21) keep it off. Nothing of the
+    robot touches the door."""
     depth = _fig5b_door_contacts(MpcOptions())
-    base = {pair: round(d, 3) for pair, d in depth.items() if any("base" in n for n in pair)}
-    assert not base, base
+    assert not depth, {pair: round(d, 3) for pair, d in depth.items()}
 
 
 @pytest.mark.slow
-def test_fig5b_the_robot_dodges_the_pedestrian_without_touching_the_door():
-    """As above with the arm's dampers (``MpcOptions.arm_dampers``, off by default): the
-    follower's arm did not know the door, and the forearm went 10 cm and the upper arm 12 cm
-    into it; with them nothing of the robot touches the door."""
-    depth = _fig5b_door_contacts(MpcOptions(arm_dampers=True))
-    assert not depth, {pair: round(d, 3) for pair, d in depth.items()}
+def test_fig5b_without_the_arm_dampers_the_forearm_goes_into_the_door():
+    """The dampers are what keeps the arm off: without them the base still stays off the
+    door, and the arm does not (the defect the dampers mend, kept visible)."""
+    depth = _fig5b_door_contacts(MpcOptions(arm_dampers=False))
+    base = {pair: round(d, 3) for pair, d in depth.items() if any("base" in n for n in pair)}
+    assert not base, base
+    arm = {pair: d for pair, d in depth.items() if not any("base" in n for n in pair)}
+    assert max(arm.values(), default=0.0) > 0.02, arm

@@ -3,6 +3,8 @@ smoothness, pedestrians, walls, furniture, and the attachment term of the base-o
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -26,18 +28,20 @@ def _f(barrier, x) -> np.ndarray:
 
 
 def _box_distance(point, cx, cy, yaw, hx, hy) -> float:
-    """Distance to the footprint rectangle, smoothed by 1e-6 m^2 as the OCP's is (so that
-    its derivative exists on the rectangle's boundary)."""
+    """Signed distance to the footprint rectangle, smoothed by 1e-6 m^2 as the OCP's is (so
+    that its derivative exists on the rectangle's boundary), less the depth inside."""
     c, s = np.cos(yaw), np.sin(yaw)
     dx, dy = point[0] - cx, point[1] - cy
     lx, ly = c * dx + s * dy, -s * dx + c * dy
-    ox, oy = max(abs(lx) - hx, 0.0), max(abs(ly) - hy, 0.0)
-    return float(np.sqrt(ox**2 + oy**2 + 1e-6))
+    ex, ey = abs(lx) - hx, abs(ly) - hy
+    ox, oy = max(ex, 0.0), max(ey, 0.0)
+    return float(np.sqrt(ox**2 + oy**2 + 1e-6) + min(max(ex, ey), 0.0))
 
 
 def test_whole_body_residuals_match_the_hand_computation(robot):
-    ocp = Ocp(robot, OPTS)
-    L, o = ocp.layout, OPTS
+    o = replace(OPTS, q_penetration=1e4)  # with the penetration terms (off by default)
+    ocp = Ocp(robot, o)
+    L = ocp.layout
     rng = np.random.default_rng(4)
     z = np.concatenate([[1.0, 2.0, 0.4], rng.uniform(-1, 1, 6)])
     u_prev, u = rng.uniform(-0.3, 0.3, 9), rng.uniform(-0.3, 0.3, 9)
@@ -45,17 +49,17 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     # one pedestrian near the robot, the rest of the slots farther off
     peds = np.array([[1.6, 2.3, 0.25]] + [[5.0 + k, 5.0, 0.25] for k in range(o.max_pedestrians)])
     peds = peds[: o.max_pedestrians]
-    walls = np.array(  # (cx, cy, yaw, half length, half thickness, sqrt w): sides, a partition
-        [
-            [-0.05, 2.0, np.pi / 2, 2.0, 0.05, 1.0],
-            [2.0, -0.05, 0.0, 2.0, 0.05, 0.6],
-            [1.0, 2.6, np.pi / 2, 0.5, 0.05, 1.0],
-            [4.05, 2.0, np.pi / 2, 2.0, 0.05, 0.0],
+    walls = np.array(  # (cx, cy, yaw, half length, half thickness, sqrt w, the plan's overlap)
+        [  # the sides, a partition the robot is in (the penetration terms act)
+            [-0.05, 2.0, np.pi / 2, 2.0, 0.05, 1.0, 0.0],
+            [2.0, -0.05, 0.0, 2.0, 0.05, 0.6, 0.0],
+            [1.0, 2.3, np.pi / 2, 0.5, 0.05, 1.0, 0.02],
+            [4.05, 2.0, np.pi / 2, 2.0, 0.05, 0.0, 0.0],
         ]
     )
     furniture = np.array(  # (cx, cy, yaw, half x, half y, allowance): the plan's own nearness
-        [
-            [2.0, 2.5, 0.3, 0.4, 0.2, 0.07],
+        [  # the first overlaps the base (the penetration term acts)
+            [1.3, 2.1, 0.3, 0.4, 0.2, 0.1],
             [0.0, 0.0, 0.0, 0.3, 0.3, 0.0],
             [3.0, 1.0, -0.2, 0.5, 0.25, 0.2],
         ]
@@ -76,13 +80,24 @@ def test_whole_body_residuals_match_the_hand_computation(robot):
     for px, py, pr in peds:  # Eq. 5-7: every sphere against each pedestrian's cylinder
         d = np.sqrt((centres[:, 0] - px) ** 2 + (centres[:, 1] - py) ** 2 + 1e-9) - radii - pr
         expected.append(np.sqrt(o.q_pedestrian) * _f(o.pedestrian_barrier, d))
-    for cx, cy, yaw, hx, hy, root_w in walls[: o.max_walls]:  # Eq. 8: every sphere, each wall
-        d = np.array([_box_distance(c, cx, cy, yaw, hx, hy) for c in centres]) - radii
-        expected.append(np.sqrt(o.q_planar) * root_w * _f(o.wall_barrier, d))
     base = [i for i, s in enumerate(robot.spheres) if s.link == "base_link"]
+    pen = np.sqrt(o.q_penetration)
+    penetrations = 0
+    for cx, cy, yaw, hx, hy, root_w, overlap in walls[: o.max_walls]:  # Eq. 8: every sphere
+        for i, c in enumerate(centres):
+            d = _box_distance(c, cx, cy, yaw, hx, hy) - radii[i]
+            expected.append([np.sqrt(o.q_planar) * root_w * _f(o.wall_barrier, d)])
+            if i in base:  # and the base's past contact, beyond the plan's overlap
+                expected.append([pen * max(0.0, -(d + overlap))])
+                penetrations += d + overlap < 0
     for cx, cy, yaw, hx, hy, allowance in furniture:  # the base's spheres, each footprint
-        d = np.array([_box_distance(centres[i], cx, cy, yaw, hx, hy) for i in base]) - radii[base]
-        expected.append(np.sqrt(o.q_planar) * _f(o.furniture_barrier, d + allowance))
+        for i in base:
+            d = _box_distance(centres[i], cx, cy, yaw, hx, hy) - radii[i]
+            expected.append([np.sqrt(o.q_planar) * _f(o.furniture_barrier, d + allowance)])
+            overlap = max(0.0, allowance - o.furniture_plan_margin)
+            expected.append([pen * max(0.0, -(d + overlap))])
+            penetrations += d + overlap < 0
+    assert penetrations >= 2  # the case exercises the penetration terms
     np.testing.assert_allclose(r, np.concatenate(expected), rtol=1e-9, atol=1e-9)
 
 
@@ -92,7 +107,7 @@ def test_the_attachment_term_keeps_the_base_within_its_band(robot):
     assert ocp.layout.slice("attachment") == slice(ocp.layout.np - 4, ocp.layout.np)
     z, u_prev, u = np.array([1.0, 2.0, 0.4]), np.zeros(3), np.array([0.1, 0.0, 0.05])
     far = np.tile([50.0, 50.0, 0.25], o.max_pedestrians)  # no pedestrian, wall or piece in reach
-    walls = np.tile([70.0, 70.0, 0.0, 0.1, 0.1, 1.0], o.max_walls)
+    walls = np.tile([70.0, 70.0, 0.0, 0.1, 0.1, 1.0, 0.0], o.max_walls)
     furniture = np.tile([60.0, 60.0, 0.0, 0.1, 0.1, 0.0], o.max_furniture)
     handle = np.array([1.6, 2.4])
     for d_low, d_up in ((0.60, 0.80), (0.80, 0.90), (0.30, 0.50)):  # inside, too near, too far

@@ -396,8 +396,8 @@ def test_an_unchanged_world_is_not_checked_again(scene, monkeypatch):
     world = World(scene)
     world.step(0.005)
     calls = []
-    real = contacts._distance_bounds
-    monkeypatch.setattr(contacts, "_distance_bounds", lambda *a: calls.append(1) or real(*a))
+    real = contacts.distance_lower_bounds
+    monkeypatch.setattr(contacts, "distance_lower_bounds", lambda *a: calls.append(1) or real(*a))
     for _ in range(20):
         world.step(0.005)
     assert calls == []

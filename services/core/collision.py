@@ -7,16 +7,22 @@ farther apart than the query's range, which is most pairs in a room.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import coal
 import numpy as np
 import pinocchio as pin
 
+if TYPE_CHECKING:
+    from services.core.scene import CollisionShape
+
 __all__ = [
     "DistanceResult",
     "bounding_radius",
     "coal_distance",
+    "distance_lower_bounds",
     "distance_result",
     "pair_distance",
     "to_coal",
@@ -88,3 +94,26 @@ def pair_distance(
     placement_b: pin.SE3,
 ) -> DistanceResult:
     return coal_distance(shape_a, to_coal(placement_a), shape_b, to_coal(placement_b))
+
+
+def distance_lower_bounds(points: np.ndarray, shapes: Sequence[CollisionShape]) -> np.ndarray:
+    """Lower bounds (m) of the distance from each point to each shape, shapes x points: exact
+    for a box or a cylinder, the shape's bounding sphere's for anything else."""
+    out = np.empty((len(shapes), len(points)))
+    if not shapes:
+        return out
+    origins = np.array([s.placement.translation for s in shapes])
+    rotations = np.array([s.placement.rotation for s in shapes])
+    local = np.einsum("sji,spj->spi", rotations, points[None, :, :] - origins[:, None, :])
+    for k, shape in enumerate(shapes):
+        geometry = shape.shape
+        if isinstance(geometry, coal.Box):
+            outside = np.maximum(np.abs(local[k]) - geometry.halfSide, 0.0)
+            out[k] = np.sqrt(np.einsum("pi,pi->p", outside, outside))
+        elif isinstance(geometry, coal.Cylinder):
+            radial = np.maximum(np.hypot(local[k, :, 0], local[k, :, 1]) - geometry.radius, 0)
+            axial = np.maximum(np.abs(local[k, :, 2]) - geometry.halfLength, 0.0)
+            out[k] = np.hypot(radial, axial)
+        else:
+            out[k] = np.linalg.norm(local[k], axis=1) - bounding_radius(geometry)
+    return out

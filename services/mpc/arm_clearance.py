@@ -1,5 +1,5 @@
 """Alg. 1's follower kept off what it leads: velocity dampers on the arm's links
-(``MpcOptions.arm_dampers``; off by default, see there).
+(``MpcOptions.arm_dampers``; on by default, see there).
 
 While the base OCP leads an articulated object, the arm follows the planned handle by
 resolved-rate control (``follower.py``). When the base leaves its plan (to dodge a

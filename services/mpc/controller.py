@@ -11,7 +11,9 @@ their stage parameters, runs the solve, and keeps the command safe.
 A failed solve falls back to the shifted previous plan while that plan stays clear of the
 pedestrians; otherwise, and whenever the tracked state is older than ``stale_after``, the
 robot brakes to zero within its acceleration limits. Every command is clipped to the
-velocity limits and to one tick's acceleration from the last.
+velocity limits and to one tick's acceleration from the last, and, with
+``MpcOptions.scene_shield``, kept off the walls and the furniture by the shield's dampers
+(``scene_shield.py``).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp
 from services.mpc.options import MpcOptions
 from services.mpc.references import Reference
+from services.mpc.scene_shield import SceneShield, room_shapes
 from services.mpc.solver import BaseGuide, HorizonSolver, SolveResult
 from services.mpc.terms import StageWorld, door_footprints, predict_pedestrians
 
@@ -70,6 +73,7 @@ class TickOutput:
     orientation_error: float | None = None
     prediction: np.ndarray | None = None
     detour: np.ndarray | None = None  # (K, 2) m: the base's path tracked instead of the plan's
+    shield_rows: int = 0  # the scene shield's dampers in reach this tick (scene_shield.py)
 
 
 @dataclass
@@ -147,6 +151,8 @@ class Controller:
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
         self._base_body = base_body(robot)
         self._base_box = base_box(robot)
+        shield = self.opts.scene_shield
+        self.shield = SceneShield(robot, shield) if shield is not None else None
 
     # --- actions -------------------------------------------------------------------------
     def start(self, action_id: str, trajectory: Trajectory) -> None:
@@ -241,6 +247,12 @@ class Controller:
         out.progress = min(1.0, act.t_ref / max(act.reference.duration, 1e-9))
         self._check_end(out, z, now, world)
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
+        if self.shield is not None:
+            # after the acceleration bound: keeping off a wall outranks a smooth stop
+            shapes = room_shapes(self.scene, world.poses, world.joints, world.held)
+            limits = o.limits(act.linear)
+            u = self.shield.apply(u, z, z_ref[0, :ROBOT_DOF], shapes, limits, o.dt)
+            out.shield_rows = len(self.shield.last_rows)
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
         if act.articulated and out.mode == "track" and not out.fallback:

@@ -9,6 +9,7 @@ import numpy as np
 from services.core.table1 import TABLE_I
 from services.mpc.barrier import Barrier
 from services.mpc.detour import DetourSettings
+from services.mpc.scene_shield import ShieldSettings
 
 __all__ = ["MpcOptions"]
 
@@ -43,6 +44,11 @@ class MpcOptions:
     # m: where the plan's base comes nearer a piece than this, the furniture barrier moves
     # with the plan (terms/furniture.py): the robot may come as near as its plan, not nearer
     furniture_plan_margin: float = 0.08
+    # Q (1/m^2) of a base sphere's penetration squared into a wall or a piece of furniture
+    # (beyond the plan's own overlap; 0: no such term): Eq. 5's barriers are flat a few
+    # centimetres in, so a person walking at a robot pressed against a wall pushes it on
+    # through the wall. Off by default, with ``scene_shield``: see there
+    q_penetration: float = 0.0
     attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
     # the base's path around people the reference walks into, searched before the solve
     # (detour.py; None: the reference as planned, the barriers alone)
@@ -66,11 +72,19 @@ class MpcOptions:
     # longer pass that on to the arm (test_mpc). Half steps also removed it, but with them
     # CI's run across hosts dropped the door from the hand within 2 s of two door openings
     base_step_fraction: float = 1.0
-    # Alg. 1's arm held off the object it leads by velocity dampers (arm_clearance.py). In
-    # lockstep they keep every link off the door in Fig. 5b (test_door_clearance); in realtime
-    # across hosts (make test-netns) the door slipped out of the hand 4-5 s into its opening
-    # in 3 runs of 3 with them, in none of 3 without, so they stay off until that is understood
-    arm_dampers: bool = False
+    # Alg. 1's arm held off the object it leads by velocity dampers (arm_clearance.py): in
+    # Fig. 5b the forearm went 11 cm into the door where the base dodged. (Off until
+    # 2026-12-21: across hosts in realtime the door slipped out of the hand in 3 runs of 3
+    # with them. That was the late ticks' replay of the base's plan, since fixed; with the
+    # dampers on, `make test-netns` passed 4 runs of 4, one beside a busy loop)
+    arm_dampers: bool = True
+    # every link held off the walls and the furniture by velocity dampers on each tick's
+    # command (scene_shield.py; None: the OCP's barriers alone). With it and q_penetration
+    # 1e4, household encounter 9 no longer drives 0.27 m into the cabinet's door, but in
+    # encounter 8 the base, cornered by two people, stops at the wall and they walk into it
+    # (0.19 m) where it had gone 0.33 m into the wall and kept off them: off until the
+    # detour finds ways out of corners (test_scene_shield, test_detour)
+    scene_shield: ShieldSettings | None = None
 
     @property
     def steps(self) -> int:

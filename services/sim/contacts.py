@@ -14,7 +14,7 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-from services.core.collision import bounding_radius, pair_distance
+from services.core.collision import bounding_radius, distance_lower_bounds, pair_distance
 from services.core.robot_model import RobotModel
 from services.core.scene import CollisionShape
 
@@ -77,7 +77,7 @@ class ContactChecker:
             smallest = self._pedestrians(q, pedestrians, contacts, smallest)
         gdata = self.robot.update_geometry(q)
         centers = np.array([gdata.oMg[i].translation for i in range(len(self._link_of))])
-        bounds = _distance_bounds(centers, shapes) - self._radius  # (shapes, links)
+        bounds = distance_lower_bounds(centers, shapes) - self._radius  # (shapes, links)
         candidates = []
         for s, i in zip(*np.nonzero(bounds < self.horizon), strict=True):
             if shapes[s].owner in ignore_for_gripper and self._link_of[i] in GRIPPER_LINKS:
@@ -139,26 +139,3 @@ class ContactChecker:
             tuple((pid, np.asarray(xy).tobytes(), r, h) for pid, xy, r, h in pedestrians),
             ignore_for_gripper,
         )
-
-
-def _distance_bounds(points: np.ndarray, shapes: list[CollisionShape]) -> np.ndarray:
-    """Lower bounds (m) of the distance from each point to each shape, shapes x points: exact
-    for a box or a cylinder, the shape's bounding sphere's for anything else."""
-    out = np.empty((len(shapes), len(points)))
-    if not shapes:
-        return out
-    origins = np.array([s.placement.translation for s in shapes])
-    rotations = np.array([s.placement.rotation for s in shapes])
-    local = np.einsum("sji,spj->spi", rotations, points[None, :, :] - origins[:, None, :])
-    for k, shape in enumerate(shapes):
-        geometry = shape.shape
-        if isinstance(geometry, coal.Box):
-            outside = np.maximum(np.abs(local[k]) - geometry.halfSide, 0.0)
-            out[k] = np.sqrt(np.einsum("pi,pi->p", outside, outside))
-        elif isinstance(geometry, coal.Cylinder):
-            radial = np.maximum(np.hypot(local[k, :, 0], local[k, :, 1]) - geometry.radius, 0)
-            axial = np.maximum(np.abs(local[k, :, 2]) - geometry.halfLength, 0.0)
-            out[k] = np.hypot(radial, axial)
-        else:
-            out[k] = np.linalg.norm(local[k], axis=1) - bounding_radius(geometry)
-    return out

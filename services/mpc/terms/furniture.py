@@ -144,14 +144,20 @@ class Furniture(BarrierSlots):
     def __init__(self, opts: MpcOptions) -> None:
         super().__init__(opts.max_furniture, opts.q_planar, opts.furniture_barrier)
         self.plan_margin = opts.furniture_plan_margin
+        self.root_penetration = float(np.sqrt(opts.q_penetration))
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
         for cx, cy, yaw, hx, hy, allowance in self.slots(s.p):
             for k in s.base_columns:
                 px, py = s.centres[0, k], s.centres[1, k]
-                d = rectangle_distance(cx, cy, yaw, hx, hy, px, py) - s.radii[k] + allowance
-                out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(d))
+                gap = rectangle_distance(cx, cy, yaw, hx, hy, px, py) - s.radii[k]
+                out.append(np.sqrt(self.weight) * self.barrier.sqrt_of(gap + allowance))
+                # past contact, or past the plan's own overlap: a = m - c_ref, so that
+                # max(0, a - m) = max(0, -c_ref)
+                if self.root_penetration:
+                    overlap = ca.fmax(0.0, allowance - self.plan_margin)
+                    out.append(self.root_penetration * ca.fmax(0.0, -(gap + overlap)))
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:

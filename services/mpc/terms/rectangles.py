@@ -1,8 +1,9 @@
 """Distances from points on the floor to rectangles: a wall's or a piece of furniture's
 footprint, (cx, cy) its centre (m), yaw its heading (rad), (hx, hy) its half sizes (m).
 
-The symbolic one is smoothed by 1e-6 m^2 under the root, so that its derivative exists on
-the rectangle's boundary; inside the rectangle it is 1 mm."""
+The symbolic one is signed: outside, the distance, smoothed by 1e-6 m^2 under the root so
+that its derivative exists on the boundary; inside, less the depth to the nearest side (a
+point inside used to read 1 mm with no gradient, so nothing pushed a sphere out)."""
 
 from __future__ import annotations
 
@@ -24,12 +25,14 @@ FAR_RECTANGLE = np.array([FAR, FAR, 0.0, 0.1, 0.1])  # an empty slot: nothing wi
 
 
 def rectangle_distance(cx, cy, yaw, hx, hy, px, py) -> ca.SX:
-    """Distance (m) from (px, py) to the rectangle, as a casadi expression."""
+    """Signed distance (m) from (px, py) to the rectangle (negative inside), as a casadi
+    expression."""
     c, s = ca.cos(yaw), ca.sin(yaw)
     dx, dy = px - cx, py - cy
     lx, ly = c * dx + s * dy, -s * dx + c * dy
-    ox, oy = ca.fmax(ca.fabs(lx) - hx, 0), ca.fmax(ca.fabs(ly) - hy, 0)
-    return ca.sqrt(ox**2 + oy**2 + 1e-6)
+    ex, ey = ca.fabs(lx) - hx, ca.fabs(ly) - hy
+    ox, oy = ca.fmax(ex, 0), ca.fmax(ey, 0)
+    return ca.sqrt(ox**2 + oy**2 + 1e-6) + ca.fmin(ca.fmax(ex, ey), 0)
 
 
 def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:

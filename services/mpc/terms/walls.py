@@ -24,6 +24,7 @@ from services.mpc.terms.rectangles import (
     box_distance,
     clearance_weights,
     rectangle_distance,
+    reference_clearance,
     reference_sphere_weights,
 )
 
@@ -52,22 +53,28 @@ def wall_boxes(scene: Scene, base: np.ndarray, count: int) -> np.ndarray:
 
 class Walls(BarrierSlots):
     """sqrt(Q_pi) w sqrt(f_d(d - r)) for each sphere and wall, d the distance from the
-    sphere's centre to the wall's footprint (Eq. 8). Parameters: (cx, cy, yaw, hx, hy,
-    sqrt w) per slot."""
+    sphere's centre to the wall's footprint (Eq. 8), and for each base sphere
+    sqrt(Q_pen) max(0, -(d - r + a)), a the depth to which the plan's own base spheres overlap
+    the wall: Eq. 5's barrier is flat a few centimetres in, and the penetration term is what
+    pushes a base out that a person has pushed in. Parameters: (cx, cy, yaw, hx, hy, sqrt w,
+    a) per slot."""
 
     name = "walls"
 
-    per_slot = 6
+    per_slot = 7
 
     def __init__(self, opts: MpcOptions) -> None:
         super().__init__(opts.max_walls, opts.q_planar, opts.wall_barrier)
+        self.root_penetration = float(np.sqrt(opts.q_penetration))
 
     def stage(self, s: StageSymbols) -> list[ca.SX]:
         out = []
-        for cx, cy, yaw, hx, hy, root_weight in self.slots(s.p):
+        for cx, cy, yaw, hx, hy, root_weight, allowance in self.slots(s.p):
             for k, r in enumerate(s.radii):
                 d = rectangle_distance(cx, cy, yaw, hx, hy, s.centres[0, k], s.centres[1, k]) - r
                 out.append(np.sqrt(self.weight) * root_weight * self.barrier.sqrt_of(d))
+                if self.root_penetration and k in s.base_columns:  # not faded
+                    out.append(self.root_penetration * ca.fmax(0.0, -(d + allowance)))
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:
@@ -79,7 +86,10 @@ class Walls(BarrierSlots):
             # barrier's range of the wall, which held the base 5 cm off its goal
             reference_sphere_weights(boxes, w.robot, w.z_ref, FADE_NEAR, FADE_FULL),
         )
+        # a plan's base spheres (wider than its box) may overlap a wall it runs along
+        allowance = np.maximum(0.0, -reference_clearance(boxes, w.z_ref[:, :3], base_spheres))
         rows = np.concatenate(
-            [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None]], axis=2
+            [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None], allowance[:, :, None]],
+            axis=2,
         )
         return rows.reshape(w.stages, self.width)
