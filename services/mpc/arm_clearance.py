@@ -44,6 +44,7 @@ __all__ = [
     "MovingShape",
     "arm_dampers",
     "solve_with_dampers",
+    "witness_jacobian",
 ]
 
 # the links held off: the gripper and the wrist hold the handle, which is on the door
@@ -82,6 +83,13 @@ class MovingShape:
     placement_next: pin.SE3
 
 
+def witness_jacobian(model: pin.Model, data: pin.Data, joint: int, point: np.ndarray) -> np.ndarray:
+    """(3, nv): the world velocity of ``point`` (world, m), carried by ``joint``, per unit of
+    each velocity, from the joint Jacobians ``data`` holds (``pin.computeJointJacobians``)."""
+    J = pin.getJointJacobian(model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    return J[:3] - pin.skew(point - data.oMi[joint].translation) @ J[3:]
+
+
 def arm_dampers(
     robot: RobotModel,
     obstacles: list[MovingShape],
@@ -111,10 +119,7 @@ def arm_dampers(
             )
             if res.distance > settings.influence:
                 continue
-            joint = geometry.parentJoint
-            J = pin.getJointJacobian(model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-            lever = res.point_a - data.oMi[joint].translation
-            J_point = J[:3] - pin.skew(lever) @ J[3:]
+            J_point = witness_jacobian(model, data, geometry.parentJoint, res.point_a)
             n = res.normal
             lower = -settings.xi * (res.distance - settings.safety) / dt
             lower -= float(n @ J_point[:, :BASE_DOF] @ base_rate)

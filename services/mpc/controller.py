@@ -73,7 +73,6 @@ class TickOutput:
     orientation_error: float | None = None
     prediction: np.ndarray | None = None
     detour: np.ndarray | None = None  # (K, 2) m: the base's path tracked instead of the plan's
-    shield_rows: int = 0  # the scene shield's dampers in reach this tick (scene_shield.py)
 
 
 @dataclass
@@ -252,7 +251,6 @@ class Controller:
             shapes = room_shapes(self.scene, world.poses, world.joints, world.held)
             limits = o.limits(act.linear)
             u = self.shield.apply(u, z, z_ref[0, :ROBOT_DOF], shapes, limits, o.dt)
-            out.shield_rows = len(self.shield.last_rows)
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
         if act.articulated and out.mode == "track" and not out.fallback:

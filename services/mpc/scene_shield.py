@@ -39,6 +39,7 @@ import proxsuite
 from services.core.collision import bounding_radius, distance_lower_bounds, pair_distance
 from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import CollisionShape, Scene
+from services.mpc.arm_clearance import witness_jacobian
 
 __all__ = ["SceneShield", "ShieldRow", "ShieldSettings", "room_shapes"]
 
@@ -125,42 +126,36 @@ class SceneShield:
         o, robot = self.settings, self.robot
         if not shapes:
             return []
-        robot.update_geometry(np.asarray(z, float))
+        model, data = robot.model, robot.data
+        q = np.asarray(z, float)
+        pin.computeJointJacobians(model, data, q)  # the placements with the Jacobians
+        pin.updateGeometryPlacements(model, data, robot.geom, robot.geom_data)
         pairs = self._near_pairs(shapes)
-        if not pairs:
-            return []
         found = self._distances(pairs, shapes)
         active = [(p, r) for p, r in zip(pairs, found, strict=True) if r.distance < o.influence]
         if not active:
             return []
-        # the same pairs at the reference now: where the plan itself runs nearer than safety
-        robot.update_geometry(np.asarray(z_ref[:ROBOT_DOF], float))
-        planned = [r.distance for r in self._distances([p for p, _ in active], shapes)]
-        model, data = robot.model, robot.data
-        q = np.asarray(z, float)
-        pin.computeJointJacobians(model, data, q)
-        pin.updateGeometryPlacements(model, data, robot.geom, robot.geom_data)
         c, s = np.cos(q[2]), np.sin(q[2])
         to_world = np.eye(ROBOT_DOF)
         to_world[:2, :2] = [[c, -s], [s, c]]
-        out = []
-        for ((i, k), res), d_ref in zip(active, planned, strict=True):
-            joint = robot.geom.geometryObjects[i].parentJoint
-            J = pin.getJointJacobian(model, data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-            lever = res.point_a - data.oMi[joint].translation
-            J_point = (J[:3] - pin.skew(lever) @ J[3:])[:, :ROBOT_DOF]
-            safety = min(o.safety, d_ref - o.plan_tolerance)
-            shape = shapes[k]
-            out.append(
-                ShieldRow(
-                    c=res.normal @ J_point @ to_world,
-                    lower=-o.xi * (res.distance - safety) / dt,
-                    distance=res.distance,
-                    link=self._links[i],
-                    shape=f"{shape.owner}/{shape.link}",
-                )
+        geometry = robot.geom.geometryObjects
+        normals = [
+            res.normal @ witness_jacobian(model, data, geometry[i].parentJoint, res.point_a)
+            for (i, _), res in active
+        ]
+        # the same pairs at the reference now: where the plan itself runs nearer than safety
+        robot.update_geometry(np.asarray(z_ref[:ROBOT_DOF], float))
+        planned = [r.distance for r in self._distances([p for p, _ in active], shapes)]
+        return [
+            ShieldRow(
+                c=normal[:ROBOT_DOF] @ to_world,
+                lower=-o.xi * (res.distance - min(o.safety, d_ref - o.plan_tolerance)) / dt,
+                distance=res.distance,
+                link=self._links[i],
+                shape=f"{shapes[k].owner}/{shapes[k].link}",
             )
-        return out
+            for ((i, k), res), normal, d_ref in zip(active, normals, planned, strict=True)
+        ]
 
     def apply(
         self,

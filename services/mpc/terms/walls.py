@@ -87,7 +87,11 @@ class Walls(BarrierSlots):
             reference_sphere_weights(boxes, w.robot, w.z_ref, FADE_NEAR, FADE_FULL),
         )
         # a plan's base spheres (wider than its box) may overlap a wall it runs along
-        allowance = np.maximum(0.0, -reference_clearance(boxes, w.z_ref[:, :3], base_spheres))
+        allowance = (
+            np.maximum(0.0, -reference_clearance(boxes, w.z_ref[:, :3], base_spheres))
+            if self.root_penetration
+            else np.zeros((w.stages, self.count))
+        )
         rows = np.concatenate(
             [np.tile(boxes, (w.stages, 1, 1)), np.sqrt(weights)[:, :, None], allowance[:, :, None]],
             axis=2,
