@@ -10,14 +10,16 @@ aside, to 90 % of its duration), from a start that puts them there at that time,
 3 m (the path kept inside the room). People do not avoid the robot.
 
 An encounter is **set aside** as one no robot within Table I's limits could avoid when the
-oracle of ``benchmarks.avoidability`` says so: not even a disc the base's spheres always
-cover, moving at Table I's pick speed in any direction without an acceleration bound, could
-have kept clear of the people as the simulator moves them, furniture and walls in its way
-(until they all stand, or 30 s past the plan). A crowd the simulator refuses (a person placed
-inside the robot) is set aside too. The bench says how many it set aside, reports the
-collisions of the others and of all, and how many of those it counts touched a wall or the
-furniture (the simulator's check of the links' own geometry). The encounters run
-``SMMP_BENCH_WORKERS`` at a time (2), each in a worker process of its own."""
+oracle of ``benchmarks.avoidability`` says so: not even the base alone (its own spheres
+against the people, its own box against the walls and the furniture), translating at Table
+I's pick speed in any direction and turning at its angular speed, without an acceleration
+bound, could have kept clear of the people as the simulator moves them (until they all
+stand, or 30 s past the plan). A crowd the simulator refuses (a person placed inside the
+robot) is set aside too. The bench says how many it set aside, reports the collisions with
+people of the others and of all, how many of those it counts touched a wall or the furniture
+(the simulator's check of the links' own geometry), and how many touched either: a dodge
+that drives into a wall is no dodge. The encounters run ``SMMP_BENCH_WORKERS`` at a time
+(2), each in a worker process of its own."""
 
 from __future__ import annotations
 
@@ -135,7 +137,7 @@ def run_encounter(scene_name: str, seed: int, options: MpcOptions | None = None)
         _crowd(world, positions[:, :2], times, rng)
     except Refused:
         return Encounter("refused")
-    avoidable = avoidability(world, controller.robot, positions[0, :2], until=times[-1] + 30.0)
+    avoidable = avoidability(world, controller.robot, positions[0, :3], until=times[-1] + 30.0)
     out = track(world, controller, plan.trajectory, limit_s=times[-1] + 30.0)
     return Encounter(
         "run",
@@ -158,6 +160,7 @@ def run() -> list[Result]:
     collided = sum(o.collided for o in counted)
     collided_all = sum(o.collided for o in ran)
     scene_contacts = sum(o.scene_contact for o in counted)
+    touched = sum(o.collided or o.scene_contact for o in counted)
     success = sum(o.success for o in counted)
     nearest = [o.nearest for o in counted]
     p5, p50 = percentiles(nearest or [np.nan], 5, 50)
@@ -165,8 +168,8 @@ def run() -> list[Result]:
         f"    {len(counted)} encounters counted ({set_aside} set aside, {failed_plans} plans "
         f"failed): {collided} with a collision ({collided_all} of all); nearest "
         f"sphere-to-person min {min(nearest or [np.nan]):.3f} / p5 {p5:.3f} / p50 {p50:.3f} m; "
-        f"{success} reached their goal; {scene_contacts} touched a wall or the furniture; "
-        f"{WORKERS} at a time",
+        f"{success} reached their goal; {scene_contacts} touched a wall or the furniture, "
+        f"{touched} a person or either; {WORKERS} at a time",
         flush=True,
     )
     name = "mpc.encounters"
@@ -181,6 +184,7 @@ def run() -> list[Result]:
         Result(name, "nearest_distance_p50", p50, "m"),
         Result(name, "goals_reached", float(success), "1"),
         Result(name, "scene_contacts", float(scene_contacts), "1"),
+        Result(name, "collisions_with_people_or_scene", float(touched), "1"),
         Result(name, "encounters_at_a_time", float(WORKERS), "1"),
     ]
 

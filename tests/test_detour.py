@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from benchmarks.avoidability import avoidability, inscribed_base_radius
+from benchmarks.avoidability import CELL, avoidability
 from schemas import AddPedestrian
 from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.box_clearance import BoxClearance, base_box
-from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
+from services.mpc.detour import SUBCELLS, BaseBody, DetourSettings, conflicts, detour, subcell
 from services.mpc.detouring import base_body
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
@@ -99,9 +99,37 @@ def test_a_stamp_is_the_same_when_asked_again_and_differs_with_its_reach(robot):
     fresh = base_body(robot)  # its own cache
     first = fresh.stamp(0.3, 0.4, 0.08)
     assert fresh.stamp(0.3, 0.4, 0.08) is first
-    np.testing.assert_array_equal(first, fresh._stamp(0.3, 0.4, 0.08))
+    np.testing.assert_array_equal(first, fresh._stamp(0.3, 0.4, 0.08, (0, 0)))
     wider = fresh.stamp(0.3, 0.6, 0.08)
     assert wider.sum() > first.sum()
+
+
+def test_a_stamp_is_exact_to_the_person_s_sub_cell(body):
+    """For people anywhere in a cell: every base centre the stamp leaves free keeps every
+    sphere ``reach`` off the person's exact place, and every one it blocks comes within
+    ``reach`` and the sub-cell's half diagonal (1.4 cm at 0.08 m cells, against the 5.7 cm
+    of a stamp drawn for anywhere in the cell, which in a corner between two standing people
+    left no room where there was 0.1 m)."""
+    cell, reach, heading = 0.08, 0.28, 0.7
+    rng = np.random.default_rng(5)
+    c, s = np.cos(heading), np.sin(heading)
+    world_centres = body.centres @ np.array([[c, s], [-s, c]])
+    slack = cell * np.sqrt(0.5) / SUBCELLS
+    for person in rng.uniform(-3.0, 3.0, size=(40, 2)):
+        (ci, si), (cj, sj) = subcell(person[0] / cell), subcell(person[1] / cell)
+        stamp = body.stamp(heading, reach, cell, (si, sj))
+        k = stamp.shape[0] // 2
+        ii, jj = np.mgrid[-k : k + 1, -k : k + 1]
+        base = np.stack([(ci + ii) * cell, (cj + jj) * cell], axis=-1)  # cell centres
+        gaps = np.min(
+            [
+                np.linalg.norm(base + o - person, axis=-1) - r
+                for o, r in zip(world_centres, body.radii, strict=True)
+            ],
+            axis=0,
+        )
+        assert gaps[~stamp].min() >= reach
+        assert gaps[stamp].max() < reach + 2 * slack + 1e-12
 
 
 def test_a_reference_clear_of_people_does_not_conflict(body):
@@ -145,12 +173,6 @@ def test_with_no_way_out_the_detour_keeps_clear_as_long_as_it_can_then_stands(bo
     assert np.allclose(path[-10:], path[-1])
 
 
-def test_the_oracle_disc_is_what_the_base_spheres_cover(robot):
-    """Four 0.4 m spheres at (+-0.24, +-0.2) m: the disc they cover at every heading reaches
-    0.2 + sqrt(0.4^2 - 0.24^2) = 0.52 m (across the base)."""
-    assert inscribed_base_radius(robot) == pytest.approx(0.2 + np.sqrt(0.4**2 - 0.24**2), abs=2e-3)
-
-
 def _with_people(scene, base, people) -> World:
     world = World(scene)
     world.set_configuration(np.array([*base, 0.0]), world.q[3:])
@@ -164,26 +186,56 @@ def _with_people(scene, base, people) -> World:
     return world
 
 
-def test_the_oracle_counts_a_passer_by_as_avoidable_and_a_corner_trap_as_not(robot, household):
-    """One person walking through the robot's spot in the open: avoidable (step aside). The
-    robot in the room's south-west corner with people arriving from the north and the east and
-    stopping against it: no robot could have kept clear."""
-    world = _with_people(household, [1.5, 0.0], [([4.0, 0.0], [[1.5, 0.0], [-1.0, 0.0]], 0.6)])
-    assert avoidability(world, robot, np.array([1.5, 0.0]), until=20.0).avoidable
-    lo = household.bounds_min[:2]
-    corner = lo + 0.6
+def _corner_trap(household, stop: float) -> tuple[World, np.ndarray]:
+    """The robot in the room's south-west corner, three people arriving from the north, the
+    east and the north-east and stopping ``stop`` (m) from its centre (the third at 0.75 of
+    that along each axis)."""
+    corner = household.bounds_min[:2] + 0.6
+
+    def at(dx: float, dy: float) -> list[float]:
+        return list(corner + np.array([dx, dy]))
+
     world = _with_people(
         household,
         corner,
         [
-            (list(corner + np.array([0.0, 2.0])), [list(corner + np.array([0.0, 0.55]))], 0.7),
-            (list(corner + np.array([2.0, 0.0])), [list(corner + np.array([0.55, 0.0]))], 0.7),
-            (list(corner + np.array([1.6, 1.6])), [list(corner + np.array([0.5, 0.5]))], 0.7),
+            (at(0.0, 2.0), [at(0.0, stop)], 0.7),
+            (at(2.0, 0.0), [at(stop, 0.0)], 0.7),
+            (at(1.6, 1.6), [at(0.75 * stop, 0.75 * stop)], 0.7),
         ],
     )
-    answer = avoidability(world, robot, corner, until=20.0)
-    assert not answer.avoidable
-    assert answer.trapped_at is not None and answer.trapped_at < 4.0
+    return world, np.array([*corner, 0.0])
+
+
+def test_the_oracle_counts_a_passer_by_as_avoidable_and_a_corner_trap_as_not(robot, household):
+    """One person walking through the robot's spot in the open: avoidable (step aside). The
+    robot in the room's corner with people stopping against it 0.55 m off: no robot could
+    have kept clear. Stopping 0.7 m off they leave room for the largest disc the base always
+    covers (0.52 m), which the oracle used to count as the robot, but not for the base's own
+    spheres and box at any heading: set aside too. Stopping 0.9 m off they leave a refuge,
+    and the pose the oracle gives for it keeps the base's box in the room and its spheres off
+    every person (to the grid's favour: a half cell's diagonal)."""
+    world = _with_people(household, [1.5, 0.0], [([4.0, 0.0], [[1.5, 0.0], [-1.0, 0.0]], 0.6)])
+    assert avoidability(world, robot, np.array([1.5, 0.0, 0.0]), until=20.0).avoidable
+    for stop in (0.55, 0.7):
+        world, start = _corner_trap(household, stop)
+        answer = avoidability(world, robot, start, until=20.0)
+        assert not answer.avoidable, stop
+        assert answer.trapped_at is not None and answer.trapped_at < 4.0
+    world, start = _corner_trap(household, 0.9)
+    answer = avoidability(world, robot, start, until=20.0)
+    assert answer.avoidable and answer.refuge is not None
+    slack = CELL * np.sqrt(0.5)
+    x, y, heading = answer.refuge
+    for p in world.pedestrians.values():
+        p.step(20.0)
+    standing = np.array([[*p.position, p.radius] for p in world.pedestrians.values()])
+    assert base_body(robot).gaps(np.array([x, y]), heading, standing).min() >= -slack
+    c, s = np.cos(heading), np.sin(heading)
+    half = base_box(robot)
+    corners = np.array([[a * half[0], b * half[1]] for a in (-1, 1) for b in (-1, 1)])
+    corners = corners @ np.array([[c, s], [-s, c]]) + [x, y]
+    assert np.all(corners >= household.bounds_min[:2] - slack)
 
 
 @pytest.fixture(scope="module")
@@ -225,7 +277,7 @@ def test_the_detour_keeps_the_robot_off_a_person_that_the_barrier_alone_lets_it_
 
     scene, robot, plan, make_world = kitchen_pick
     world = make_world()
-    start = np.asarray(plan.trajectory.positions)[0, :2]
+    start = np.asarray(plan.trajectory.positions)[0, :3]
     until = float(plan.trajectory.times[-1]) + 30.0
     assert avoidability(world, robot, start, until=until).avoidable
     options = MpcOptions() if with_detour else MpcOptions(detour=None)

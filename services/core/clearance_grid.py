@@ -35,15 +35,17 @@ class ClearanceGrid:
         joints: dict[str, dict[str, float]],
         cell: float,
         margin: float = 0.5,
+        roles: tuple[str, ...] = OBSTACLE_ROLES,
     ) -> ClearanceGrid:
         """The grid over the room and ``margin`` (m) beyond its bounds, with each object at
-        ``poses`` and ``joints`` (the scene file's where missing)."""
+        ``poses`` and ``joints`` (the scene file's where missing), the footprints of
+        ``roles`` and the room's bounds the obstacles."""
         origin = scene.bounds_min[:2] - margin
         shape = tuple(np.ceil((scene.bounds_max[:2] + margin - origin) / cell).astype(int))
         gx, gy = cls._centres(origin, cell, shape)
         blocked = np.zeros(shape, bool)
         for fp in floor_plan(scene, poses, joints).footprints:
-            if fp.role not in OBSTACLE_ROLES:
+            if fp.role not in roles:
                 continue
             if fp.circle is not None:
                 cx, cy, r = fp.circle

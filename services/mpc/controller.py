@@ -25,6 +25,7 @@ import pinocchio as pin
 
 from schemas import TrackedState, Trajectory
 from services.core.base_motion import integrate_base
+from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import ROBOT_DOF, RobotModel
 from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
@@ -38,7 +39,7 @@ from services.mpc.options import MpcOptions
 from services.mpc.references import Reference
 from services.mpc.scene_shield import SceneShield, room_shapes
 from services.mpc.solver import BaseGuide, HorizonSolver, SolveResult
-from services.mpc.terms import StageWorld, door_footprints, predict_pedestrians
+from services.mpc.terms import StageWorld, door_footprints
 
 __all__ = ["Controller", "PlanReplay", "TickOutput"]
 
@@ -49,6 +50,7 @@ LAG_DISTANCE = 0.25  # m: a robot this far behind its reference slows the refere
 # late ticks in a row that hold a led door's last command before braking: held, the hand moves
 # along the arc's tangent (0.6 mm off a 0.45 m arc after 0.15 s at 0.3 m/s)
 LED_HOLD_TICKS = 3
+WALLS_CELL = 0.05  # m, the walls' clearance grid's
 
 
 @dataclass
@@ -150,6 +152,8 @@ class Controller:
         self._spheres = sphere_function(robot).map(self.opts.steps + 1)
         self._base_body = base_body(robot)
         self._base_box = base_box(robot)
+        # the walls' clearance, where predicted people stop (the walls do not move)
+        self._walls = ClearanceGrid.of_scene(scene, {}, {}, WALLS_CELL, roles=("wall",))
         shield = self.opts.scene_shield
         self.shield = SceneShield(robot, shield) if shield is not None else None
 
@@ -248,9 +252,31 @@ class Controller:
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
         if self.shield is not None:
             # after the acceleration bound: keeping off a wall outranks a smooth stop
-            shapes = room_shapes(self.scene, world.poses, world.joints, world.held)
+            # what is held, and the object Alg. 1 leads (the arm's dampers hold it off that;
+            # the shield's held the arm back from the door it moved, and the hand slipped)
+            skip = set(world.held)
+            if act.articulated:
+                skip.add(act.reference.trajectory.object)
+            shapes = room_shapes(self.scene, world.poses, world.joints, skip)
             limits = o.limits(act.linear)
-            u = self.shield.apply(u, z, z_ref[0, :ROBOT_DOF], shapes, limits, o.dt)
+            people = np.array(
+                [
+                    [*p.position[:2], *p.velocity[:2], p.radius]
+                    for p in state.pedestrians
+                    if not p.stale
+                ]
+            ).reshape(-1, 5)
+            u = self.shield.apply(
+                u,
+                z,
+                z_ref[0, :ROBOT_DOF],
+                shapes,
+                limits,
+                o.dt,
+                people,
+                current=self.last_command,
+                ramp=o.acceleration_limits() * o.dt,
+            )
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
         if act.articulated and out.mode == "track" and not out.fallback:
@@ -272,7 +298,19 @@ class Controller:
         poses = {t.name: pose_to_se3(t.pose.position, t.pose.orientation) for t in state.objects}
         joints = {t.name: t.joints for t in state.objects}
         held = {state.robot.holding.split("/", 1)[0]} if state.robot.holding else set()
-        return StageWorld(state, z, z_ref, times, self.scene, self.robot, poses, joints, held)
+        return StageWorld(
+            state,
+            z,
+            z_ref,
+            times,
+            self.scene,
+            self.robot,
+            poses,
+            joints,
+            held,
+            pedestrian_slots=self.opts.max_pedestrians,
+            walls=self._walls,
+        )
 
     @staticmethod
     def _stage_parameters(solver: HorizonSolver, world: StageWorld) -> np.ndarray:
@@ -280,22 +318,17 @@ class Controller:
         rows = np.concatenate([term.values(world) for term in solver.ocp.terms], axis=1)
         return rows.ravel()
 
-    def _min_distance(
-        self, states: np.ndarray, state: TrackedState, times: np.ndarray, base_only: bool
-    ) -> float | None:
-        if not state.pedestrians:
+    def _min_distance(self, states: np.ndarray, world: StageWorld, base_only: bool) -> float | None:
+        if not world.state.pedestrians:
             return None
-        peds = predict_pedestrians(
-            state.pedestrians, states[0], times - times[0], self.opts.max_pedestrians
-        )
-        people = peds[:, peds[0, :, 0] < 1e2]  # the slots in use
+        people = world.people[:, world.people[0, :, 0] < 1e2]  # the slots in use
         if people.shape[1] == 0:
             return None
         if base_only:
             return float(self._base_body.gaps(states[:, :2], states[:, 2], people).min())
         pts = np.array(self._spheres(states[:, :ROBOT_DOF].T))  # (3, T*n)
         n = len(self.robot.spheres)
-        xy = pts[:2].reshape(2, len(times), n).transpose(1, 0, 2)  # (T, 2, n)
+        xy = pts[:2].reshape(2, len(world.times), n).transpose(1, 0, 2)  # (T, 2, n)
         d = np.hypot(
             xy[:, 0, :, None] - people[:, None, :, 0], xy[:, 1, :, None] - people[:, None, :, 1]
         )  # (T, spheres, people)
@@ -350,7 +383,7 @@ class Controller:
             guide = BaseGuide(path, self.opts.detour.guide_tolerance)
         res = self.whole.solve(xi0, self._stage_parameters(self.whole, world), guide)
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res, detour=path)
-        out.min_distance = self._min_distance(res.states, world.state, world.times, False)
+        out.min_distance = self._min_distance(res.states, world, False)
         u = self._input_now(res, out)
         if u is None:
             return self._brake("brake")
@@ -369,7 +402,7 @@ class Controller:
         xi0 = np.concatenate([world.z[:3], self.last_command[:3]])
         res = self.base.solve(xi0, self._stage_parameters(self.base, world))
         out = TickOutput(np.zeros(3), np.zeros(6), "track", solve=res)
-        out.min_distance = self._min_distance(res.states, world.state, world.times, True)
+        out.min_distance = self._min_distance(res.states, world, True)
         u = self._input_now(res, out)
         if u is None:
             return self._brake("brake"), 1.0

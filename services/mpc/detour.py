@@ -33,7 +33,12 @@ from services.mpc.box_clearance import BoxClearance
 
 __all__ = ["BaseBody", "DetourSettings", "conflicts", "detour"]
 
-MAX_STAMPS = 4096  # cached stamps (each a few hundred bytes); past it, the cache starts over
+MAX_STAMPS = 8192  # cached stamps (each about a kilobyte); past it, the cache starts over
+# a person's place within its cell, per axis, that a stamp is drawn for: a stamp drawn for
+# anywhere in the cell gave away half a cell's diagonal (0.057 m at 0.08 m cells), and in a
+# corner between two standing people the base's searches then found no room where there was
+# 0.1 m (the encounters bench, household seed 8: the disc's search then led it into one)
+SUBCELLS = 4
 
 
 @dataclass(frozen=True)
@@ -77,27 +82,43 @@ class BaseBody:
         d = np.hypot(x[..., :, None] - px, y[..., :, None] - py) - self.radii[:, None]
         return (d - people[..., None, :, 2]).min(axis=-2)
 
-    def stamp(self, heading: float, reach: float, cell: float) -> np.ndarray:
+    def stamp(
+        self, heading: float, reach: float, cell: float, offset: tuple[int, int] = (0, 0)
+    ) -> np.ndarray:
         """The cells (2K + 1, 2K + 1) about a person's cell where a base centre with
         ``heading`` (rad) brings a sphere within ``reach`` (m, the person's radius and the
-        clearance) of the person's centre, the person anywhere in its cell. Kept for the
-        next ask (the caller rounds the heading)."""
-        key = (heading, reach, cell)
+        clearance) of the person's centre, the person at ``offset`` (of ``SUBCELLS`` per axis,
+        :func:`subcell`) in its cell, anywhere within that sub-cell. Kept for the next ask
+        (the caller rounds the heading)."""
+        key = (heading, reach, cell, offset)
         if key not in self._stamps:
             if len(self._stamps) >= MAX_STAMPS:
                 self._stamps.clear()
-            self._stamps[key] = self._stamp(heading, reach, cell)
+            self._stamps[key] = self._stamp(heading, reach, cell, offset)
         return self._stamps[key]
 
-    def _stamp(self, heading: float, reach: float, cell: float) -> np.ndarray:
-        slack = cell * np.sqrt(0.5)  # a person off its cell's centre
+    def _stamp(
+        self, heading: float, reach: float, cell: float, offset: tuple[int, int]
+    ) -> np.ndarray:
+        # the sub-cell's centre, and the slack of a person anywhere in it
+        sub = (np.asarray(offset) + 0.5) / SUBCELLS - 0.5
+        slack = cell * np.sqrt(0.5) / SUBCELLS
         k = int(np.ceil((np.hypot(*self.centres.T).max() + self.radii.max() + reach) / cell)) + 1
         da, db = np.mgrid[-k : k + 1, -k : k + 1] * cell
+        da, db = da - sub[0] * cell, db - sub[1] * cell
         c, s = np.cos(heading), np.sin(heading)
         out = np.zeros(da.shape, bool)
         for (ox, oy), r in zip(self.centres, self.radii, strict=True):
             out |= np.hypot(da + c * ox - s * oy, db + s * ox + c * oy) < r + reach + slack
         return out
+
+
+def subcell(fractional: float) -> tuple[int, int]:
+    """The nearest cell (a whole index) to a fractional index along an axis, and the
+    sub-cell (0 .. ``SUBCELLS`` - 1) the point lies in within it."""
+    nearest = math.floor(fractional + 0.5)
+    sub = min(int((fractional - nearest + 0.5) * SUBCELLS), SUBCELLS - 1)
+    return nearest, sub
 
 
 @dataclass(frozen=True)
@@ -236,8 +257,9 @@ def _search(
         for px, py, pr in people[stage]:
             if abs(px - start[0]) > span + 2.0 or abs(py - start[1]) > span + 2.0:
                 continue  # out of reach this horizon (an unused slot is 1 km away)
-            stamp = body.stamp(heading, float(pr) + margin, s.cell)
-            _stamp(free, stamp, (px - gx[0, 0]) / s.cell, (py - gy[0, 0]) / s.cell)
+            (ci, si) = subcell((px - gx[0, 0]) / s.cell)
+            (cj, sj) = subcell((py - gy[0, 0]) / s.cell)
+            _stamp(free, body.stamp(heading, float(pr) + margin, s.cell, (si, sj)), ci, cj)
         grown = _grown(reached[-1], _disc(float(reach), s.cell)) & free
         if not grown.any():
             break
@@ -350,11 +372,9 @@ def _grown(mask: np.ndarray, disc: np.ndarray) -> np.ndarray:
     return out
 
 
-def _stamp(free: np.ndarray, stamp: np.ndarray, fi: float, fj: float) -> None:
-    """Clear ``free`` under ``stamp``, centred on the cell nearest the fractional index
-    (fi, fj) (cell centres at whole indices)."""
+def _stamp(free: np.ndarray, stamp: np.ndarray, ci: int, cj: int) -> None:
+    """Clear ``free`` under ``stamp``, centred on cell (ci, cj)."""
     k = stamp.shape[0] // 2
-    ci, cj = math.floor(fi + 0.5), math.floor(fj + 0.5)
     i0, j0 = ci - k, cj - k
     a0, b0 = max(i0, 0), max(j0, 0)
     a1, b1 = min(i0 + stamp.shape[0], free.shape[0]), min(j0 + stamp.shape[1], free.shape[1])

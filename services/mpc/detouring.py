@@ -9,7 +9,7 @@ from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import RobotModel
 from services.mpc.box_clearance import BoxClearance
 from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
-from services.mpc.terms import StageWorld, predict_pedestrians
+from services.mpc.terms import StageWorld
 
 __all__ = ["Detouring", "base_body"]
 
@@ -57,9 +57,7 @@ class Detouring:
 
     def _search(self, world: StageWorld, speed: float) -> np.ndarray | None:
         s = self.settings
-        self.people = people = predict_pedestrians(
-            world.state.pedestrians, world.z, world.times - world.times[0], self.max_pedestrians
-        )
+        self.people = people = world.people[:, : self.max_pedestrians]
         off = float(np.linalg.norm(world.z[:2] - world.z_ref[0, :2])) > s.rejoined
         if not self.walks_into(world.z_ref[:, :3]) and not (self.last is not None and off):
             return None

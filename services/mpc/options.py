@@ -47,8 +47,8 @@ class MpcOptions:
     # Q (1/m^2) of a base sphere's penetration squared into a wall or a piece of furniture
     # (beyond the plan's own overlap; 0: no such term): Eq. 5's barriers are flat a few
     # centimetres in, so a person walking at a robot pressed against a wall pushes it on
-    # through the wall. Off by default, with ``scene_shield``: see there
-    q_penetration: float = 0.0
+    # through the wall. With ``scene_shield``: see there
+    q_penetration: float = 1e4
     attachment_barrier: Barrier = field(default_factory=lambda: Barrier(0.1, 60.0, 0.01))
     # the base's path around people the reference walks into, searched before the solve
     # (detour.py; None: the reference as planned, the barriers alone)
@@ -78,13 +78,13 @@ class MpcOptions:
     # with them. That was the late ticks' replay of the base's plan, since fixed; with the
     # dampers on, `make test-netns` passed 4 runs of 4, one beside a busy loop)
     arm_dampers: bool = True
-    # every link held off the walls and the furniture by velocity dampers on each tick's
-    # command (scene_shield.py; None: the OCP's barriers alone). With it and q_penetration
-    # 1e4, household encounter 9 no longer drives 0.27 m into the cabinet's door, but in
-    # encounter 8 the base, cornered by two people, stops at the wall and they walk into it
-    # (0.19 m) where it had gone 0.33 m into the wall and kept off them: off until the
-    # detour finds ways out of corners (test_scene_shield, test_detour)
-    scene_shield: ShieldSettings | None = None
+    # every link held off the walls and the furniture, and every sphere off the people, by
+    # velocity dampers on each tick's command (scene_shield.py; None: the OCP's barriers
+    # alone). Without it, 11 of 16 encounters of the bench's household and kitchen seeds
+    # 0-9 drove a link into a wall or the furniture (the base up to 0.33 m) to keep off the
+    # people. With it (and q_penetration), 3 touched anything. Its first form, walls alone,
+    # turned the wall contacts into people's: it pushed the base off a wall into a person
+    scene_shield: ShieldSettings | None = field(default_factory=ShieldSettings)
 
     @property
     def steps(self) -> int:

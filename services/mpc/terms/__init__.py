@@ -14,7 +14,8 @@ from services.mpc.options import MpcOptions
 from services.mpc.terms.attachment import ATTACH_BAND, Attachment
 from services.mpc.terms.base import BarrierSlots, OcpTerm, StageSymbols, StageWorld
 from services.mpc.terms.furniture import Furniture, door_footprints
-from services.mpc.terms.pedestrians import FAR, Pedestrians, predict_pedestrians
+from services.mpc.terms.pedestrians import Pedestrians
+from services.mpc.terms.prediction import FAR, predict_pedestrians
 from services.mpc.terms.tracking import Tracking
 from services.mpc.terms.walls import Walls
 

@@ -5,14 +5,17 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from functools import cached_property
 
 import casadi as ca
 import numpy as np
 import pinocchio as pin
 
 from schemas import TrackedState
+from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import RobotModel
 from services.core.scene import Scene
+from services.mpc.terms.prediction import predict_pedestrians
 
 __all__ = ["BarrierSlots", "OcpTerm", "StageSymbols", "StageWorld"]
 
@@ -44,10 +47,21 @@ class StageWorld:
     joints: dict[str, dict[str, float]]  # tracked joint values
     held: set[str]  # what the gripper holds: not an obstacle
     moving_box: np.ndarray | None = None  # (K, 5) the held door's footprint per stage
+    pedestrian_slots: int = 0  # the nearest pedestrians predicted
+    walls: ClearanceGrid | None = None  # where the predicted pedestrians stop
 
     @property
     def stages(self) -> int:
         return len(self.times)
+
+    @cached_property
+    def people(self) -> np.ndarray:
+        """(K, pedestrian_slots, 3): the nearest pedestrians predicted at the stages' times
+        (x, y, radius in m; an unused slot far away), once per solve for every term."""
+        times = self.times - self.times[0]
+        return predict_pedestrians(
+            self.state.pedestrians, self.z, times, self.pedestrian_slots, self.walls
+        )
 
 
 class OcpTerm(ABC):

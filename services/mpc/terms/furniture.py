@@ -21,7 +21,7 @@ from services.core.scene import Scene, SceneObject
 from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
-from services.mpc.terms.pedestrians import FAR
+from services.mpc.terms.prediction import FAR
 from services.mpc.terms.rectangles import rectangle_distance, reference_clearance
 
 __all__ = ["Furniture", "door_footprints", "furniture_boxes"]

@@ -1,32 +1,15 @@
-"""Eq. 5-7: every sphere kept off each pedestrian's cylinder, predicted at constant velocity."""
+"""Eq. 5-7: every sphere kept off each pedestrian's cylinder, as ``prediction.py`` predicts
+them."""
 
 from __future__ import annotations
 
 import casadi as ca
 import numpy as np
 
-from schemas import TrackedPedestrian
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 
-__all__ = ["FAR", "Pedestrians", "predict_pedestrians"]
-
-FAR = 1e3  # m: where an unused slot is put, out of every barrier's reach
-
-
-def predict_pedestrians(
-    peds: list[TrackedPedestrian], base: np.ndarray, times: np.ndarray, count: int
-) -> np.ndarray:
-    """(len(times), count, 3): x, y (m) and radius (m) of the ``count`` pedestrians nearest
-    the base, predicted at constant velocity (Eq. 6) at ``times`` (s from now)."""
-    out = np.tile(np.array([FAR, FAR, 0.25]), (len(times), count, 1))
-    live = [p for p in peds if not p.stale]
-    live.sort(key=lambda p: float(np.hypot(p.position[0] - base[0], p.position[1] - base[1])))
-    for j, ped in enumerate(live[:count]):
-        pos, vel = np.asarray(ped.position), np.asarray(ped.velocity)
-        out[:, j, :2] = pos + np.outer(times, vel)
-        out[:, j, 2] = ped.radius
-    return out
+__all__ = ["Pedestrians"]
 
 
 class Pedestrians(BarrierSlots):
@@ -49,5 +32,4 @@ class Pedestrians(BarrierSlots):
         return out
 
     def values(self, w: StageWorld) -> np.ndarray:
-        predicted = predict_pedestrians(w.state.pedestrians, w.z, w.times - w.times[0], self.count)
-        return predicted.reshape(w.stages, self.width)
+        return w.people[:, : self.count].reshape(w.stages, self.width)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from services.mpc.terms.pedestrians import FAR
+from services.mpc.terms.prediction import FAR
 
 __all__ = [
     "FAR_RECTANGLE",
