@@ -108,14 +108,29 @@ def test_where_the_plan_runs_inside_the_safety_gap_the_robot_may_follow_it(robot
     assert pushed[0] < 0  # the plan keeps 2 cm there: the robot is sent back to it
 
 
-def test_room_shapes_are_the_walls_and_the_furniture_not_the_movables_nor_what_is_held():
+def test_the_shield_acts_only_while_a_person_is_near(robot):
+    """Without people the OCP tracks a collision-free plan and the shield stays out of the
+    way (bending the arm's command by a shelf, it pushed the hand into the cans on it); a
+    person within ``active_within`` of the base turns it on."""
+    shield, s = SceneShield(robot), ShieldSettings()
+    base = np.array([1.0, 2.0])
+    assert not shield.active(base, np.empty((0, 5)))
+    far = np.array([[base[0] + s.active_within + 0.5, base[1], 0.0, 0.0, 0.25]])
+    near = np.array([[base[0] + s.active_within - 0.5, base[1], -0.5, 0.0, 0.25]])
+    assert not shield.active(base, far)
+    assert shield.active(base, np.vstack([far, near]))
+    assert SceneShield(robot, ShieldSettings(active_within=None)).active(base, np.empty((0, 5)))
+
+
+def test_room_shapes_are_the_walls_and_every_object_but_what_the_action_handles():
     scene = load_scene("household")
     poses = {name: pin.SE3.Identity() for name in scene.objects}
     shapes = room_shapes(scene, poses, {}, {"cabinet"})
     owners = {s.owner for s in shapes}
     assert "walls" in owners and "desk" in owners
     assert "cabinet" not in owners
-    assert not owners & set(scene.movables)
+    assert set(scene.movables) <= owners  # the cans beside the one picked
+    assert "tea_can" not in {s.owner for s in room_shapes(scene, poses, {}, {"tea_can"})}
 
 
 def test_the_ocp_rectangle_distance_is_signed_with_a_gradient_inside():

@@ -251,32 +251,7 @@ class Controller:
         self._check_end(out, z, now, world)
         u = self._within_acceleration(np.concatenate([out.base, out.arm]))
         if self.shield is not None:
-            # after the acceleration bound: keeping off a wall outranks a smooth stop
-            # what is held, and the object Alg. 1 leads (the arm's dampers hold it off that;
-            # the shield's held the arm back from the door it moved, and the hand slipped)
-            skip = set(world.held)
-            if act.articulated:
-                skip.add(act.reference.trajectory.object)
-            shapes = room_shapes(self.scene, world.poses, world.joints, skip)
-            limits = o.limits(act.linear)
-            people = np.array(
-                [
-                    [*p.position[:2], *p.velocity[:2], p.radius]
-                    for p in state.pedestrians
-                    if not p.stale
-                ]
-            ).reshape(-1, 5)
-            u = self.shield.apply(
-                u,
-                z,
-                z_ref[0, :ROBOT_DOF],
-                shapes,
-                limits,
-                o.dt,
-                people,
-                current=self.last_command,
-                ramp=o.acceleration_limits() * o.dt,
-            )
+            u = self._shielded(act, u, z, z_ref[0, :ROBOT_DOF], state, world)
         out.base, out.arm = u[:3], u[3:]
         self.last_command = u
         if act.articulated and out.mode == "track" and not out.fallback:
@@ -290,6 +265,44 @@ class Controller:
             held = LED_HOLD_TICKS if act.t_ref < act.reference.duration else 0
             self.plan_inputs = np.tile(u, (held + 1, 1))
         return out
+
+    def _shielded(
+        self,
+        act: _Action,
+        u: np.ndarray,
+        z: np.ndarray,
+        z_ref: np.ndarray,
+        state: TrackedState,
+        world: StageWorld,
+    ) -> np.ndarray:
+        """``u`` through the scene shield, while a person is near (after the acceleration
+        bound: keeping off a wall or a person outranks a smooth stop)."""
+        o, shield = self.opts, self.shield
+        assert shield is not None
+        people = np.array(
+            [[*p.position[:2], *p.velocity[:2], p.radius] for p in state.pedestrians if not p.stale]
+        ).reshape(-1, 5)
+        if not shield.active(z[:2], people):
+            return u
+        # what is held, the movable the action picks or places, and the object Alg. 1 leads
+        # (the arm's dampers hold it off that; the shield's held the arm back from the door
+        # it moved, and the hand slipped)
+        skip = set(world.held)
+        target = self.scene.objects.get(act.reference.trajectory.object)
+        if act.articulated or (target is not None and target.movable is not None):
+            skip.add(act.reference.trajectory.object)
+        shapes = room_shapes(self.scene, world.poses, world.joints, skip)
+        return shield.apply(
+            u,
+            z,
+            z_ref,
+            shapes,
+            o.limits(act.linear),
+            o.dt,
+            people,
+            current=self.last_command,
+            ramp=o.acceleration_limits() * o.dt,
+        )
 
     def _world(
         self, state: TrackedState, z: np.ndarray, z_ref: np.ndarray, times: np.ndarray

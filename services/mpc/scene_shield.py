@@ -24,8 +24,8 @@ command is changed only where it breaks a damper: then
     min |W (u - u_mpc)|^2 + w_s |s|^2  s.t.  C u + s >= lower, s >= 0, |u| <= limits
 
 (proxsuite's dense QP; the slack s keeps it feasible where the limits cannot give what a
-damper asks). Movable objects are left out (a pick grasps them) and so is the object Alg. 1
-leads (its own dampers and barrier hold the robot off it).
+damper asks). What the action picks or holds is left out (a pick grasps it), and so is the
+object Alg. 1 leads (its own dampers and barrier hold the robot off it).
 """
 
 from __future__ import annotations
@@ -65,6 +65,12 @@ class ShieldSettings:
     # the walls': people move), kept ``pedestrian_safety`` (m) off it
     pedestrian_influence: float = 0.30
     pedestrian_safety: float = 0.02
+    # m: the shield acts only while a tracked person is this near the base's centre (None:
+    # always). It guards the dodge, where the OCP's soft barriers trade a wall against a
+    # person; without people the OCP tracks a collision-free plan, and a shield that bent the
+    # arm's command near a shelf pushed the hand into the cans on it (the generated
+    # households of the bench: 0 contact steps without it, 71-213 with it in one)
+    active_within: float | None = 2.5
 
 
 @dataclass(frozen=True)
@@ -97,11 +103,13 @@ def room_shapes(
     joints: dict[str, dict[str, float]],
     skip: set[str],
 ) -> list[CollisionShape]:
-    """The walls and every piece of furniture but ``skip``, where the tracked poses put them
-    (movable objects are not furniture: a pick grasps them)."""
+    """The walls and every object but ``skip`` (what the action picks, holds or leads),
+    where the tracked poses put them: the movables too, since a shield that left them out
+    moved the hand off a shelf's side into the can beside the one it picked (a generated
+    household of the bench: 213 contact steps)."""
     shapes = list(scene.static_shapes())
     for name, obj in scene.objects.items():
-        if obj.movable is not None or name in skip or name not in poses:
+        if name in skip or name not in poses:
             continue
         shapes.extend(obj.shapes(poses[name], joints.get(name, {})))
     return shapes
@@ -109,7 +117,7 @@ def room_shapes(
 
 class SceneShield:
     """Each tick's command made to keep every link off the room, and every sphere off the
-    people (see the module)."""
+    people (see the module), while a person is near (:meth:`active`)."""
 
     def __init__(self, robot: RobotModel, settings: ShieldSettings | None = None) -> None:
         self.robot = robot
@@ -127,6 +135,16 @@ class SceneShield:
             ]
         )
         self.last_rows: list[ShieldRow] = []
+
+    def active(self, base: np.ndarray, people: np.ndarray) -> bool:
+        """Whether the shield acts for a base at ``base`` (x, y, m) among ``people`` (n, 5:
+        x, y, vx, vy, radius)."""
+        within = self.settings.active_within
+        if within is None:
+            return True
+        if not len(people):
+            return False
+        return bool(np.min(np.hypot(*(people[:, :2] - base[:2]).T)) <= within)
 
     def _near_pairs(self, shapes: list[CollisionShape]) -> list[tuple[int, int]]:
         """(geometry, shape) pairs that may come within the influence: the link's bounding
