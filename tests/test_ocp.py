@@ -39,7 +39,7 @@ def _box_distance(point, cx, cy, yaw, hx, hy) -> float:
 
 
 def test_whole_body_residuals_match_the_hand_computation(robot):
-    o = replace(OPTS, q_penetration=1e4)  # with the penetration terms (off by default)
+    o = replace(OPTS, q_penetration=1e4)  # with the penetration terms (the default since 12-21)
     ocp = Ocp(robot, o)
     L = ocp.layout
     rng = np.random.default_rng(4)
