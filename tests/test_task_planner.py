@@ -201,7 +201,25 @@ def test_a_write_that_fails_is_a_store_error_and_leaves_the_old_file(tmp_path, m
 
 def test_a_second_store_on_the_same_directory_is_refused(tmp_path):
     with GoalStore(tmp_path), pytest.raises(StoreError, match="another task planner"):
-        GoalStore(tmp_path)
+        GoalStore(tmp_path, lock_wait=0.1)
+
+
+def test_a_store_waits_for_a_lock_copy_held_by_a_forked_child(tmp_path):
+    """A fork elsewhere in the program copies the lock's descriptor until the child exits or
+    execs: the next store on the directory waits for it instead of refusing."""
+    store = GoalStore(tmp_path)
+    child = os.fork()
+    if child == 0:  # holds the inherited descriptor for 0.3 s, as a child before its exec
+        time.sleep(0.3)
+        os._exit(0)
+    store.close()
+    try:
+        with pytest.raises(StoreError, match="another task planner"):
+            GoalStore(tmp_path, lock_wait=0.0)
+        with GoalStore(tmp_path, lock_wait=2.0) as again:
+            assert again.load_all() == []
+    finally:
+        os.waitpid(child, 0)
 
 
 def test_a_resumed_goal_replans_from_the_current_state(scene, domain, fd):

@@ -4,7 +4,9 @@ A write is durable when ``save`` returns: the new file is written beside the old
 renamed over it and the directory fsynced (a power cut leaves the old file or the new, never
 an empty one). A write that cannot be made (a full disk, a read-only directory) raises
 :class:`StoreError` and leaves the old file as it was. One task planner at a time: the store
-holds a lock on its directory. At load, a file that does not parse, or whose goal id is not
+holds a lock on its directory, waiting up to ``lock_wait`` seconds for it (a predecessor that is
+still exiting, or a process forked elsewhere in the same program that has not yet exec'd,
+holds a copy of the lock for a moment). At load, a file that does not parse, or whose goal id is not
 its name, is set aside as ``.corrupt`` with a warning.
 """
 
@@ -14,6 +16,7 @@ import contextlib
 import fcntl
 import logging
 import os
+import time
 from pathlib import Path
 from typing import IO
 
@@ -34,18 +37,23 @@ class StoreError(RuntimeError):
 
 
 class GoalStore:
-    def __init__(self, directory: Path) -> None:
+    def __init__(self, directory: Path, lock_wait: float = 2.0) -> None:
         self.directory = Path(directory)
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             self._lock: IO[str] | None = (self.directory / ".lock").open("a")
         except OSError as err:
             raise StoreError(None, f"cannot use {self.directory}: {err}") from err
-        try:
-            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock.close()
-            raise StoreError(None, f"another task planner holds {self.directory}") from None
+        deadline = time.monotonic() + lock_wait
+        while True:
+            try:
+                fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                return
+            except BlockingIOError:
+                if time.monotonic() >= deadline:
+                    self._lock.close()
+                    raise StoreError(None, f"another task planner holds {self.directory}") from None
+                time.sleep(0.02)
 
     def close(self) -> None:
         """Release the directory's lock."""
