@@ -13,7 +13,15 @@ from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import load_robot
 from services.core.scene import load_scene
 from services.mpc.box_clearance import BoxClearance, base_box
-from services.mpc.detour import SUBCELLS, BaseBody, DetourSettings, conflicts, detour, subcell
+from services.mpc.detour import (
+    SUBCELLS,
+    BaseBody,
+    DetourSettings,
+    conflicts,
+    detour,
+    subcell,
+    subcells,
+)
 from services.mpc.detouring import base_body
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
@@ -130,6 +138,18 @@ def test_a_stamp_is_exact_to_the_person_s_sub_cell(body):
         )
         assert gaps[~stamp].min() >= reach
         assert gaps[stamp].max() < reach + 2 * slack + 1e-12
+
+
+def test_the_search_s_sub_cells_of_all_people_at_once_are_each_person_s():
+    """The search works out every person's cell and sub-cell at every stage at once: the
+    same as one at a time, on the cells' edges as well (the half, the sub-cells' quarters)."""
+    rng = np.random.default_rng(3)
+    edges = np.arange(-40, 40) / SUBCELLS - 0.5
+    fractional = np.concatenate([rng.uniform(-60.0, 60.0, 400), edges, edges + 1e-12])
+    cells, subs = subcells(fractional.reshape(4, -1))
+    expected = [subcell(float(f)) for f in fractional]
+    assert cells.ravel().tolist() == [c for c, _ in expected]
+    assert subs.ravel().tolist() == [s for _, s in expected]
 
 
 def test_a_reference_clear_of_people_does_not_conflict(body):

@@ -121,6 +121,14 @@ def subcell(fractional: float) -> tuple[int, int]:
     return nearest, sub
 
 
+def subcells(fractional: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`subcell` of every element of ``fractional`` (an array of fractional indices):
+    the nearest cells and the sub-cells, two integer arrays of its shape."""
+    nearest = np.floor(fractional + 0.5)
+    sub = np.minimum(((fractional - nearest + 0.5) * SUBCELLS).astype(int), SUBCELLS - 1)
+    return nearest.astype(int), sub
+
+
 @dataclass(frozen=True)
 class DetourSettings:
     """How the detour is searched. Distances are from the base's centre (m)."""
@@ -251,15 +259,17 @@ def _search(
     reached = [np.zeros(gx.shape, bool)]
     reached[0][i0, j0] = True
     margins = _escape_margins(start, base_ref[0, 2], people[0], body, clearance, reaches, s.cell)
+    # each person's cell and sub-cell at every stage, and who is within reach this horizon
+    # (an unused slot is 1 km away): worked out at once, as the loop below ran per person
+    cells, subs = subcells((people[..., :2] - [gx[0, 0], gy[0, 0]]) / s.cell)
+    near = np.all(np.abs(people[..., :2] - start[:2]) <= span + 2.0, axis=-1)
     for stage, reach, margin in zip(steps[1:], reaches, margins, strict=True):
         heading = round(float(base_ref[stage, 2]), 2)  # the stamp within 0.005 rad
         free = free_static(heading).copy()
-        for px, py, pr in people[stage]:
-            if abs(px - start[0]) > span + 2.0 or abs(py - start[1]) > span + 2.0:
-                continue  # out of reach this horizon (an unused slot is 1 km away)
-            (ci, si) = subcell((px - gx[0, 0]) / s.cell)
-            (cj, sj) = subcell((py - gy[0, 0]) / s.cell)
-            _stamp(free, body.stamp(heading, float(pr) + margin, s.cell, (si, sj)), ci, cj)
+        for person in np.flatnonzero(near[stage]):
+            (ci, cj), (si, sj) = cells[stage, person].tolist(), subs[stage, person].tolist()
+            reach_of = float(people[stage, person, 2]) + margin
+            _stamp(free, body.stamp(heading, reach_of, s.cell, (si, sj)), ci, cj)
         grown = _grown(reached[-1], _disc(float(reach), s.cell)) & free
         if not grown.any():
             break
