@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy import ndimage
 
 from benchmarks.avoidability import CELL, avoidability
 from schemas import AddPedestrian
@@ -17,6 +18,8 @@ from services.mpc.detour import (
     SUBCELLS,
     BaseBody,
     DetourSettings,
+    _disc,
+    _grown,
     conflicts,
     detour,
     subcell,
@@ -150,6 +153,21 @@ def test_the_search_s_sub_cells_of_all_people_at_once_are_each_person_s():
     expected = [subcell(float(f)) for f in fractional]
     assert cells.ravel().tolist() == [c for c, _ in expected]
     assert subs.ravel().tolist() == [s for _, s in expected]
+
+
+@pytest.mark.parametrize("reach", [0.03, 0.084, 0.12, 0.168, 0.3])
+def test_a_search_step_grows_the_reached_cells_by_the_disc_of_its_reach(reach):
+    """A step reaches every cell within its reach and half a cell: the reached set grown by
+    rows of the disc is scipy's dilation by the disc, up to the window's edges."""
+    cell = 0.08
+    k = int(np.ceil(reach / cell))
+    disc = np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * cell <= reach + cell / 2
+    rng = np.random.default_rng(int(reach * 1000))
+    for density in (0.01, 0.1, 0.5):
+        mask = rng.random((37, 52)) < density
+        mask[0, :3] = mask[-1, -2:] = True  # reached cells on the edges too
+        expected = ndimage.binary_dilation(mask, structure=disc)
+        np.testing.assert_array_equal(_grown(mask, _disc(reach, cell)), expected)
 
 
 def test_a_reference_clear_of_people_does_not_conflict(body):

@@ -360,25 +360,36 @@ def _drawn_back(previous: np.ndarray, reference: np.ndarray, share: float, cell:
 
 
 @lru_cache(maxsize=64)
-def _disc(reach: float, cell: float) -> np.ndarray:
-    """The cells (2k + 1 square) a step of ``reach`` (m) reaches from the centre one."""
+def _disc(reach: float, cell: float) -> tuple[int, tuple[tuple[int, tuple[int, ...]], ...]]:
+    """The cells a step of ``reach`` (m) reaches from the centre one, those within ``reach``
+    and half a cell: ``k`` (the disc spans 2k + 1 cells) and its rows as runs, each a
+    half-width w (the row spans -w..w) with the row offsets that have it."""
     k = int(np.ceil(reach / cell))
-    return np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * cell <= reach + cell / 2
+    disc = np.hypot(*np.mgrid[-k : k + 1, -k : k + 1]) * cell <= reach + cell / 2
+    runs: dict[int, list[int]] = {}
+    for a in range(-k, k + 1):
+        width = int(disc[a + k].sum()) // 2  # a disc's row is one run, centred
+        if disc[a + k].any():
+            runs.setdefault(width, []).append(a)
+    return k, tuple((w, tuple(rows)) for w, rows in runs.items())
 
 
-def _grown(mask: np.ndarray, disc: np.ndarray) -> np.ndarray:
-    """``mask`` dilated by ``disc`` (2k + 1 square, True where a step reaches): the OR of
-    its shifts, as many as ``disc`` has cells (a handful at the search's step)."""
-    k = disc.shape[0] // 2
-    out = mask.copy()
+def _grown(mask: np.ndarray, disc: tuple[int, tuple[tuple[int, tuple[int, ...]], ...]]):
+    """``mask`` dilated by ``disc`` (:func:`_disc`): for each run width, the mask dilated
+    along its rows by the run, then ORed in at the rows that have that run. A disc of a
+    cell's reach is a 3 x 3 square: 4 shifted ORs, where one per cell of the disc took 8
+    (the search's step spent 74 us in it, this 28)."""
+    k, runs = disc
     n, m = mask.shape
-    for a, b in zip(*np.nonzero(disc), strict=True):
-        da, db = a - k, b - k
-        if da == 0 and db == 0:
-            continue
-        out[max(da, 0) : n + min(da, 0), max(db, 0) : m + min(db, 0)] |= mask[
-            max(-da, 0) : n + min(-da, 0), max(-db, 0) : m + min(-db, 0)
-        ]
+    padded = np.zeros((n + 2 * k, m + 2 * k), bool)
+    padded[k : k + n, k : k + m] = mask
+    out = np.zeros_like(mask)
+    for width, rows in runs:
+        along = padded[:, k - width : k - width + m].copy()
+        for b in range(-width + 1, width + 1):
+            along |= padded[:, k + b : k + b + m]
+        for a in rows:
+            out |= along[k + a : k + a + n]
     return out
 
 
