@@ -359,8 +359,12 @@ def _drawn_back(previous: np.ndarray, reference: np.ndarray, share: float, cell:
     return previous + gap * max(share, min(1.0, cell / length))
 
 
+# a step's disc: k (it spans 2k + 1 cells) and its rows as runs, (half-width, row offsets)
+DiscRows = tuple[int, tuple[tuple[int, tuple[int, ...]], ...]]
+
+
 @lru_cache(maxsize=64)
-def _disc(reach: float, cell: float) -> tuple[int, tuple[tuple[int, tuple[int, ...]], ...]]:
+def _disc(reach: float, cell: float) -> DiscRows:
     """The cells a step of ``reach`` (m) reaches from the centre one, those within ``reach``
     and half a cell: ``k`` (the disc spans 2k + 1 cells) and its rows as runs, each a
     half-width w (the row spans -w..w) with the row offsets that have it."""
@@ -374,7 +378,7 @@ def _disc(reach: float, cell: float) -> tuple[int, tuple[tuple[int, tuple[int, .
     return k, tuple((w, tuple(rows)) for w, rows in runs.items())
 
 
-def _grown(mask: np.ndarray, disc: tuple[int, tuple[tuple[int, tuple[int, ...]], ...]]):
+def _grown(mask: np.ndarray, disc: DiscRows) -> np.ndarray:
     """``mask`` dilated by ``disc`` (:func:`_disc`): for each run width, the mask dilated
     along its rows by the run, then ORed in at the rows that have that run. A disc of a
     cell's reach is a 3 x 3 square: 4 shifted ORs, where one per cell of the disc took 8
