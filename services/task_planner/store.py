@@ -4,10 +4,10 @@ A write is durable when ``save`` returns: the new file is written beside the old
 renamed over it and the directory fsynced (a power cut leaves the old file or the new, never
 an empty one). A write that cannot be made (a full disk, a read-only directory) raises
 :class:`StoreError` and leaves the old file as it was. One task planner at a time: the store
-holds a lock on its directory, waiting up to ``lock_wait`` seconds for it (a predecessor that is
+holds a lock on its directory, waiting up to ``lock_wait`` seconds for it (a predecessor
 still exiting, or a process forked elsewhere in the same program that has not yet exec'd,
-holds a copy of the lock for a moment). At load, a file that does not parse, or whose goal id is not
-its name, is set aside as ``.corrupt`` with a warning.
+holds a copy of the lock for a moment). At load, a file that does not parse, or whose goal id
+is not its name, is set aside as ``.corrupt`` with a warning.
 """
 
 from __future__ import annotations
