@@ -22,7 +22,6 @@ from services.mpc.detour import (
     _grown,
     conflicts,
     detour,
-    subcell,
     subcells,
 )
 from services.mpc.detouring import base_body
@@ -127,7 +126,7 @@ def test_a_stamp_is_exact_to_the_person_s_sub_cell(body):
     world_centres = body.centres @ np.array([[c, s], [-s, c]])
     slack = cell * np.sqrt(0.5) / SUBCELLS
     for person in rng.uniform(-3.0, 3.0, size=(40, 2)):
-        (ci, si), (cj, sj) = subcell(person[0] / cell), subcell(person[1] / cell)
+        (ci, cj), (si, sj) = (a.tolist() for a in subcells(person / cell))
         stamp = body.stamp(heading, reach, cell, (si, sj))
         k = stamp.shape[0] // 2
         ii, jj = np.mgrid[-k : k + 1, -k : k + 1]
@@ -143,16 +142,23 @@ def test_a_stamp_is_exact_to_the_person_s_sub_cell(body):
         assert gaps[stamp].max() < reach + 2 * slack + 1e-12
 
 
-def test_the_search_s_sub_cells_of_all_people_at_once_are_each_person_s():
-    """The search works out every person's cell and sub-cell at every stage at once: the
-    same as one at a time, on the cells' edges as well (the half, the sub-cells' quarters)."""
+def test_every_point_lies_in_its_nearest_cell_s_sub_cell():
+    """The search works out every person's cell and sub-cell at every stage at once: each
+    point's cell is the nearest one, and the point lies in the sub-cell it is given, on the
+    cells' edges as well (the half, the sub-cells' quarters)."""
     rng = np.random.default_rng(3)
     edges = np.arange(-40, 40) / SUBCELLS - 0.5
     fractional = np.concatenate([rng.uniform(-60.0, 60.0, 400), edges, edges + 1e-12])
     cells, subs = subcells(fractional.reshape(4, -1))
-    expected = [subcell(float(f)) for f in fractional]
-    assert cells.ravel().tolist() == [c for c, _ in expected]
-    assert subs.ravel().tolist() == [s for _, s in expected]
+    cells, subs = cells.ravel(), subs.ravel()
+    assert cells.dtype.kind == subs.dtype.kind == "i"
+    offset = fractional - cells + 0.5  # in [0, 1) within the nearest cell
+    assert np.all((offset >= 0.0) & (offset < 1.0))
+    assert np.all((subs >= 0) & (subs < SUBCELLS))
+    assert np.all(subs / SUBCELLS <= offset) and np.all(offset < (subs + 1) / SUBCELLS)
+    # a point on a sub-cell's lower edge is in that sub-cell
+    on_edges = subcells(edges)[1]
+    assert on_edges.tolist() == (np.arange(-40, 40) % SUBCELLS).tolist()
 
 
 @pytest.mark.parametrize("reach", [0.03, 0.084, 0.12, 0.168, 0.3])

@@ -23,7 +23,6 @@ holds from tick to tick.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
@@ -88,7 +87,7 @@ class BaseBody:
         """The cells (2K + 1, 2K + 1) about a person's cell where a base centre with
         ``heading`` (rad) brings a sphere within ``reach`` (m, the person's radius and the
         clearance) of the person's centre, the person at ``offset`` (of ``SUBCELLS`` per axis,
-        :func:`subcell`) in its cell, anywhere within that sub-cell. Kept for the next ask
+        :func:`subcells`) in its cell, anywhere within that sub-cell. Kept for the next ask
         (the caller rounds the heading)."""
         key = (heading, reach, cell, offset)
         if key not in self._stamps:
@@ -113,17 +112,10 @@ class BaseBody:
         return out
 
 
-def subcell(fractional: float) -> tuple[int, int]:
-    """The nearest cell (a whole index) to a fractional index along an axis, and the
-    sub-cell (0 .. ``SUBCELLS`` - 1) the point lies in within it."""
-    nearest = math.floor(fractional + 0.5)
-    sub = min(int((fractional - nearest + 0.5) * SUBCELLS), SUBCELLS - 1)
-    return nearest, sub
-
-
 def subcells(fractional: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`subcell` of every element of ``fractional`` (an array of fractional indices):
-    the nearest cells and the sub-cells, two integer arrays of its shape."""
+    """The nearest cell (a whole index) to each fractional index along an axis in
+    ``fractional`` (an array), and the sub-cell (0 .. ``SUBCELLS`` - 1) the point lies in
+    within it: two integer arrays of its shape."""
     nearest = np.floor(fractional + 0.5)
     sub = np.minimum(((fractional - nearest + 0.5) * SUBCELLS).astype(int), SUBCELLS - 1)
     return nearest.astype(int), sub
