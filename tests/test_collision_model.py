@@ -84,7 +84,11 @@ def test_distances_rows_and_penalty_are_coals_on_every_pair_within_range(househo
         for r in rows:
             assert r.distance == pytest.approx(exact[r.pair], abs=1e-5)
             assert r.margin == model.margins[r.pair]
-        for r in rows[:4]:  # the gradient against central differences (off contact)
+        rows = list(rows)
+        # the gradient against central differences (off contact): a few rows, and every row
+        # of a pair of two chain shapes (both ends move)
+        checked = rows[:4] + [r for r in rows[4:] if model.pairs[r.pair].b >= 0]
+        for r in checked:
             if abs(r.distance) < 2e-3:
                 continue
             h = 1e-3  # coal's GJK answers to about 1e-6 m: a smaller step is noise

@@ -26,6 +26,7 @@ __all__ = [
     "distance_result",
     "pair_distance",
     "to_coal",
+    "unit_normals",
 ]
 
 
@@ -74,6 +75,18 @@ def distance_result(result: coal.DistanceResult) -> DistanceResult:
     else:
         normal = normal / norm
     return DistanceResult(float(result.min_distance), pa, pb, normal)
+
+
+def unit_normals(normals: np.ndarray, gaps: np.ndarray) -> np.ndarray:
+    """``normals`` (k, 3) made unit, as :func:`distance_result` does one by one: where a normal
+    vanishes, the unit ``gaps`` (witness on a less witness on b), else +z."""
+    norms = np.sqrt((normals * normals).sum(axis=1))
+    small = norms < 1e-12
+    out = normals / np.where(small, 1.0, norms)[:, None]
+    for k in np.flatnonzero(small) if small.any() else ():
+        gap = float(np.sqrt(gaps[k] @ gaps[k]))
+        out[k] = gaps[k] / gap if gap > 1e-12 else (0.0, 0.0, 1.0)
+    return out
 
 
 def coal_distance(

@@ -18,11 +18,12 @@ from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
 from services.motion_planner.batch_kinematics import GeometryOrigins, UnsupportedJoint
 from services.motion_planner.broadphase import PairBounds
+from services.motion_planner.distance_rows import DistanceRow, DistanceRows
 from services.motion_planner.kinematics import Kinematics
 from services.motion_planner.pair_geometry import PairGeometry
 from services.motion_planner.vkc import Vkc
 
-__all__ = ["CollisionModel", "CollisionOptions", "DistanceRow"]
+__all__ = ["CollisionModel", "CollisionOptions", "DistanceRow", "DistanceRows"]
 
 ROTATION_LEVER = 1.6  # m: no point of the robot is farther than this from a joint axis
 OBJECT_LEVER = 1.0  # m: nor from the door's hinge
@@ -57,19 +58,6 @@ class CollisionOptions:
     object_margin: float = 0.01
     held_margin: float = 0.04  # what the chain carries (a can, a door) against the arm
     check_range: float = 0.10
-
-
-@dataclass(frozen=True)
-class DistanceRow:
-    """One signed distance of the collision model at a configuration: ``distance`` (m, negative in
-    penetration), its gradient d/dx (per unit of each coordinate), the pair's margin (m) and a
-    label naming the pair."""
-
-    distance: float
-    gradient: np.ndarray  # d distance / d x
-    margin: float
-    label: str
-    pair: int = -1
 
 
 @dataclass(frozen=True)
@@ -152,9 +140,24 @@ class CollisionModel:
             )
         except UnsupportedJoint:
             self._origins = None
-        self.sweep_weights = self._sweep_weights()
+        support = self._supports()
+        self._support_a = support[self._a]
+        # a scene shape (b < 0) moves with nothing
+        self._support_b = np.where((self._b >= 0)[:, None], support[np.maximum(self._b, 0)], 0.0)
+        self.sweep_weights = self._sweep_weights(support)
 
-    def _sweep_weights(self) -> np.ndarray:
+    def _supports(self) -> np.ndarray:
+        """Per chain geometry, 1 at the coordinates of the joints that move it (geoms x nv)."""
+        model = self.vkc.model
+        support = np.zeros((len(self.vkc.geom.geometryObjects), model.nv))
+        for g, obj in enumerate(self.vkc.geom.geometryObjects):
+            for j in model.supports[obj.parentJoint]:
+                if j > 0:
+                    joint = model.joints[j]
+                    support[g, joint.idx_v : joint.idx_v + joint.nv] = 1.0
+        return support
+
+    def _sweep_weights(self, support: np.ndarray) -> np.ndarray:
         """Per pair, w such that w . |dx| bounds how much the pair's distance can change.
 
         A shape moves only with the joints that support it, each point at most its lever
@@ -167,11 +170,6 @@ class CollisionModel:
         lever = np.full(model.nv, ROTATION_LEVER)
         lever[:2] = 1.0
         lever[ROBOT_DOF:] = OBJECT_LEVER
-        support = np.zeros((len(v.geom.geometryObjects), model.nv))
-        for g, obj in enumerate(v.geom.geometryObjects):
-            for j in model.supports[obj.parentJoint]:
-                if j > 0:
-                    support[g, model.joints[j].idx_v] = 1.0
         w = np.zeros((len(self.pairs), model.nv))
         for i, pair in enumerate(self.pairs):
             sa = support[pair.a]
@@ -229,27 +227,33 @@ class CollisionModel:
 
     def rows(
         self, at: np.ndarray | Kinematics, candidates: np.ndarray | None = None
-    ) -> list[DistanceRow]:
+    ) -> DistanceRows:
         """Linearized distances of the pairs within range at ``at`` (a configuration, or the
         chain's kinematics with Jacobians at one); ``candidates``, if given, the pairs that
-        :meth:`candidates_along` found near it with ``check_range``."""
+        :meth:`candidates_along` found near it with ``check_range``.
+
+        With the world-frame motion axes J = [J_v; J_w] of the chain's coordinates, a point p
+        of a body moves by J_v + J_w x p over the columns of the joints that support the body,
+        so g = S_a (n^T J_v + (p_a x n)^T J_w) - S_b (n^T J_v + (p_b x n)^T J_w), S the
+        supports' column masks (zero for the scene's shapes)."""
         kin = self._update(at, jacobians=True)
         if candidates is None:
             candidates = self._candidates(self.opts.check_range)
+        candidates = np.asarray(candidates, dtype=int)
         self.geometry.compute(candidates)
-        joint = self._joint
-        jacobians: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # a joint's, once per row set
-        out = []
-        for i in candidates:
-            pair = self.pairs[i]
-            if self.geometry.distance(int(i)) > pair.margin + self.opts.check_range:
-                continue
-            res = self.geometry.result(int(i))
-            grad = _normal_gradient(kin, jacobians, joint[pair.a], res.point_a, res.normal)
-            if pair.b >= 0:
-                grad -= _normal_gradient(kin, jacobians, joint[pair.b], res.point_b, res.normal)
-            out.append(DistanceRow(res.distance, grad, pair.margin, pair.label, int(i)))
-        return out
+        near = candidates[
+            self.geometry.distances(candidates) <= self._margin[candidates] + self.opts.check_range
+        ]
+        if not len(near):
+            return DistanceRows.empty(self.vkc.model.nv)
+        distances, on_a, on_b, normals = self.geometry.witnesses(near)
+        J = kin.world_jacobian()
+        along = normals @ J[:3]
+        gradients = self._support_a[near] * (along + _cross(on_a, normals) @ J[3:])
+        gradients -= self._support_b[near] * (along + _cross(on_b, normals) @ J[3:])
+        return DistanceRows(
+            distances, gradients, self._margin[near], near, [self.pairs[i].label for i in near]
+        )
 
     def violation(self, x: np.ndarray) -> float:
         """Sum over pairs of max(0, margin - distance) (m): the optimizer's penalty term."""
@@ -305,25 +309,8 @@ class CollisionModel:
         return worst, label
 
 
-def _normal_gradient(
-    kin: Kinematics,
-    cache: dict[int, tuple[np.ndarray, np.ndarray]],
-    joint: int,
-    point: np.ndarray,
-    normal: np.ndarray,
-) -> np.ndarray:
-    """n^T d(point)/dx for a world ``point`` fixed to ``joint``'s body: with the joint's
-    Jacobian [J_v; J_w] (LOCAL_WORLD_ALIGNED) and its origin o, d(point)/dx = J_v - [p - o]x J_w,
-    so n^T d(point)/dx = n^T J_v + ((p - o) x n)^T J_w."""
-    if joint not in cache:
-        cache[joint] = kin.joint_jacobian(joint)
-    J, origin = cache[joint]
-    r = point - origin
-    lever = np.array(
-        [
-            r[1] * normal[2] - r[2] * normal[1],
-            r[2] * normal[0] - r[0] * normal[2],
-            r[0] * normal[1] - r[1] * normal[0],
-        ]
-    )
-    return normal @ J[:3] + lever @ J[3:]
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (k, 3) arrays (numpy's ``cross`` costs tens of us in axis handling)."""
+    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
+    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=1)

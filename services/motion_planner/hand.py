@@ -18,12 +18,12 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-from services.core.collision import bounding_radius, pair_distance
+from services.core.collision import bounding_radius
 from services.core.robot_model import RobotModel
 from services.core.scene import CollisionShape
 from services.motion_planner.collisions import GRIPPER_LINKS
 
-__all__ = ["HandModel", "hand_of"]
+__all__ = ["HandClearance", "HandModel", "hand_of"]
 
 SWEPT_LINK = "wrist_2_link"  # the link that turns about the tool axis with wrist_3's joint
 _DISC = 2.0  # the swept cylinder's length, in radii of the link's own cylinder
@@ -75,28 +75,61 @@ class HandModel:
             * 2
         )
 
+    def against(self, scene: list[CollisionShape]) -> HandClearance:
+        """The hand's pairs with ``scene``, to ask its clearance at many TCP poses."""
+        return HandClearance(self, scene)
+
     def clearance(
         self, tcp: pin.SE3, scene: list[CollisionShape], beyond: float = np.inf
     ) -> tuple[float, str]:
         """Smallest signed distance (m) from the hand at world pose ``tcp`` to ``scene`` (the
         object grasped included: the fingers straddle it, the palm must stay off it), and the
-        pair; ``beyond`` (m) and no pair if nothing is nearer than that (pairs whose bound is
-        beyond it are not asked of coal)."""
-        worst, label = beyond, ""
-        centres = np.array([s.placement.translation for s in scene]).reshape(-1, 3)
-        radii = np.array([bounding_radius(s.shape) for s in scene])
-        for hand, hand_radius in zip(self.shapes, self._radii, strict=True):
-            placement = tcp * hand.in_tcp
-            # bounding spheres: a pair cannot be nearer than this, so most need no coal query
-            bound = np.linalg.norm(centres - placement.translation, axis=1) - radii - hand_radius
-            for k in np.argsort(bound):
-                if bound[k] >= worst:
-                    break
-                shape = scene[k]
-                d = pair_distance(hand.shape, placement, shape.shape, shape.placement).distance
-                if d < worst:
-                    worst, label = d, f"{hand.link}|{shape.owner}/{shape.link}"
-        return float(worst), label
+        pair; ``beyond`` (m) and no pair if nothing is nearer than that."""
+        return self.against(scene).clearance(tcp, beyond)
+
+
+class HandClearance:
+    """Every pair (hand shape, scene shape) as one pinocchio GeometryModel, all in the world
+    frame: at a TCP pose the hand's shapes are placed and coal answers every pair in one C++
+    call (a pick ranks about 80 grasps at their grasp and pre-grasp, 30 pairs each; asked one
+    by one from Python they were a fifth of a pick's planning time)."""
+
+    def __init__(self, hand: HandModel, scene: list[CollisionShape]) -> None:
+        self.hand, self.scene = hand, scene
+        geometry = pin.GeometryModel()
+        for shape in hand.shapes:
+            geometry.addGeometryObject(pin.GeometryObject(shape.link, 0, 0, pin.SE3(), shape.shape))
+        count = len(hand.shapes)
+        for k, shape in enumerate(scene):
+            geometry.addGeometryObject(
+                pin.GeometryObject(f"scene_{k}", 0, 0, shape.placement, shape.shape)
+            )
+        self._labels = []
+        for h, shape in enumerate(hand.shapes):
+            for k, other in enumerate(scene):
+                geometry.addCollisionPair(pin.CollisionPair(h, count + k))
+                self._labels.append(f"{shape.link}|{other.owner}/{other.link}")
+        self.geometry = geometry
+        self.data = pin.GeometryData(geometry)
+        for request in self.data.distanceRequests:
+            request.enable_signed_distance = True
+            request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+        for k, shape in enumerate(scene):
+            self.data.oMg[count + k] = shape.placement
+
+    def clearance(self, tcp: pin.SE3, beyond: float = np.inf) -> tuple[float, str]:
+        """Smallest signed distance (m) from the hand at world pose ``tcp`` to the scene, and
+        the pair; ``beyond`` (m) and no pair if nothing is nearer than that."""
+        if not self._labels:
+            return float(beyond), ""
+        for h, shape in enumerate(self.hand.shapes):
+            self.data.oMg[h] = tcp * shape.in_tcp
+        pin.computeDistances(self.geometry, self.data)
+        distances = [r.min_distance for r in self.data.distanceResults]
+        k = int(np.argmin(distances))
+        if distances[k] >= beyond:
+            return float(beyond), ""
+        return float(distances[k]), self._labels[k]
 
 
 @functools.lru_cache(maxsize=4)

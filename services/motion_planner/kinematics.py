@@ -71,6 +71,12 @@ class Kinematics:
         )
         return J, data.oMi[joint].translation.copy()
 
+    def world_jacobian(self) -> np.ndarray:
+        """The joints' motion axes in the world frame (6 x nv: linear rows first): column k is
+        the twist, at the world's origin, of coordinate k's joint. A point p fixed to a body moves
+        by J_v + [J_w] x p, over the columns of the joints that support the body."""
+        return self._data(jacobians=True).J.copy()
+
     def geometry_data(self) -> pin.GeometryData:
         """The chain's geometry data, holding this configuration's geometry placements."""
         self._data()

@@ -17,7 +17,7 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-from services.core.collision import DistanceResult, distance_result
+from services.core.collision import DistanceResult, distance_result, unit_normals
 from services.core.scene import CollisionShape
 
 __all__ = ["PairGeometry"]
@@ -84,6 +84,17 @@ class PairGeometry:
         them."""
         results = self.data.distanceResults
         return np.array([results[int(i)].min_distance for i in pairs])
+
+    def witnesses(self, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Of ``pairs`` (k indices), from the last :meth:`compute` that included them: the
+        signed distances (k,) m, the witness points on a and on b (k, 3) in the world and the
+        unit normals from b towards a (k, 3), as :meth:`result` gives them one by one."""
+        results = [self.data.distanceResults[int(i)] for i in pairs]
+        distances = np.array([r.min_distance for r in results])
+        on_a = np.array([r.getNearestPoint1() for r in results]).reshape(-1, 3)
+        on_b = np.array([r.getNearestPoint2() for r in results]).reshape(-1, 3)
+        normals = -np.array([r.normal for r in results]).reshape(-1, 3)  # coal's: a to b
+        return distances, on_a, on_b, unit_normals(normals, on_a - on_b)
 
     def result(self, pair: int) -> DistanceResult:
         """Pair ``pair``'s distance with witness points and normal (from b towards a)."""

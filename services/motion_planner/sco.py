@@ -11,14 +11,15 @@ step is kept when the true merit improves by a fair share of what the model prom
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from enum import StrEnum
 
 import numpy as np
 import scipy.sparse as sp
 
 from services.core.robot_model import ROBOT_DOF
-from services.motion_planner.collisions import CollisionModel, DistanceRow
+from services.motion_planner.collisions import CollisionModel
+from services.motion_planner.distance_rows import DistanceRows, TrajectoryRows
 from services.motion_planner.goals import (
     FrameGoal,
     GoalSet,
@@ -192,7 +193,10 @@ class _Problem:
         return out
 
     def linearize(self, X: np.ndarray):
-        rows: list[tuple[int, float, DistanceRow]] = []
+        """The distance rows at the waypoints and at the interior samples that the waypoints'
+        distances call for (:class:`TrajectoryRows`), and the equality terms' residuals,
+        Jacobians and waypoints."""
+        parts: list[tuple[int, float, DistanceRows]] = []
         eq_r, eq_J, eq_t = [], [], []
         by_t: dict[int, list[FrameGoal | JointGoal]] = {}
         for t, term in self.terms:
@@ -201,12 +205,12 @@ class _Problem:
         check_range = self.collisions.opts.check_range
         candidates = self.collisions.candidates_along(X, check_range)
         if self.T > 1:
-            near[0] = {r.pair: r.distance for r in self.collisions.rows(X[0], candidates[0])}
+            near[0] = self.collisions.rows(X[0], candidates[0]).near()
         for t in range(1, self.T):
             kinematics = self.vkc.kinematics(X[t], jacobians=True)
             found = self.collisions.rows(kinematics, candidates[t])
-            rows.extend((t, 0.0, r) for r in found)
-            near[t] = {r.pair: r.distance for r in found}
+            parts.append((t, 0.0, found))
+            near[t] = found.near()
             for term in by_t.get(t, []):
                 r, J = residual_and_jacobian(term, kinematics)
                 eq_r.append(r)
@@ -218,9 +222,9 @@ class _Problem:
         for (t, w), point, near_point in zip(self._interior, points, candidates, strict=True):
             found = self.collisions.rows(point, near_point)
             if t == 0:
-                found = [replace(r, margin=self.first_margins(X)[r.pair]) for r in found]
-            rows.extend((t, w, r) for r in found if r.distance < r.margin + NEAR_RANGE)
-        return rows, eq_r, eq_J, eq_t
+                found = found.with_margins(self.first_margins(X))
+            parts.append((t, w, found.select(found.distances < found.margins + NEAR_RANGE)))
+        return TrajectoryRows.stack(parts, self.n), eq_r, eq_J, eq_t
 
     def first_margins(self, X: np.ndarray) -> np.ndarray:
         """Per pair, the margin (m) inside the first segment: a pair already inside its
@@ -330,7 +334,7 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     Bs = sp.csr_matrix(B)
     Z = B.shape[1]
     reach = min(trust, p.opts.row_range)
-    all_ts, all_ws, gradients, gaps = _row_arrays(rows, n)
+    all_ts, all_ws, gradients, gaps = rows.ts, rows.ws, rows.gradients, rows.gaps
     kept = np.flatnonzero(gaps < reach * np.maximum(np.abs(gradients).sum(axis=1), 1e-9))
     violated = kept[gaps[kept] < 0]
     if len(violated) > MAX_SLACKS:
@@ -409,18 +413,6 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     return qp, {"m": m, "N": N, "P": P, "B": B, "rows": n_keep}
 
 
-def _row_arrays(rows, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The linearized distance rows as arrays: waypoints t, weights w, gradients (k x n) and
-    distance - margin (m)."""
-    if not rows:
-        return np.zeros(0, int), np.zeros(0), np.zeros((0, n)), np.zeros(0)
-    ts = np.fromiter((t for t, _, _ in rows), int, len(rows))
-    ws = np.fromiter((w for _, w, _ in rows), float, len(rows))
-    gradients = np.array([r.gradient for _, _, r in rows])
-    gaps = np.fromiter((r.distance - r.margin for _, _, r in rows), float, len(rows))
-    return ts, ws, gradients, gaps
-
-
 def _model_merit(p: _Problem, X: np.ndarray, lin, delta: np.ndarray, mu: float) -> float:
     """The merit the linearized model predicts for the step ``delta``."""
     rows, eq_r, eq_J, eq_t = lin
@@ -428,7 +420,7 @@ def _model_merit(p: _Problem, X: np.ndarray, lin, delta: np.ndarray, mu: float) 
     Xn = X.copy()
     Xn[1:] += delta.reshape(T - 1, n)
     steps = np.vstack([np.zeros(n), delta.reshape(T - 1, n)])
-    ts, ws, gradients, gaps = _row_arrays(rows, n)
+    ts, ws, gradients, gaps = rows.ts, rows.ws, rows.gradients, rows.gaps
     # a waypoint's row (w = 0) at the last waypoint has no next one: its weight is zero
     move = (1 - ws)[:, None] * steps[ts] + ws[:, None] * steps[np.minimum(ts + 1, T - 1)]
     viol = float(np.maximum(-gaps - np.einsum("ij,ij->i", gradients, move), 0.0).sum())

@@ -89,7 +89,9 @@ def pick_problem(
     # the hand needs its margin, less what the optimizer itself tolerates
     room = options.collision.gripper_margin - options.sco.collision_tolerance
     # only the shapes near the object can touch the hand at its grasps
-    near = [s for s in shapes if _near(s, link_pose.translation, HAND_RANGE)]
+    hand_clearance = hand.against(
+        [s for s in shapes if _near(s, link_pose.translation, HAND_RANGE)]
+    )
 
     suits = place_suitability(scene, then_target)
 
@@ -97,7 +99,7 @@ def pick_problem(
         tcp = link_pose * g
         pre = tcp * pin.SE3(np.eye(3), np.array([0, 0, -APPROACH_DISTANCE]))
         # the tiers ask only whether the hand clears ``room``: nearer pairs decide
-        clear = min(hand.clearance(tcp, near, room)[0], hand.clearance(pre, near, room)[0])
+        clear = min(hand_clearance.clearance(tcp, room)[0], hand_clearance.clearance(pre, room)[0])
         tier = 0 if clear >= room else 1 if clear >= 0.0 else 2
         # a hand in collision at its grasp comes last even if it suits the next place: a can
         # in a drawer is taken from above (and regrasped on a support) for a cabinet
