@@ -236,18 +236,26 @@ class CollisionModel:
         of a body moves by J_v + J_w x p over the columns of the joints that support the body,
         so g = S_a (n^T J_v + (p_a x n)^T J_w) - S_b (n^T J_v + (p_b x n)^T J_w), S the
         supports' column masks (zero for the scene's shapes)."""
-        kin = self._update(at, jacobians=True)
+        if isinstance(at, Kinematics) and at.jacobians:
+            J = at.world_jacobian()  # raises if another configuration was computed since
+            data = self.vkc.kinematics_data
+        else:  # a configuration of its own (an interior sample): the scratch data's pass
+            data = self._scratch
+            pin.computeJointJacobians(
+                self.vkc.model, data, at.x if isinstance(at, Kinematics) else at
+            )
+            J = data.J
+        self.geometry.place(data)
         if candidates is None:
+            self._centres = self.geometry.centres()
             candidates = self._candidates(self.opts.check_range)
         candidates = np.asarray(candidates, dtype=int)
         self.geometry.compute(candidates)
-        near = candidates[
-            self.geometry.distances(candidates) <= self._margin[candidates] + self.opts.check_range
-        ]
+        near, distances, on_a, on_b, normals = self.geometry.witnesses(
+            candidates, self._margin[candidates] + self.opts.check_range
+        )
         if not len(near):
             return DistanceRows.empty(self.vkc.model.nv)
-        distances, on_a, on_b, normals = self.geometry.witnesses(near)
-        J = kin.world_jacobian()
         along = normals @ J[:3]
         gradients = self._support_a[near] * (along + _cross(on_a, normals) @ J[3:])
         gradients -= self._support_b[near] * (along + _cross(on_b, normals) @ J[3:])

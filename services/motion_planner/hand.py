@@ -116,6 +116,7 @@ class HandClearance:
             request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
         for k, shape in enumerate(scene):
             self.data.oMg[count + k] = shape.placement
+        self._results = list(self.data.distanceResults)  # proxies that read the results in place
 
     def clearance(self, tcp: pin.SE3, beyond: float = np.inf) -> tuple[float, str]:
         """Smallest signed distance (m) from the hand at world pose ``tcp`` to the scene, and
@@ -125,7 +126,7 @@ class HandClearance:
         for h, shape in enumerate(self.hand.shapes):
             self.data.oMg[h] = tcp * shape.in_tcp
         pin.computeDistances(self.geometry, self.data)
-        distances = [r.min_distance for r in self.data.distanceResults]
+        distances = [r.min_distance for r in self._results]
         k = int(np.argmin(distances))
         if distances[k] >= beyond:
             return float(beyond), ""

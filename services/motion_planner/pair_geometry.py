@@ -53,6 +53,9 @@ class PairGeometry:
             # pinocchio warm-starts GJK from the pair's last query; coal's default guess
             # makes a distance independent of what was asked before (plans repeat exactly)
             request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+        # the results' Python proxies, made once: they read the C++ results in place, at a
+        # sixth of the cost of indexing the vector anew on every read
+        self._results = list(self.data.distanceResults)
         count = len(geometry.geometryObjects)
         self._mask = np.zeros((count, count), dtype=bool)
 
@@ -77,25 +80,30 @@ class PairGeometry:
 
     def distance(self, pair: int) -> float:
         """Pair ``pair``'s signed distance (m) from the last :meth:`compute` that included it."""
-        return self.data.distanceResults[pair].min_distance
+        return self._results[pair].min_distance
 
     def distances(self, pairs: np.ndarray) -> np.ndarray:
         """The signed distances (m) of ``pairs`` from the last :meth:`compute` that included
         them."""
-        results = self.data.distanceResults
-        return np.array([results[int(i)].min_distance for i in pairs])
+        results = self._results
+        return np.array([results[i].min_distance for i in pairs.tolist()])
 
-    def witnesses(self, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Of ``pairs`` (k indices), from the last :meth:`compute` that included them: the
-        signed distances (k,) m, the witness points on a and on b (k, 3) in the world and the
-        unit normals from b towards a (k, 3), as :meth:`result` gives them one by one."""
-        results = [self.data.distanceResults[int(i)] for i in pairs]
+    def witnesses(
+        self, pairs: np.ndarray, within: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Of ``pairs`` (k indices), from the last :meth:`compute` that included them, those
+        whose signed distance is at most ``within`` (k,) m: their indices, distances (m), the
+        witness points on a and on b (world, m) and the unit normals from b towards a, as
+        :meth:`result` gives them one by one."""
+        results = [self._results[i] for i in pairs.tolist()]
         distances = np.array([r.min_distance for r in results])
+        keep = distances <= within
+        results = [r for r, k in zip(results, keep.tolist(), strict=True) if k]
         on_a = np.array([r.getNearestPoint1() for r in results]).reshape(-1, 3)
         on_b = np.array([r.getNearestPoint2() for r in results]).reshape(-1, 3)
         normals = -np.array([r.normal for r in results]).reshape(-1, 3)  # coal's: a to b
-        return distances, on_a, on_b, unit_normals(normals, on_a - on_b)
+        return pairs[keep], distances[keep], on_a, on_b, unit_normals(normals, on_a - on_b)
 
     def result(self, pair: int) -> DistanceResult:
         """Pair ``pair``'s distance with witness points and normal (from b towards a)."""
-        return distance_result(self.data.distanceResults[pair])
+        return distance_result(self._results[pair])
