@@ -72,9 +72,12 @@ def test_interior_samples_go_where_a_segment_might_cut_through_a_margin():
     step = problem.opts.sweep_step
     # pair 0 is 1 cm past its margin at both ends of that segment: the sweep may dip into it
     near = {1: {0: 0.03}, 2: {0: 0.03}}
+    near[1][2] = near[2][2] = 0.5  # pair 2 clears its margin by more than the sweep there
     samples = problem.interior_samples(X, near)
     k = min(int(np.ceil(0.2 / step)) - 1, problem.opts.max_interior)
-    assert samples == [(1, j / (k + 1)) for j in range(1, k + 1)]
+    assert [(t, w) for t, w, _ in samples] == [(1, j / (k + 1)) for j in range(1, k + 1)]
+    # the samples are there for pair 0 only: pair 2 is proven clear along the segment
+    assert all(pairs.tolist() == [0] for _, _, pairs in samples)
     # clear by more than the sweep: no samples; and none where nothing was near
     assert problem.interior_samples(X, {1: {1: 0.5}, 2: {1: 0.5}}) == []
     assert problem.interior_samples(X, {}) == []

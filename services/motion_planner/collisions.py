@@ -14,19 +14,17 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from services.core.robot_model import ROBOT_DOF
 from services.core.scene import CollisionShape
 from services.motion_planner.batch_kinematics import GeometryOrigins, UnsupportedJoint
 from services.motion_planner.broadphase import PairBounds
 from services.motion_planner.distance_rows import DistanceRow, DistanceRows
 from services.motion_planner.kinematics import Kinematics
+from services.motion_planner.lever_arms import lever_arms
 from services.motion_planner.pair_geometry import PairGeometry
 from services.motion_planner.vkc import Vkc
 
 __all__ = ["CollisionModel", "CollisionOptions", "DistanceRow", "DistanceRows"]
 
-ROTATION_LEVER = 1.6  # m: no point of the robot is farther than this from a joint axis
-OBJECT_LEVER = 1.0  # m: nor from the door's hinge
 
 GRIPPER_LINKS = frozenset({"gripper_link", "finger_left", "finger_right", "wrist_3_link"})
 ARM_LINKS = frozenset(
@@ -160,21 +158,21 @@ class CollisionModel:
     def _sweep_weights(self, support: np.ndarray) -> np.ndarray:
         """Per pair, w such that w . |dx| bounds how much the pair's distance can change.
 
-        A shape moves only with the joints that support it, each point at most its lever
-        arm (m per rad) from the joint's axis; two shapes on the chain move relative to each
-        other only with the joints that support one and not the other (a door held in the
-        hand moves with the hand).
+        A shape moves only with the joints that support it, each point at most its lever arm
+        (``lever_arms.py``) per unit of the joint; two shapes on the chain move relative to
+        each other only with the joints that support one and not the other (a door held in
+        the hand moves with the hand).
         """
-        v = self.vkc
-        model = v.model
-        lever = np.full(model.nv, ROTATION_LEVER)
-        lever[:2] = 1.0
-        lever[ROBOT_DOF:] = OBJECT_LEVER
-        w = np.zeros((len(self.pairs), model.nv))
+        levers = lever_arms(self.vkc.model, list(self.vkc.geom.geometryObjects))
+        w = np.zeros((len(self.pairs), self.vkc.model.nv))
         for i, pair in enumerate(self.pairs):
-            sa = support[pair.a]
-            w[i] = sa if pair.b < 0 else np.abs(sa - support[pair.b])
-        return w * lever
+            if pair.b < 0:
+                w[i] = levers[pair.a]
+            else:
+                only_a = (support[pair.a] > 0) & (support[pair.b] == 0)
+                only_b = (support[pair.b] > 0) & (support[pair.a] == 0)
+                w[i] = np.where(only_a, levers[pair.a], 0.0) + np.where(only_b, levers[pair.b], 0.0)
+        return w
 
     def pair_distances(self, x: np.ndarray, horizon: float) -> np.ndarray:
         """Signed distance (m) of every pair at ``x``; pairs surely beyond ``horizon`` get it."""

@@ -158,14 +158,16 @@ class _Problem:
 
     def interior_samples(
         self, X: np.ndarray, near: dict[int, dict[int, float]]
-    ) -> list[tuple[int, float]]:
+    ) -> list[tuple[int, float, np.ndarray]]:
         """Points inside the segments where conservative advancement cannot prove the
-        segment clear: continuous collision checking by sampling, so that a thin panel cannot
-        slip between two waypoints.
+        segment clear, (t, w, the pairs it cannot prove clear): continuous collision checking
+        by sampling, so that a thin panel cannot slip between two waypoints.
 
         ``near[t]`` maps the pairs found near waypoint t to their distance. Along a segment
         a pair's distance changes by at most w . |dx| (its sweep bound); when the ends do not
-        clear the margin by that much, the segment gets samples every ``sweep_step``.
+        clear the margin by that much, the segment gets samples every ``sweep_step``. The
+        other pairs stay outside their margins along the whole segment: the samples
+        linearize only the unproven ones (the merit still checks every pair there).
         """
         weights = self.collisions.sweep_weights
         margins = self.collisions.margins
@@ -189,7 +191,7 @@ class _Problem:
                     self.opts.max_interior,
                 )
             )
-            out += [(t, j / (k + 1)) for j in range(1, k + 1)]
+            out += [(t, j / (k + 1), idx[risky]) for j in range(1, k + 1)]
         return out
 
     def linearize(self, X: np.ndarray):
@@ -216,11 +218,10 @@ class _Problem:
                 eq_r.append(r)
                 eq_J.append(J)
                 eq_t.append(t)
-        self._interior = self.interior_samples(X, near)
-        points = [(1 - w) * X[t] + w * X[t + 1] for t, w in self._interior]
-        candidates = self.collisions.candidates_along(points, check_range)
-        for (t, w), point, near_point in zip(self._interior, points, candidates, strict=True):
-            found = self.collisions.rows(point, near_point)
+        samples = self.interior_samples(X, near)
+        self._interior = [(t, w) for t, w, _ in samples]
+        for t, w, unproven in samples:
+            found = self.collisions.rows((1 - w) * X[t] + w * X[t + 1], unproven)
             if t == 0:
                 found = found.with_margins(self.first_margins(X))
             parts.append((t, w, found.select(found.distances < found.margins + NEAR_RANGE)))
