@@ -59,10 +59,13 @@ def solve_ik(
     err = np.zeros(6)
     it = 0
     best, best_at = np.inf, 0
+    local = pin.ReferenceFrame.LOCAL
     for it in range(1, opts.max_iterations + 1):
-        pin.framesForwardKinematics(model, data, q)
-        current = data.oMf[frame_id]
-        err = pin.log6(current.actInv(target)).vector
+        # one forward pass gives the frame's pose and the joint Jacobians its own comes from
+        pin.computeJointJacobians(model, data, q)
+        current = pin.updateFramePlacement(model, data, frame_id)
+        offset = current.actInv(target)
+        err = pin.log6(offset).vector
         e = err[rows]
         pos_err = np.linalg.norm(err[:3][rows[:3]])
         rot_err = np.linalg.norm(err[3:][rows[3:]])
@@ -74,8 +77,7 @@ def solve_ik(
                 best, best_at = size, it
             elif it - best_at >= opts.stall_iterations:
                 break
-        J = pin.computeFrameJacobian(model, data, q, frame_id, pin.ReferenceFrame.LOCAL)
-        J = pin.Jlog6(current.actInv(target)) @ J  # derivative of the log error
+        J = pin.Jlog6(offset) @ pin.getFrameJacobian(model, data, frame_id, local)
         J = J[rows][:, active]
         JJt = J @ J.T + opts.damping * np.eye(J.shape[0])
         dq_active = J.T @ np.linalg.solve(JJt, e)

@@ -305,6 +305,22 @@ class CollisionModel:
         gap = self.geometry.distances(near) - self._margin[near]
         return float(min(self.opts.check_range, gap.min()))
 
+    def base_clearances(self, configurations: np.ndarray) -> np.ndarray:
+        """:meth:`base_clearance` at each of ``configurations`` (S x nq): the base spheres'
+        bounds of all in one evaluation, coal asked only where a bound is within range (most
+        sampled base placements are nowhere near anything)."""
+        configurations = np.asarray(configurations, dtype=float)
+        out = np.full(len(configurations), self.opts.check_range)
+        if not len(configurations):
+            return out
+        if self._origins is None:
+            return np.array([self.base_clearance(x) for x in configurations])
+        bounds = self._base_bounds.lower_bounds(self._origins(configurations))
+        reach = self._margin[self._base_pairs] + self.opts.check_range
+        for s in np.flatnonzero((bounds < reach).any(axis=1)):
+            out[s] = self.base_clearance(configurations[s])
+        return out
+
     def clearance(self, x: np.ndarray) -> tuple[float, str]:
         """Smallest (distance - margin) at ``x`` over pairs within range, and its pair."""
         worst, label = self.opts.check_range, ""

@@ -103,9 +103,9 @@ def base_placements(
         a, cone = p - arm_base(x_start)[:2], np.pi
     a = a / np.linalg.norm(a) if np.linalg.norm(a) > 1e-6 else np.array([1.0, 0.0])
     back = np.arctan2(-a[1], -a[0])
-    out = []
     x = x_start.copy()
     x[BASE_DOF:ROBOT_DOF] = ARM_POSTURES[0]
+    samples_x, scores = [], []
     for _ in range(samples):
         angle = back + rng.uniform(-cone, cone)
         radius = rng.uniform(*reach)
@@ -114,11 +114,12 @@ def base_placements(
         heading += rng.uniform(-heading_spread, heading_spread)
         center = mount - ARM_MOUNT_X * np.array([np.cos(heading), np.sin(heading)])
         x[:3] = [center[0], center[1], heading]
-        if collisions.base_clearance(x) < 0.0:
-            continue
+        samples_x.append(x.copy())
         travel = float(np.linalg.norm(center - x_start[:2]))
         turn = abs(_nearest_angle(heading, x_start[2]) - x_start[2])
-        out.append((travel + 0.3 * turn + 0.5 * abs(angle - back), x[:3].copy()))
+        scores.append(travel + 0.3 * turn + 0.5 * abs(angle - back))
+    clear = collisions.base_clearances(np.array(samples_x)) >= 0.0 if samples else []
+    out = [(score, b[:3]) for score, b, ok in zip(scores, samples_x, clear, strict=True) if ok]
     out.sort(key=lambda item: item[0])
     return [b for _, b in out[:keep]]
 
