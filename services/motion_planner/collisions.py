@@ -254,9 +254,13 @@ class CollisionModel:
         )
         if not len(near):
             return DistanceRows.empty(self.vkc.model.nv)
-        along = normals @ J[:3]
-        gradients = self._support_a[near] * (along + _cross(on_a, normals) @ J[3:])
-        gradients -= self._support_b[near] * (along + _cross(on_b, normals) @ J[3:])
+        gradients = np.hstack((normals, _cross(on_a, normals))) @ J
+        gradients *= self._support_a[near]
+        chain = np.flatnonzero(self._b[near] >= 0)  # pairs whose b moves too
+        if len(chain):
+            n_b = normals[chain]
+            of_b = np.hstack((n_b, _cross(on_b[chain], n_b))) @ J
+            gradients[chain] -= self._support_b[near[chain]] * of_b
         return DistanceRows(
             distances, gradients, self._margin[near], near, [self.pairs[i].label for i in near]
         )
