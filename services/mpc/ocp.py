@@ -227,16 +227,13 @@ class Ocp:
             "nx": [L.nx] * (L.N + 1),
             "nu": [L.nu] * L.N + [0],
             "ng": [0] * (L.N + 1),
-            # the interior point starts from a barrier parameter of 0.1, not HPIPM's 1e2 (the
-            # steps of a warm-started RTI are small), and stops at residuals of 1e-6: Fig. 5a's
-            # pick from 7 to 5 iterations (median), the crowd of eight's from 9 to 6, with the
-            # same nearest person and goal error (to 0.1 mm); the cost gap to converged Ipopt
-            # the same at its worst (pick 2.3e-3, place 1.04), its median on the pick 2.5e-4
-            # against 3.2e-5
+            # residuals of 1e-6 are enough for a step of the RTI (1e-8 before): Fig. 5a's
+            # pick from 7 to 6 interior-point iterations (median), the crowd of eight's from 9
+            # to 8. Starting the barrier at 0.1 instead of HPIPM's default took them to 5 and 6,
+            # but drove household encounter 8 into the wall (a knife-edge case: 1 cm clear)
             "hpipm": {
                 "mode": "speed_abs",
                 "iter_max": 50,
-                "mu0": 1e-1,
                 "res_g_max": 1e-6,
                 "res_b_max": 1e-6,
                 "res_d_max": 1e-6,
