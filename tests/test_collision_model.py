@@ -133,16 +133,12 @@ def test_no_point_of_a_shape_moves_faster_than_its_lever_arm(household, action):
     levers = lever_arms(vkc.model, shapes)
     rng = np.random.default_rng(5)
     # points on each shape's bounding sphere, in its own frame
-    offsets = [
-        bounding_radius(g.geometry) * _unit_rows(rng.normal(size=(6, 3))) for g in shapes
-    ]
+    offsets = [bounding_radius(g.geometry) * _unit_rows(rng.normal(size=(6, 3))) for g in shapes]
     h, fastest = 1e-5, 0.0
 
     def points(x: np.ndarray) -> list[np.ndarray]:
         vkc.kinematics(x)
-        return [
-            offsets[g] @ m.rotation.T + m.translation for g, m in enumerate(vkc.geom_data.oMg)
-        ]
+        return [offsets[g] @ m.rotation.T + m.translation for g, m in enumerate(vkc.geom_data.oMg)]
 
     for x in configurations:
         for k in range(vkc.nq):
