@@ -140,6 +140,8 @@ class _Problem:
         # interior samples (t, s) of segments near obstacles, as last linearized
         self._interior: list[tuple[int, float]] = [(t, 0.5) for t in range(T - 1)]
         self._first_margins: np.ndarray | None = None  # see first_margins
+        # the last linearization's reduced coordinates, shared by the QPs of its trust radii
+        self._reduced: tuple[object, _Reduced] | None = None
         self.terms: list[tuple[int, FrameGoal | JointGoal]] = []
         for term in goals.final:
             self.terms.append((T - 1, term))
@@ -319,6 +321,29 @@ def _null_space(eq_r, eq_J, eq_t, T: int, n: int) -> tuple[np.ndarray, np.ndarra
     return P, B
 
 
+@dataclass(frozen=True)
+class _Reduced:
+    """A linearization's reduced coordinates delta = P + B z (``B_sparse``: B as CSR) and the
+    cost in them: its Hessian B'HB (plus the proximal term) and gradient at z = 0 (the QPs of
+    one linearization differ only in their trust radius and the rows it keeps)."""
+
+    P: np.ndarray
+    B: np.ndarray
+    B_sparse: sp.csr_matrix
+    hessian: np.ndarray
+    gradient: np.ndarray
+
+    @staticmethod
+    def of(p: _Problem, X: np.ndarray, lin) -> _Reduced:
+        _, eq_r, eq_J, eq_t = lin
+        P, B = _null_space(eq_r, eq_J, eq_t, p.T, p.n)
+        Bs = sp.csr_matrix(B)
+        # a small proximal term keeps the QP strictly convex (the door's q_O costs nothing)
+        # and the solver's iterations few
+        hessian = (Bs.T @ (p.H_sparse @ Bs)).toarray() + p.opts.proximal_weight * np.eye(B.shape[1])
+        return _Reduced(P, B, Bs, hessian, B.T @ (p.H @ P + p.cost_gradient(X)))
+
+
 def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple[QpProblem, dict]:
     """The convex sub-problem in reduced coordinates: delta = P + B z, and slacks.
 
@@ -328,11 +353,13 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     distance row touches one or two waypoints, B is block diagonal, the cost is banded): the
     dense products B'HB and GB were a third of a cabinet place's build time.
     """
-    rows, eq_r, eq_J, eq_t = lin
+    rows = lin[0]
     n, T = p.n, p.T
     N = (T - 1) * n
-    P, B = _null_space(eq_r, eq_J, eq_t, T, n)
-    Bs = sp.csr_matrix(B)
+    if p._reduced is None or p._reduced[0] is not lin:
+        p._reduced = (lin, _Reduced.of(p, X, lin))
+    reduced = p._reduced[1]
+    P, B, Bs = reduced.P, reduced.B, reduced.B_sparse
     Z = B.shape[1]
     reach = min(trust, p.opts.row_range)
     all_ts, all_ws, gradients, gaps = rows.ts, rows.ws, rows.gradients, rows.gaps
@@ -401,11 +428,9 @@ def _build_qp(p: _Problem, X: np.ndarray, lin, mu: float, trust: float) -> tuple
     m = len(slack_of)
     nz = Z + m
     H = np.zeros((nz, nz))
-    # a small proximal term keeps the QP strictly convex (the door's q_O costs nothing) and
-    # the solver's iterations few
-    H[:Z, :Z] = (Bs.T @ (p.H_sparse @ Bs)).toarray() + p.opts.proximal_weight * np.eye(Z)
+    H[:Z, :Z] = reduced.hessian
     H[Z:, Z:] = p.opts.slack_regularization * np.eye(m)
-    g = np.concatenate([B.T @ (p.H @ P + p.cost_gradient(X)), np.full(m, mu)])
+    g = np.concatenate([reduced.gradient, np.full(m, mu)])
     slacks = sp.csr_matrix((np.ones(m), (slack_of, np.arange(m))), shape=(n_rows, m))
     C = sp.hstack([G @ Bs, slacks], format="csc")
     lb = np.concatenate([np.full(Z, -trust), np.zeros(m)])
