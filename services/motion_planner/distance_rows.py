@@ -44,6 +44,7 @@ class DistanceRows:
 
     @staticmethod
     def empty(nv: int) -> DistanceRows:
+        """No rows (of a chain with ``nv`` coordinates)."""
         return DistanceRows(np.zeros(0), np.zeros((0, nv)), np.zeros(0), np.zeros(0, int), ())
 
     def __len__(self) -> int:
