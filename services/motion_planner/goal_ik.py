@@ -201,6 +201,9 @@ def find_goal(
         if not res.success:
             continue
         x_goal = res.q
+        at_goal = collisions.clearance(x_goal)
+        if at_goal[0] < 0 and best is not None and at_goal[0] <= best.clearance:
+            continue  # in collision at its goal, and no better than the best so far
         x_pre = x_goal
         if pre is not None:
             pre_res = solve_ik(
@@ -216,7 +219,7 @@ def find_goal(
             if not pre_res.success:
                 continue
             x_pre = pre_res.q
-        clearance, label = min(collisions.clearance(x_goal), collisions.clearance(x_pre))
+        clearance, label = min(at_goal, collisions.clearance(x_pre))
         candidate = GoalConfig(x_goal, x_pre, clearance, label)
         if clearance >= 0:
             return candidate
