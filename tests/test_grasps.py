@@ -103,6 +103,38 @@ def test_a_low_side_grasp_over_a_tables_centre_has_no_room_and_one_at_its_edge_h
     assert hand.clearance(tilted, shapes)[0] > 0.01  # tilted down, the wrist rises over it
 
 
+def test_the_hands_clearance_is_the_nearest_of_coals_answers_for_every_pair(hand):
+    """``HandClearance`` (every pair in one pinocchio call) against coal asked pair by pair:
+    at random TCP poses around the tea table, the nearest distance and its pair, and
+    ``beyond`` where nothing is nearer."""
+    scene = load_scene("household")
+    table = scene.object("tea_table")
+    shapes = table.shapes(table.pose, {}) + scene.object("tea_can").shapes(
+        scene.object("tea_can").pose, {}
+    )
+    clearance = hand.against(shapes)
+    rng = np.random.default_rng(2)
+    centre = table.pose.translation + np.array([0.0, 0.0, table.support.height])
+    near = 0
+    for _ in range(60):
+        tcp = pin.SE3(
+            pin.exp3(rng.normal(size=3)), centre + rng.uniform([-0.6, -0.6, -0.2], [0.6, 0.6, 0.4])
+        )
+        expected = min(
+            (
+                pair_distance(h.shape, tcp * h.in_tcp, s.shape, s.placement).distance,
+                f"{h.link}|{s.owner}/{s.link}",
+            )
+            for h in hand.shapes
+            for s in shapes
+        )
+        value, label = clearance.clearance(tcp)
+        assert value == pytest.approx(expected[0], abs=1e-6) and label == expected[1]
+        assert clearance.clearance(tcp, beyond=expected[0] - 1e-3) == (expected[0] - 1e-3, "")
+        near += expected[0] < 0.05
+    assert near > 5  # poses in and near contact, not only far ones
+
+
 def test_the_reachability_map_agrees_with_ik_and_is_shorter_from_above_a_desk(robot):
     reach = ReachabilityMap(robot)
     side = reach.reachable(0.0, 0.8)

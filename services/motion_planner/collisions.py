@@ -128,8 +128,7 @@ class CollisionModel:
             [g.geometry for g in vkc.geom.geometryObjects],
             scene,
         )
-        self._joint = [g.parentJoint for g in vkc.geom.geometryObjects]
-        self._centres = np.zeros((len(self._joint), 3))
+        self._centres = np.zeros((len(vkc.geom.geometryObjects), 3))
         # the forward passes of batch queries: the chain's own data holds its Kinematics
         self._scratch = vkc.model.createData()
         try:  # the broadphase's centres along a trajectory, in one numpy pass

@@ -59,7 +59,6 @@ class HandModel:
         if not any(s.link == SWEPT_LINK for s in shapes):
             raise ValueError(f"{robot.urdf}: no {SWEPT_LINK} collision shape for the hand model")
         self.shapes = tuple(shapes)
-        self._radii = [bounding_radius(s.shape) for s in shapes]
         body = next(s for s in shapes if s.link == "gripper_link")
         if not isinstance(body.shape, coal.Box):
             raise ValueError(f"{robot.urdf}: the gripper body must be a box")
