@@ -105,11 +105,10 @@ def test_distances_rows_and_penalty_are_coals_on_every_pair_within_range(househo
             np.testing.assert_allclose(r.gradient, numeric, rtol=2e-2, atol=5e-3, err_msg=r.label)
             checked_rows += 1
     assert checked_rows > 10 and in_contact > 5  # the sample reaches contact and range
-    # the base placements' batch: the bounds of all, coal where one is within range
-    np.testing.assert_array_equal(
-        model.base_clearances(np.array(configurations)),
-        [model.base_clearance(x) for x in configurations],
-    )
+    # the base placements' batch: the bounds of all, coal only where they cannot decide
+    clear = [model.base_clearance(x) >= 0.0 for x in configurations]
+    np.testing.assert_array_equal(model.base_clear(np.array(configurations)), clear)
+    assert 0 < sum(clear) < len(clear)  # clear and blocked placements both
     # the batch gives what one configuration at a time gives (to GJK's tolerance: its guesses
     # are warm-started from the pair's last query)
     np.testing.assert_allclose(

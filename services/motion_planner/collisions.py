@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import coal
 import numpy as np
 import pinocchio as pin
 
@@ -127,6 +128,10 @@ class CollisionModel:
             self._b[self._base_pairs],
             [g.geometry for g in vkc.geom.geometryObjects],
             scene,
+        )
+        # whose bound is exact: the base spheres against the scene's boxes
+        self._base_exact = np.array(
+            [isinstance(scene[-1 - b].shape, coal.Box) for b in self._b[self._base_pairs]], bool
         )
         self._centres = np.zeros((len(vkc.geom.geometryObjects), 3))
         # the forward passes of batch queries: the chain's own data holds its Kinematics
@@ -308,20 +313,23 @@ class CollisionModel:
         gap = self.geometry.distances(near) - self._margin[near]
         return float(min(self.opts.check_range, gap.min()))
 
-    def base_clearances(self, configurations: np.ndarray) -> np.ndarray:
-        """:meth:`base_clearance` at each of ``configurations`` (S x nq): the base spheres'
-        bounds of all in one evaluation, coal asked only where a bound is within range (most
-        sampled base placements are nowhere near anything)."""
+    def base_clear(self, configurations: np.ndarray) -> np.ndarray:
+        """Whether the base spheres clear the scene by their margins (:meth:`base_clearance`
+        >= 0) at each of ``configurations`` (S x nq): the base spheres' bounds of all in one
+        evaluation. A box's bound is its exact distance outside it and below any margin inside
+        it, so it decides on its own; coal is asked only where nothing but another shape's
+        bound (a lower bound) is inside its margin."""
         configurations = np.asarray(configurations, dtype=float)
-        out = np.full(len(configurations), self.opts.check_range)
-        if not len(configurations):
-            return out
         if self._origins is None:
-            return np.array([self.base_clearance(x) for x in configurations])
-        bounds = self._base_bounds.lower_bounds(self._origins(configurations))
-        reach = self._margin[self._base_pairs] + self.opts.check_range
-        for s in np.flatnonzero((bounds < reach).any(axis=1)):
-            out[s] = self.base_clearance(configurations[s])
+            return np.array([self.base_clearance(x) >= 0.0 for x in configurations], bool)
+        bounds = self._base_bounds.lower_bounds(self._origins(configurations)).reshape(
+            len(configurations), -1
+        )
+        short = bounds < self._margin[self._base_pairs]
+        out = ~short.any(axis=1)
+        by_box = (short & self._base_exact).any(axis=1)
+        for s in np.flatnonzero(~out & ~by_box):
+            out[s] = self.base_clearance(configurations[s]) >= 0.0
         return out
 
     def clearance(self, x: np.ndarray) -> tuple[float, str]:

@@ -118,7 +118,7 @@ def base_placements(
         travel = float(np.linalg.norm(center - x_start[:2]))
         turn = abs(_nearest_angle(heading, x_start[2]) - x_start[2])
         scores.append(travel + 0.3 * turn + 0.5 * abs(angle - back))
-    clear = collisions.base_clearances(np.array(samples_x)) >= 0.0 if samples else []
+    clear = collisions.base_clear(np.array(samples_x)) if samples else []
     out = [(score, b[:3]) for score, b, ok in zip(scores, samples_x, clear, strict=True) if ok]
     out.sort(key=lambda item: item[0])
     return [b for _, b in out[:keep]]
