@@ -10,7 +10,8 @@ import pytest
 
 from services.core.robot_model import load_robot
 from services.motion_planner.goals import FrameGoal, GoalSet, residual, residual_and_jacobian
-from services.motion_planner.sco import ScoOptions, _null_space, _Problem
+from services.motion_planner.sco import ScoOptions, _Problem
+from services.motion_planner.sco_qp import null_space
 from services.motion_planner.vkc import build_vkc
 
 
@@ -22,7 +23,7 @@ def test_the_null_space_parametrization_satisfies_the_linearized_terms_for_any_z
         eq_r.append(rng.normal(size=rows))
         eq_J.append(rng.normal(size=(rows, n)))
         eq_t.append(t)
-    P, B = _null_space(eq_r, eq_J, eq_t, T, n)
+    P, B = null_space(eq_r, eq_J, eq_t, T, n)
     assert B.shape == ((T - 1) * n, 2 * n + (n - 6) + (n - 8))  # free directions only
     for _ in range(5):
         delta = P + B @ rng.normal(size=B.shape[1])
@@ -104,7 +105,7 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
     from services.motion_planner.distance_rows import DistanceRow, TrajectoryRows
     from services.motion_planner.goals import residual_and_jacobian
     from services.motion_planner.qp import make_solver
-    from services.motion_planner.sco import _build_qp
+    from services.motion_planner.sco_qp import build_qp
 
     problem, vkc, x_goal, _ = _pick_problem()
     T = problem.T
@@ -119,19 +120,19 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
     # d grows with the TCP's x: P (which brings x back by r[0]) takes the row inside
     row = DistanceRow(margin + 1e-6, J[0].copy(), margin, "gripper_link|tea_can/tea_can", 0)
     lin = (TrajectoryRows.of([(T - 1, 0.0, row)], problem.n), [r], [J], [T - 1])
-    qp, info = _build_qp(problem, X, lin, mu=20.0, trust=0.3)
+    qp, info = build_qp(problem, X, lin, mu=20.0, trust=0.3)
     assert info["m"] == 1  # the row has its slack
     for solver in ("proxsuite", "osqp"):
         assert make_solver(solver).solve(qp, None).ok, solver
 
 
 def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
-    """``_build_qp`` assembles its rows sparse: for random z, each distance row of the QP is
+    """``build_qp`` assembles its rows sparse: for random z, each distance row of the QP is
     (1 - w) grad . delta_t + w grad . delta_{t+1} with delta = P + B z (x_0 fixed), its
     bound margin - distance less that at delta = 0, and each slack enters only its own row;
-    ``_model_merit`` (vectorized) is the same model's merit, row by row."""
+    ``model_merit`` (vectorized) is the same model's merit, row by row."""
     from services.motion_planner.distance_rows import DistanceRow, TrajectoryRows
-    from services.motion_planner.sco import _build_qp, _model_merit
+    from services.motion_planner.sco_qp import build_qp, model_merit
 
     problem, vkc, x_goal, _ = _pick_problem(T=6)
     T, n = problem.T, problem.n
@@ -147,7 +148,7 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
         for k, (t, w, d) in enumerate(spec)
     ]
     lin = (TrajectoryRows.of(rows, n), [r], [J], [T - 1])
-    qp, info = _build_qp(problem, X, lin, mu=20.0, trust=0.3)
+    qp, info = build_qp(problem, X, lin, mu=20.0, trust=0.3)
     P, B, Z = info["P"], info["B"], info["B"].shape[1]
     assert info["rows"] == len(rows) and info["m"] >= 2  # the two violated rows have slacks
     C = qp.C.toarray()
@@ -174,6 +175,6 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
         Xn = X + step
         goal = float(np.abs(r + J @ step[-1]).sum())
         expected = problem.cost(Xn) + 20.0 * (shortfall + problem.step_violation(Xn) + goal)
-        assert _model_merit(problem, X, lin, step[1:].ravel(), 20.0) == pytest.approx(expected)
+        assert model_merit(problem, X, lin, step[1:].ravel(), 20.0) == pytest.approx(expected)
     slacks = C[:, Z:]
     assert np.all(slacks.sum(axis=0) == 1) and set(np.flatnonzero(slacks.sum(axis=1))) >= {2, 4}
