@@ -185,18 +185,12 @@ class CollisionModel:
             out[i] = min(horizon, self.geometry.distance(int(i)))
         return out
 
-    def _update(self, at: np.ndarray | Kinematics, jacobians: bool) -> Kinematics:
-        """The chain's kinematics at ``at`` (computed unless given), the pair geometry placed
-        there, and the broadphase's centres."""
-        if isinstance(at, Kinematics) and (at.jacobians or not jacobians):
-            kin = at
-            kin.geometry_data()  # raises if another configuration was computed since
-        else:
-            x = at.x if isinstance(at, Kinematics) else at
-            kin = self.vkc.kinematics(x, jacobians)
-        self.geometry.place(self.vkc.kinematics_data)
+    def _update(self, x: np.ndarray) -> None:
+        """The pair geometry placed at configuration ``x`` (on the scratch data: the chain's own
+        holds its latest Kinematics), and the broadphase's centres."""
+        pin.forwardKinematics(self.vkc.model, self._scratch, x)
+        self.geometry.place(self._scratch)
         self._centres = self.geometry.centres()
-        return kin
 
     def _candidates(self, extra: float) -> np.ndarray:
         """Pairs whose lower bound on distance is below margin + ``extra`` at the last update."""
@@ -204,7 +198,7 @@ class CollisionModel:
 
     def _near(self, x: np.ndarray, extra: float) -> np.ndarray:
         """The pairs whose bound at ``x`` is below margin + ``extra``, their distances computed."""
-        self._update(x, jacobians=False)
+        self._update(x)
         near = self._candidates(extra)
         self.geometry.compute(near)
         return near
@@ -303,7 +297,7 @@ class CollisionModel:
         """Smallest (distance - margin) of the base spheres to the scene at ``x`` (m), up to
         ``check_range``. Only those pairs are bounded and asked of coal: a base placement is
         tested before the arm is placed, a hundred times per goal."""
-        self._update(x, jacobians=False)
+        self._update(x)
         pairs = self._base_pairs
         margin = self._margin[pairs]
         near = pairs[self._base_bounds.lower_bounds(self._centres) < margin + self.opts.check_range]
