@@ -14,11 +14,13 @@ PYTEST_ARGS ?=
 
 .PHONY: install demo test test-full test-netns bench bench-full up down lint format schemas lock clean
 
-$(STAMP): pyproject.toml setup.py constraints.txt
+# BLASFEO for this CPU's AVX2 under the MPC's HPIPM (services/mpc/blasfeo.py; about 45 s once)
+$(STAMP): pyproject.toml setup.py constraints.txt third_party/blasfeo/sources.txt
 	@test -n "$(PYTHON_BIN)" || { echo "needs $(PYTHON) (on PATH or under pyenv)"; exit 1; }
 	@test -x $(PY) || $(PYTHON_BIN) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -c constraints.txt -e ".[dev]"
+	$(PY) -m services.mpc.blasfeo build third_party/blasfeo
 	@touch $(STAMP)
 
 install: $(STAMP)

@@ -16,12 +16,16 @@ RUN sh deploy/install.sh wheel /src /dist
 FROM python:3.11-slim
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1
-# gcc compiles the MPC's linearization once (cached under SMMP_CACHE_DIR)
+# gcc compiles the MPC's linearization once (cached under SMMP_CACHE_DIR), and BLASFEO
 RUN apt-get update && apt-get install -y --no-install-recommends gcc libc6-dev \
     && rm -rf /var/lib/apt/lists/*
 COPY --from=wheel /dist /dist
 COPY --from=wheel /src/constraints.txt /src/deploy/install.sh /tmp/
 RUN sh /tmp/install.sh install /dist /tmp/constraints.txt && rm -rf /dist
+# BLASFEO's AVX2 kernels under the MPC's HPIPM, where the build host has them (the services
+# check the CPU they run on before using them: services/mpc/blasfeo.py)
+COPY third_party/blasfeo /tmp/blasfeo
+RUN sh /tmp/install.sh blasfeo /tmp/blasfeo && rm -rf /tmp/blasfeo
 RUN useradd --create-home --uid 1000 smmp && mkdir -p /data /cache \
     && chown smmp:smmp /data /cache
 USER smmp

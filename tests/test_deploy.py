@@ -74,6 +74,10 @@ def test_the_healthcheck_sees_a_wedged_loop_behind_a_live_token(spawn, client):
 def test_the_image_installs_the_wheel_from_the_lock_and_runs_as_its_own_user():
     dockerfile = (REPO_ROOT / "deploy" / "Dockerfile").read_text()
     assert "sh deploy/install.sh wheel" in dockerfile and "install.sh install" in dockerfile
+    # BLASFEO's AVX2 build under the MPC's HPIPM, from the vendored source the image copies
+    assert "install.sh blasfeo /tmp/blasfeo" in dockerfile
+    assert "COPY third_party/blasfeo /tmp/blasfeo" in dockerfile
+    assert (REPO_ROOT / "third_party" / "blasfeo" / "sources.txt").is_file()
     assert "constraints.txt" in dockerfile and "USER smmp" in dockerfile
     assert "COPY tests" not in dockerfile and "WORKDIR /app" not in dockerfile
     ignored = (REPO_ROOT / ".dockerignore").read_text().split()

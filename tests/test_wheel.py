@@ -22,6 +22,7 @@ import pytest
 
 from services.client import Client
 from services.launcher import free_endpoint
+from services.mpc import blasfeo
 from tests import REPO_ROOT
 from tests.conftest import wait_for
 
@@ -187,3 +188,15 @@ def test_a_goal_through_the_installed_cli(installed, installed_stack):
     assert not list(site.glob("**/*.mcap")) and not (site / ".cache").exists()
     assert list((installed.root / "data" / "goals" / "household").glob("*.json"))
     assert list((installed.root / "cache" / "mpc").glob("*.so"))
+
+
+@pytest.mark.full
+@pytest.mark.skipif(not blasfeo.cpu_can_run(), reason="this CPU lacks AVX2 or FMA")
+def test_the_image_step_builds_blasfeo_for_the_installed_package(installed):
+    source = REPO_ROOT / "third_party" / "blasfeo"
+    built = installed.run("sh", str(INSTALL), "blasfeo", str(source), timeout=900)
+    assert built.returncode == 0, built.stdout[-2000:] + built.stderr[-3000:]
+    assert (installed.venv / "lib" / "smmp" / blasfeo.SONAME).is_file()
+    status = installed.run(installed.bin("python"), "-m", "services.mpc.blasfeo", "status")
+    assert status.returncode == 0, status.stderr
+    assert "BLASFEO: avx2" in status.stdout and str(installed.venv) in status.stdout

@@ -26,6 +26,7 @@ import casadi as ca
 import numpy as np
 
 from services.core.robot_model import BASE_DOF, ROBOT_DOF, RobotModel
+from services.mpc import blasfeo
 from services.mpc.kinematics import sphere_function
 from services.mpc.options import MpcOptions
 from services.mpc.terms import OcpTerm, StageSymbols, terms_for
@@ -218,7 +219,9 @@ class Ocp:
         return self.qp_data  # no compiler: the same function, interpreted
 
     def qp_solver(self, data: ca.Function) -> ca.Function:
-        """HPIPM, through casadi's ``conic``, with the OCP's stage structure."""
+        """HPIPM, through casadi's ``conic``, with the OCP's stage structure (on the AVX2
+        BLASFEO where it is installed: :mod:`services.mpc.blasfeo`)."""
+        blasfeo.load()
         L = self.layout
         H = data.sparsity_out(0)
         A = data.sparsity_out(2)
