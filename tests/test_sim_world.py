@@ -371,6 +371,9 @@ def test_the_contact_check_finds_what_checking_every_pair_finds(scene_name):
         q[2] = rng.uniform(-np.pi, np.pi)
         q[3:] = rng.uniform(lo, hi)
         held = frozenset({"tea_can"}) if rng.random() < 0.3 else frozenset()
+        # the steps between control ticks ask for the contacts only (asked first: the same
+        # inputs asked with the nearest distance are then checked afresh)
+        quick, deepest = checker.check(q, world.shapes(), [], held, nearest=False)
         contacts, smallest = checker.check(q, world.shapes(), [], held)
         gdata = world.robot.update_geometry(q)
         expected, nearest = set(), checker.horizon
@@ -385,8 +388,33 @@ def test_the_contact_check_finds_what_checking_every_pair_finds(scene_name):
                     expected.add((link, f"{shape.owner}/{shape.link}"))
         assert {(c.a, c.b) for c in contacts} == expected
         assert smallest == pytest.approx(nearest, abs=1e-9)
+        assert quick == contacts
+        if expected:  # the deepest contact is then the nearest pair
+            assert deepest == pytest.approx(nearest, abs=1e-9)
         touching += bool(expected)
     assert touching >= 3, "the sample should include configurations in contact"
+
+
+def test_a_person_touching_a_sphere_is_found_between_control_ticks(scene):
+    """Asked for the contacts only, the check finds every sphere a person touches, and the
+    deepest is the nearest pair; the nearest distance is asked for on its own."""
+    world = World(scene)
+    centres, radii = world.robot.sphere_centers(world.q), world.robot.sphere_radii
+    assert np.all((centres[:, 2] > 0.0) & (centres[:, 2] < 1.7))  # all beside the cylinder
+    seen = set()
+    for gap in (-0.01, 0.6):
+        xy = centres[0, :2] + [0.0, -(radii[0] + 0.2 + gap)]
+        gaps = np.linalg.norm(centres[:, :2] - xy, axis=1) - radii - 0.2
+        found, deepest = world.contacts.check(world.q, [], [("p", xy, 0.2, 1.7)], nearest=False)
+        assert {c.a for c in found} == {
+            f"{world.robot.spheres[k].link}#{k}" for k in np.flatnonzero(gaps < -0.003)
+        }
+        if found:
+            assert deepest == pytest.approx(gaps.min(), abs=1e-6)
+        nearest = world.contacts.check(world.q, [], [("p", xy, 0.2, 1.7)])[1]
+        assert nearest == pytest.approx(min(gaps.min(), world.contacts.horizon), abs=1e-6)
+        seen.add(bool(found))
+    assert seen == {True, False}
 
 
 def test_an_unchanged_world_is_not_checked_again(scene, monkeypatch):
@@ -405,3 +433,32 @@ def test_an_unchanged_world_is_not_checked_again(scene, monkeypatch):
     world.step(0.005)
     world.step(0.005)
     assert calls, "a moving robot is checked"
+
+
+@pytest.mark.parametrize("scene_name", ["household", "kitchen", "studio"])
+def test_the_broadphase_bounds_are_coals_distances_for_boxes_and_cylinders(scene_name):
+    """Outside a box or a cylinder the bound is the exact distance (inside it, 0); for any
+    other shape it is below the exact distance. Points all over the room and near each shape."""
+    import coal
+
+    from services.core.collision import coal_distance, distance_lower_bounds, to_coal
+
+    shapes = World(load_scene(scene_name)).shapes()
+    rng = np.random.default_rng(3)
+    near = [s.placement.translation + rng.normal(0.0, 0.3, (20, 3)) for s in shapes]
+    points = np.vstack([rng.uniform([-1, -1, 0], [6, 5, 2], (100, 3)), *near])
+    bounds = distance_lower_bounds(points, shapes)
+    point = coal.Sphere(1e-9)
+    kinds = set()
+    for k, shape in enumerate(shapes):
+        kind = type(shape.shape)
+        kinds.add(kind)
+        for p, at in enumerate(points):
+            exact = coal_distance(
+                point, to_coal(pin.SE3(np.eye(3), at)), shape.shape, to_coal(shape.placement)
+            ).distance
+            if kind in (coal.Box, coal.Cylinder):
+                assert bounds[k, p] == pytest.approx(max(exact, 0.0), abs=1e-6), (k, p)
+            else:
+                assert bounds[k, p] <= exact + 1e-9, (k, p)
+    assert {coal.Box, coal.Cylinder} <= kinds

@@ -111,22 +111,35 @@ def pair_distance(
 
 def distance_lower_bounds(points: np.ndarray, shapes: Sequence[CollisionShape]) -> np.ndarray:
     """Lower bounds (m) of the distance from each point to each shape, shapes x points: exact
-    for a box or a cylinder, the shape's bounding sphere's for anything else."""
+    for a box or a cylinder, the shape's bounding sphere's for anything else. All shapes of a
+    kind at once (the simulator asks it for ~20 shapes x 11 links every 5 ms step: a shape at
+    a time took 0.17 ms of a 0.46 ms step)."""
     out = np.empty((len(shapes), len(points)))
     if not shapes:
         return out
     origins = np.array([s.placement.translation for s in shapes])
     rotations = np.array([s.placement.rotation for s in shapes])
-    local = np.einsum("sji,spj->spi", rotations, points[None, :, :] - origins[:, None, :])
+    local = np.matmul(points[None, :, :] - origins[:, None, :], rotations)  # R^T (p - o)
+    boxes, halves, cylinders, dims, others, radii = [], [], [], [], [], []
     for k, shape in enumerate(shapes):
         geometry = shape.shape
         if isinstance(geometry, coal.Box):
-            outside = np.maximum(np.abs(local[k]) - geometry.halfSide, 0.0)
-            out[k] = np.sqrt(np.einsum("pi,pi->p", outside, outside))
+            boxes.append(k)
+            halves.append(geometry.halfSide)
         elif isinstance(geometry, coal.Cylinder):
-            radial = np.maximum(np.hypot(local[k, :, 0], local[k, :, 1]) - geometry.radius, 0)
-            axial = np.maximum(np.abs(local[k, :, 2]) - geometry.halfLength, 0.0)
-            out[k] = np.hypot(radial, axial)
+            cylinders.append(k)
+            dims.append((geometry.radius, geometry.halfLength))
         else:
-            out[k] = np.linalg.norm(local[k], axis=1) - bounding_radius(geometry)
+            others.append(k)
+            radii.append(bounding_radius(geometry))
+    if boxes:
+        outside = np.maximum(np.abs(local[boxes]) - np.array(halves)[:, None, :], 0.0)
+        out[boxes] = np.sqrt(np.einsum("spi,spi->sp", outside, outside))
+    if cylinders:
+        at, size = local[cylinders], np.array(dims)
+        radial = np.maximum(np.hypot(at[..., 0], at[..., 1]) - size[:, :1], 0.0)
+        axial = np.maximum(np.abs(at[..., 2]) - size[:, 1:], 0.0)
+        out[cylinders] = np.hypot(radial, axial)
+    if others:
+        out[others] = np.linalg.norm(local[others], axis=2) - np.array(radii)[:, None]
     return out

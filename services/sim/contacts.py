@@ -41,7 +41,7 @@ class ContactChecker:
         self._radius = np.array([bounding_radius(g.geometry) for g in robot.geom.geometryObjects])
         self._sphere_shapes = [coal.Sphere(s.radius) for s in robot.spheres]
         self._cyl_cache: dict[tuple[float, float], coal.Cylinder] = {}
-        self._last: tuple[tuple, list[ContactPair], float] | None = None
+        self._last: tuple[tuple, list[ContactPair], float, bool] | None = None
 
     def _cylinder(self, radius: float, height: float) -> coal.Cylinder:
         key = (radius, height)
@@ -55,11 +55,16 @@ class ContactChecker:
         shapes: list[CollisionShape],
         pedestrians: list[tuple[str, np.ndarray, float, float]],
         ignore_for_gripper: frozenset[str] = frozenset(),
+        nearest: bool = True,
     ) -> tuple[list[ContactPair], float]:
         """Contacts and the smallest distance found (capped at ``horizon``).
 
         ``shapes`` are the scene's shapes in the world; ``pedestrians`` are (id, xy, r, h);
         ``ignore_for_gripper`` names objects the gripper may touch (what it holds).
+        ``nearest=False``: the contacts only, and the smallest distance only where there is a
+        contact (the deepest's, which is then the smallest of all pairs); else ``horizon``.
+        Only pairs whose bound is below ``threshold`` go to coal: the simulator asks for the
+        nearest distance at control ticks, and these steps between them cost a third as much.
 
         The answer is exact, and most pairs are never given to coal: each pair's distance has a
         cheap lower bound (the link's bounding sphere against the shape's box, cylinder or
@@ -69,17 +74,18 @@ class ContactChecker:
         (the robot waiting for a plan) gets the last answer.
         """
         inputs = self._inputs(q, shapes, pedestrians, ignore_for_gripper)
-        if self._last is not None and self._last[0] == inputs:
+        if self._last is not None and self._last[0] == inputs and (self._last[3] or not nearest):
             return list(self._last[1]), self._last[2]
         contacts: list[tuple[tuple[int, int], ContactPair]] = []
         smallest = self.horizon
+        reach = self.horizon if nearest else self.threshold  # bounds past it are not computed
         if pedestrians:
-            smallest = self._pedestrians(q, pedestrians, contacts, smallest)
+            smallest = self._pedestrians(q, pedestrians, contacts, smallest, reach)
         gdata = self.robot.update_geometry(q)
         centers = np.array([gdata.oMg[i].translation for i in range(len(self._link_of))])
         bounds = distance_lower_bounds(centers, shapes) - self._radius  # (shapes, links)
         candidates = []
-        for s, i in zip(*np.nonzero(bounds < self.horizon), strict=True):
+        for s, i in zip(*np.nonzero(bounds < reach), strict=True):
             if shapes[s].owner in ignore_for_gripper and self._link_of[i] in GRIPPER_LINKS:
                 continue
             candidates.append((float(bounds[s, i]), int(s), int(i)))
@@ -99,7 +105,7 @@ class ContactChecker:
                 pair = ContactPair(self._link_of[i], f"{shape.owner}/{shape.link}", res.distance)
                 contacts.append(((1, s * len(self._link_of) + i), pair))
         found = [pair for _, pair in sorted(contacts, key=lambda c: c[0])]
-        self._last = (inputs, found, smallest)
+        self._last = (inputs, found, smallest, nearest)
         return list(found), smallest
 
     def _pedestrians(
@@ -108,15 +114,14 @@ class ContactChecker:
         pedestrians: list[tuple[str, np.ndarray, float, float]],
         contacts: list[tuple[tuple[int, int], ContactPair]],
         smallest: float,
+        reach: float,
     ) -> float:
         sphere_centers = self.robot.sphere_centers(q)
         for p, (pid, xy, radius, height) in enumerate(pedestrians):
             cyl = self._cylinder(radius, height)
             placement = pin.SE3(np.eye(3), np.array([xy[0], xy[1], height / 2]))
             planar = np.linalg.norm(sphere_centers[:, :2] - xy, axis=1)
-            for k in map(
-                int, np.flatnonzero(planar - self.robot.sphere_radii - radius < self.horizon)
-            ):
+            for k in map(int, np.flatnonzero(planar - self.robot.sphere_radii - radius < reach)):
                 sphere = self.robot.spheres[k]
                 res = pair_distance(
                     self._sphere_shapes[k],

@@ -188,7 +188,10 @@ class SimNode(Node):
             self.deadline = float("inf")
 
     def _step(self) -> None:
-        report = self.world.step(self.dt)
+        # the nearest distance is published at control ticks (with any contact, which carries
+        # it): only the steps that end on one compute it
+        control = (self.world.step_index + 1) % self.control_every == 0
+        report = self.world.step(self.dt, nearest=control)
         if self.run_id is not None and self.world.time - self.last_checkpoint >= CHECKPOINT_PERIOD:
             self._checkpoint()
         self.sim_time = self.world.time

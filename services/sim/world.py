@@ -144,9 +144,11 @@ class World:
             raise ValueError(f"non-finite velocity command: base {base}, arm {arm}")
         self.base_cmd, self.arm_cmd = base_cmd, arm_cmd
 
-    def step(self, dt: float) -> StepReport:
+    def step(self, dt: float, nearest: bool = True) -> StepReport:
         """Advance ``dt`` s: the drives ramp towards the held command (clamped to Table I) at
-        most at their acceleration bounds, then the robot moves at the ramped velocity."""
+        most at their acceleration bounds, then the robot moves at the ramped velocity.
+        ``nearest=False``: the report's ``min_distance`` only where there is a contact (every
+        contact is found either way; see ``ContactChecker.check``)."""
         report = StepReport()
         limits = self.place_limits if self.attachment is not None else self.limits
         base_target, arm_target, report.clamped = clamp_command(self.base_cmd, self.arm_cmd, limits)
@@ -172,7 +174,7 @@ class World:
             held = frozenset({self.attachment.object}) if self.attachment else frozenset()
             peds = [(p.id, p.position, p.radius, p.height) for p in self.pedestrians.values()]
             report.contacts, report.min_distance = self.contacts.check(
-                self.q, self.shapes(), peds, held
+                self.q, self.shapes(), peds, held, nearest
             )
         return report
 
