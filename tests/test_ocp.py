@@ -169,3 +169,31 @@ def test_a_base_guide_moves_a_straying_warm_start_onto_it_and_leaves_a_near_one(
     np.testing.assert_allclose(following[:, L.nz :], xs[1:, L.nz :], atol=1e-12)
     near = np.column_stack([np.full(L.N + 1, 1.2), np.zeros(L.N + 1)])
     assert solver._guided(W, BaseGuide(near, tolerance=0.25)) is W
+
+
+def test_the_references_clearances_are_the_nearest_sphere_to_each_rectangle(robot):
+    """The parameters' distances, all rectangles and stages in one broadcast, against the
+    point-by-point distance (0 inside): every box at every stage, and a held door's box at
+    its own stage only."""
+    from services.mpc.terms.rectangles import box_distance, reference_clearance, stage_clearance
+
+    rng = np.random.default_rng(11)
+    boxes = np.column_stack(
+        [rng.uniform(-2, 2, (5, 2)), rng.uniform(-np.pi, np.pi, 5), rng.uniform(0.05, 0.8, (5, 2))]
+    )
+    points = rng.uniform(-3, 3, (7, 4, 2))
+    def outside(p, cx, cy, yaw, hx, hy) -> float:
+        c, s = np.cos(yaw), np.sin(yaw)
+        lx, ly = c * (p[0] - cx) + s * (p[1] - cy), -s * (p[0] - cx) + c * (p[1] - cy)
+        return float(np.hypot(max(abs(lx) - hx, 0.0), max(abs(ly) - hy, 0.0)))
+
+    expected = [[min(outside(p, *box) for p in stage) for box in boxes] for stage in points]
+    got = box_distance(boxes, points)
+    assert got.shape == (7, 5)
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+    assert (got == 0.0).any() and (got > 0.0).any()  # points inside some and outside others
+    base = [sp for sp in robot.spheres if sp.link == "base_link"]
+    refs = np.column_stack([rng.uniform(-2, 2, (6, 2)), rng.uniform(-np.pi, np.pi, 6)])
+    per_stage = rng.uniform(-1, 1, (6, 5)) * [2, 2, np.pi, 0, 0] + [0, 0, 0, 0.4, 0.2]
+    every = reference_clearance(per_stage, refs, base)  # (stages, boxes)
+    np.testing.assert_allclose(stage_clearance(per_stage, refs, base), np.diagonal(every))

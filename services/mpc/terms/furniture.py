@@ -22,7 +22,7 @@ from services.core.se3 import pose_to_se3
 from services.mpc.options import MpcOptions
 from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.prediction import FAR
-from services.mpc.terms.rectangles import rectangle_distance, reference_clearance
+from services.mpc.terms.rectangles import rectangle_distance, reference_clearance, stage_clearance
 
 __all__ = ["Furniture", "door_footprints", "furniture_boxes"]
 
@@ -167,8 +167,7 @@ class Furniture(BarrierSlots):
         rows = np.concatenate([np.tile(boxes, (w.stages, 1, 1)), clearance[:, :, None]], axis=2)
         if w.moving_box is not None:  # the last slot follows the held door, stage by stage
             rows[:, -1, :5] = w.moving_box
-            # stage k's door against stage k's base: the diagonal of every door against every base
-            door = reference_clearance(w.moving_box, w.z_ref[:, :3], base_spheres)
-            rows[:, -1, 5] = np.diagonal(door)
+            # stage k's door against stage k's base
+            rows[:, -1, 5] = stage_clearance(w.moving_box, w.z_ref[:, :3], base_spheres)
         rows[:, :, 5] = np.maximum(0.0, self.plan_margin - rows[:, :, 5])
         return rows.reshape(w.stages, self.width)

@@ -15,10 +15,11 @@ from services.mpc.terms.prediction import FAR
 __all__ = [
     "FAR_RECTANGLE",
     "box_distance",
-    "clearance_weights",
+    "fade",
     "rectangle_distance",
     "reference_clearance",
     "reference_sphere_weights",
+    "stage_clearance",
 ]
 
 FAR_RECTANGLE = np.array([FAR, FAR, 0.0, 0.1, 0.1])  # an empty slot: nothing within reach
@@ -35,48 +36,58 @@ def rectangle_distance(cx, cy, yaw, hx, hy, px, py) -> ca.SX:
     return ca.sqrt(ox**2 + oy**2 + 1e-6) + ca.fmin(ca.fmax(ex, ey), 0)
 
 
+def _outside(cx, cy, yaw, hx, hy, px, py) -> np.ndarray:
+    """Distance (m, 0 inside) from (px, py) to the rectangles, all arguments broadcast."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    dx, dy = px - cx, py - cy
+    lx, ly = c * dx + s * dy, -s * dx + c * dy
+    return np.hypot(np.maximum(np.abs(lx) - hx, 0.0), np.maximum(np.abs(ly) - hy, 0.0))
+
+
+def _to_points(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(..., count): the distance from each of ``points`` (..., 2) to each of ``boxes``
+    (count, 5), every pair in one broadcast (a box at a time cost a fifth of an MPC tick's
+    parameters)."""
+    cx, cy, yaw, hx, hy = np.asarray(boxes, float).T
+    return _outside(cx, cy, yaw, hx, hy, points[..., 0, None], points[..., 1, None])
+
+
 def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
     """(T, count): distance (m) from the nearest of ``points`` (T, n, 2) to each rectangle
     of ``boxes`` (count, 5)."""
-    out = np.empty((points.shape[0], boxes.shape[0]))
-    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
-        c, s = np.cos(yaw), np.sin(yaw)
-        dx, dy = points[..., 0] - cx, points[..., 1] - cy
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0))
-        out[:, j] = d.min(axis=1)
-    return out
+    return _to_points(boxes, points).min(axis=1)
+
+
+def _base_sphere_points(base_refs: np.ndarray, spheres: list) -> tuple[np.ndarray, float]:
+    """(T, n, 2): the base spheres' centres at each stage's base pose ``base_refs`` (T, 3: x,
+    y, theta); and the largest radius (m)."""
+    centres = np.array([sp.center[:2] for sp in spheres], float)  # (n, 2) in the base frame
+    c, s = np.cos(base_refs[:, 2, None]), np.sin(base_refs[:, 2, None])
+    x = base_refs[:, 0, None] + c * centres[:, 0] - s * centres[:, 1]
+    y = base_refs[:, 1, None] + s * centres[:, 0] + c * centres[:, 1]
+    return np.stack([x, y], axis=2), max(sp.radius for sp in spheres)
 
 
 def reference_clearance(boxes: np.ndarray, base_refs: np.ndarray, spheres: list) -> np.ndarray:
     """(T, count): the clearance (m) the reference keeps from each rectangle, the distance of
     its nearest base sphere's centre less the largest radius, at each stage's base pose
     ``base_refs`` (T, 3: x, y, theta)."""
-    c, s = np.cos(base_refs[:, 2]), np.sin(base_refs[:, 2])
-    pts, radii = [], []
-    for sp in spheres:
-        pts.append(
-            np.stack(
-                [
-                    base_refs[:, 0] + c * sp.center[0] - s * sp.center[1],
-                    base_refs[:, 1] + s * sp.center[0] + c * sp.center[1],
-                ],
-                axis=1,
-            )
-        )
-        radii.append(sp.radius)
-    points = np.stack(pts, axis=1)  # (T, n, 2)
-    return box_distance(boxes, points) - max(radii)
+    points, radius = _base_sphere_points(base_refs, spheres)
+    return box_distance(boxes, points) - radius
 
 
-def clearance_weights(
-    boxes: np.ndarray, base_refs: np.ndarray, spheres: list, near: float = 0.12, full: float = 0.3
-) -> np.ndarray:
-    """(T, count) weights in [0, 1]: 0 where the reference's base spheres come within
-    ``near`` (m) of a rectangle (less their radius), 1 beyond ``full`` (m). Where the plan
-    itself runs that close, its own clearance governs; a barrier would only hold the robot
-    off its goal."""
-    clearance = reference_clearance(boxes, base_refs, spheres)
+def stage_clearance(boxes: np.ndarray, base_refs: np.ndarray, spheres: list) -> np.ndarray:
+    """(T,): as :func:`reference_clearance`, with stage k's own rectangle ``boxes[k]`` (T, 5):
+    a held door's footprint at each stage against the base at that stage."""
+    points, radius = _base_sphere_points(base_refs, spheres)
+    cx, cy, yaw, hx, hy = (column[:, None] for column in np.asarray(boxes, float).T)
+    return _outside(cx, cy, yaw, hx, hy, points[..., 0], points[..., 1]).min(axis=1) - radius
+
+
+def fade(clearance: np.ndarray, near: float, full: float) -> np.ndarray:
+    """Weights in [0, 1] of clearances (m): 0 where the reference comes within ``near`` of a
+    rectangle, 1 beyond ``full``. Where the plan itself runs that close, its own clearance
+    governs; a barrier would only hold the robot off its goal."""
     return np.clip((clearance - near) / (full - near), 0.0, 1.0)
 
 
@@ -88,7 +99,7 @@ def reference_sphere_weights(
     full: float,
     every: int = 10,
 ) -> np.ndarray:
-    """(T, count) weights in [0, 1] as :func:`clearance_weights`, from all the robot's spheres
+    """(T, count) weights in [0, 1] as :func:`fade`'s, from all the robot's spheres
     (arm and gripper too) at the reference's configurations ``z_ref`` (T, >= 9): 0 where any
     comes within ``near`` (m) of a rectangle, less its radius. The spheres are placed at every
     ``every``-th stage and each stage takes the least weight of the two placed around it (the
@@ -97,13 +108,7 @@ def reference_sphere_weights(
     sampled = sorted({*range(0, T, every), T - 1})
     radii = robot.sphere_radii
     points = np.stack([robot.sphere_centers(z_ref[k, :9])[:, :2] for k in sampled])
-    out = np.empty((len(sampled), boxes.shape[0]))
-    for j, (cx, cy, yaw, hx, hy) in enumerate(boxes):
-        c, s = np.cos(yaw), np.sin(yaw)
-        dx, dy = points[..., 0] - cx, points[..., 1] - cy
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        d = np.hypot(np.maximum(np.abs(lx) - hx, 0), np.maximum(np.abs(ly) - hy, 0)) - radii
-        out[:, j] = d.min(axis=1)
+    out = (_to_points(boxes, points) - radii[:, None]).min(axis=1)  # (samples, count)
     weights = np.clip((out - near) / (full - near), 0.0, 1.0)
     index = np.searchsorted(sampled, np.arange(T))  # the sample at or after each stage
     before = np.maximum(index - 1, 0)

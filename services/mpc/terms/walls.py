@@ -22,7 +22,7 @@ from services.mpc.terms.base import BarrierSlots, StageSymbols, StageWorld
 from services.mpc.terms.rectangles import (
     FAR_RECTANGLE,
     box_distance,
-    clearance_weights,
+    fade,
     rectangle_distance,
     reference_clearance,
     reference_sphere_weights,
@@ -80,15 +80,16 @@ class Walls(BarrierSlots):
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = wall_boxes(w.scene, w.z, self.count)
         base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
+        clearance = reference_clearance(boxes, w.z_ref[:, :3], base_spheres)
         weights = np.minimum(
-            clearance_weights(boxes, w.z_ref[:, :3], base_spheres, near=FADE_NEAR, full=FADE_FULL),
+            fade(clearance, FADE_NEAR, FADE_FULL),
             # the arm's spheres too: a pick from a shelf against a wall reaches within the
             # barrier's range of the wall, which held the base 5 cm off its goal
             reference_sphere_weights(boxes, w.robot, w.z_ref, FADE_NEAR, FADE_FULL),
         )
         # a plan's base spheres (wider than its box) may overlap a wall it runs along
         allowance = (
-            np.maximum(0.0, -reference_clearance(boxes, w.z_ref[:, :3], base_spheres))
+            np.maximum(0.0, -clearance)
             if self.root_penetration
             else np.zeros((w.stages, self.count))
         )
