@@ -182,6 +182,7 @@ def test_the_references_clearances_are_the_nearest_sphere_to_each_rectangle(robo
         [rng.uniform(-2, 2, (5, 2)), rng.uniform(-np.pi, np.pi, 5), rng.uniform(0.05, 0.8, (5, 2))]
     )
     points = rng.uniform(-3, 3, (7, 4, 2))
+
     def outside(p, cx, cy, yaw, hx, hy) -> float:
         c, s = np.cos(yaw), np.sin(yaw)
         lx, ly = c * (p[0] - cx) + s * (p[1] - cy), -s * (p[0] - cx) + c * (p[1] - cy)
