@@ -159,3 +159,13 @@ def test_no_point_of_a_shape_moves_faster_than_its_lever_arm(household, action):
 
 def _unit_rows(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+def test_a_vanishing_normal_falls_back_to_the_witnesses_then_to_up():
+    from services.core.collision import unit_normals
+
+    normals = np.array([[0.0, 3.0, 4.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+    gaps = np.array([[1.0, 0.0, 0.0], [0.0, -2.0, 0.0], [0.0, 0.0, 0.0]])
+    np.testing.assert_allclose(
+        unit_normals(normals, gaps), [[0.0, 0.6, 0.8], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    )

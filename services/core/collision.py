@@ -62,30 +62,32 @@ _REQUEST = coal.DistanceRequest()
 _REQUEST.enable_signed_distance = True
 
 
+def _unit_normal(normal: np.ndarray, gap: np.ndarray) -> np.ndarray:
+    """``normal`` made unit; where it vanishes (coal gives none for some touching pairs), the
+    unit ``gap`` (witness on a less witness on b), and +z where that vanishes too."""
+    norm = math.sqrt(normal @ normal)
+    if norm >= 1e-12:
+        return normal / norm
+    norm = math.sqrt(gap @ gap)
+    return gap / norm if norm > 1e-12 else np.array([0.0, 0.0, 1.0])
+
+
 def distance_result(result: coal.DistanceResult) -> DistanceResult:
     """Our view of coal's answer: the normal points from b to a (moving a along it separates)."""
     pa = np.array(result.getNearestPoint1())
     pb = np.array(result.getNearestPoint2())
-    normal = -np.array(result.normal)  # coal's normal points from a to b
-    norm = math.sqrt(normal @ normal)
-    if norm < 1e-12:
-        gap = pa - pb
-        norm = math.sqrt(gap @ gap)
-        normal = gap / norm if norm > 1e-12 else np.array([0.0, 0.0, 1.0])
-    else:
-        normal = normal / norm
+    normal = _unit_normal(-np.array(result.normal), pa - pb)  # coal's points from a to b
     return DistanceResult(float(result.min_distance), pa, pb, normal)
 
 
 def unit_normals(normals: np.ndarray, gaps: np.ndarray) -> np.ndarray:
-    """``normals`` (k, 3) made unit, as :func:`distance_result` does one by one: where a normal
-    vanishes, the unit ``gaps`` (witness on a less witness on b), else +z."""
+    """``normals`` (k, 3) made unit, as :func:`distance_result` makes one (the same rule where
+    a normal vanishes), all at once."""
     norms = np.sqrt((normals * normals).sum(axis=1))
     small = norms < 1e-12
     out = normals / np.where(small, 1.0, norms)[:, None]
     for k in np.flatnonzero(small) if small.any() else ():
-        gap = float(np.sqrt(gaps[k] @ gaps[k]))
-        out[k] = gaps[k] / gap if gap > 1e-12 else (0.0, 0.0, 1.0)
+        out[k] = _unit_normal(normals[k], gaps[k])
     return out
 
 
