@@ -12,6 +12,7 @@ from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
 from services.motion_planner.collisions import CollisionModel
 from tests.harness.action_cases import make_case
+from tests.harness.levers import fastest_over_lever
 
 
 @pytest.fixture(scope="module")
@@ -123,42 +124,19 @@ def test_no_point_of_a_shape_moves_faster_than_its_lever_arm(household, action):
     (central differences); and they are not the old 1.6 m for every joint: the fingers' lever
     about the last wrist joint is under 0.3 m, a held door's about the base's heading over 1.6 m
     (where the constant understated it)."""
-    from services.core.collision import bounding_radius
     from services.motion_planner.lever_arms import lever_arms
 
     model, configurations = _configurations(household, action, 12)
     vkc = model.vkc
     shapes = list(vkc.geom.geometryObjects)
     levers = lever_arms(vkc.model, shapes)
-    rng = np.random.default_rng(5)
-    # points on each shape's bounding sphere, in its own frame
-    offsets = [bounding_radius(g.geometry) * _unit_rows(rng.normal(size=(6, 3))) for g in shapes]
-    h, fastest = 1e-5, 0.0
-
-    def points(x: np.ndarray) -> list[np.ndarray]:
-        vkc.kinematics(x)
-        return [offsets[g] @ m.rotation.T + m.translation for g, m in enumerate(vkc.geom_data.oMg)]
-
-    for x in configurations:
-        for k in range(vkc.nq):
-            step = np.zeros(vkc.nq)
-            step[k] = h
-            ahead, behind = points(x + step), points(x - step)
-            for g in range(len(shapes)):
-                speed = np.linalg.norm(ahead[g] - behind[g], axis=1).max() / (2 * h)
-                assert speed <= levers[g, k] * (1 + 1e-6) + 1e-9, (shapes[g].name, k)
-                fastest = max(fastest, speed / max(levers[g, k], 1e-9))
-    assert fastest > 0.3  # the bound is not vacuous
+    assert fastest_over_lever(vkc, levers, configurations) > 0.3  # the bound is not vacuous
     fingers = [g for g, obj in enumerate(shapes) if vkc.link_name(g) == "finger_left"]
     wrist_3 = vkc.model.joints[vkc.model.getJointId("wrist_3_joint")].idx_v
     assert max(levers[g, wrist_3] for g in fingers) < 0.3
     if vkc.object_geoms and action == "open-door":
         door = [g for g, link in vkc.object_geoms.items() if link == "door"]
         assert max(levers[g, 2] for g in door) > 1.6
-
-
-def _unit_rows(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v, axis=1, keepdims=True)
 
 
 def test_a_vanishing_normal_falls_back_to_the_witnesses_then_to_up():

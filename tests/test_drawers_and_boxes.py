@@ -133,6 +133,32 @@ def test_the_inverted_prismatic_chain_gives_the_drawers_own_poses(kitchen, robot
     )
 
 
+def test_the_drawers_chain_moves_no_point_faster_than_its_lever_arms(kitchen, robot):
+    """The sweep bounds (``lever_arms.py``) on the inverted prismatic chain: no point of the
+    robot's or the held drawer's shapes moves faster than its lever arm, per unit of each
+    coordinate, the slide included."""
+    from services.motion_planner.grasps import handle_grasps
+    from services.motion_planner.lever_arms import lever_arms
+    from tests.harness.levers import fastest_over_lever
+
+    drawer = kitchen.object(DRAWER)
+    grasp = handle_grasps(bar_axis(drawer, drawer.articulated.handle))[0].inverse()
+    vkc = build_vkc(robot, drawer, grasp, drawer.pose)
+    levers = lever_arms(vkc.model, list(vkc.geom.geometryObjects))
+    rng = np.random.default_rng(8)
+    configurations = [
+        np.concatenate(
+            [rng.uniform(-2, 2, 2), rng.uniform(-np.pi, np.pi, 7), rng.uniform(0.0, 0.4, 1)]
+        )
+        for _ in range(8)
+    ]
+    assert fastest_over_lever(vkc, levers, configurations) > 0.3
+    # the held drawer is on the chain (the chest stays in the scene: nothing moves with the
+    # slide's coordinate, the chest's root only)
+    assert "drawer" in set(vkc.object_geoms.values())
+    assert not levers[:, 9].any()
+
+
 def test_a_drawers_handle_bar_is_horizontal_and_the_fingers_close_across_it(kitchen):
     drawer = kitchen.object(DRAWER)
     assert bar_axis(drawer, "drawer_handle") == pytest.approx([0.0, 1.0, 0.0])
