@@ -108,8 +108,22 @@ def test_distances_rows_and_penalty_are_coals_on_every_pair_within_range(househo
     assert checked_rows > 10 and in_contact > 5  # the sample reaches contact and range
     # the base placements' batch: the bounds of all, coal only where they cannot decide
     clear = [model.base_clearance(x) >= 0.0 for x in configurations]
-    np.testing.assert_array_equal(model.base_clear(np.array(configurations)), clear)
     assert 0 < sum(clear) < len(clear)  # clear and blocked placements both
+    asked: list[int] = []
+    exact, by_box = model.base_clearance, model._base_exact
+    model.base_clearance = lambda x: asked.append(1) or exact(x)
+    try:
+        batch = np.array(configurations)
+        np.testing.assert_array_equal(model.base_clear(batch), clear)
+        boxes_decided = len(asked)  # these blocked placements: all by a box's bound alone
+        # every bound taken for a lower bound only (as a cylinder's or a mesh's is): the
+        # placements a bound cannot clear go to coal, with the same answers
+        model._base_exact = np.zeros_like(model._base_exact)
+        np.testing.assert_array_equal(model.base_clear(batch), clear)
+    finally:
+        del model.base_clearance
+        model._base_exact = by_box
+    assert boxes_decided == 0 and len(asked) >= len(clear) - sum(clear)
     # the batch gives what one configuration at a time gives (to GJK's tolerance: its guesses
     # are warm-started from the pair's last query)
     np.testing.assert_allclose(
