@@ -15,6 +15,20 @@ from services.motion_planner.sco_qp import null_space
 from services.motion_planner.vkc import build_vkc
 
 
+def _trajectory_rows(rows, nv: int):
+    """Single rows (t, w, DistanceRow) as the QP takes them."""
+    from services.motion_planner.distance_rows import TrajectoryRows
+
+    if not rows:
+        return TrajectoryRows.stack([], nv)
+    return TrajectoryRows(
+        np.array([t for t, _, _ in rows], int),
+        np.array([w for _, w, _ in rows], float),
+        np.array([r.gradient for _, _, r in rows]),
+        np.array([r.distance - r.margin for _, _, r in rows]),
+    )
+
+
 def test_the_null_space_parametrization_satisfies_the_linearized_terms_for_any_z():
     rng = np.random.default_rng(3)
     T, n = 5, 10
@@ -102,7 +116,7 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
     pins: the distance moves only with the goal's own directions, and the goal's linearized
     correction (delta = P at z = 0) takes it 0.1 mm inside. As a hard row it made every QP
     infeasible whatever the trust radius, and the SCO ended where it started."""
-    from services.motion_planner.distance_rows import DistanceRow, TrajectoryRows
+    from services.motion_planner.distance_rows import DistanceRow
     from services.motion_planner.goals import residual_and_jacobian
     from services.motion_planner.qp import make_solver
     from services.motion_planner.sco_qp import build_qp
@@ -119,7 +133,7 @@ def test_a_row_at_its_margin_that_the_goals_correction_breaks_gets_a_slack():
     margin = 0.01
     # d grows with the TCP's x: P (which brings x back by r[0]) takes the row inside
     row = DistanceRow(margin + 1e-6, J[0].copy(), margin, "gripper_link|tea_can/tea_can", 0)
-    lin = (TrajectoryRows.of([(T - 1, 0.0, row)], problem.n), [r], [J], [T - 1])
+    lin = (_trajectory_rows([(T - 1, 0.0, row)], problem.n), [r], [J], [T - 1])
     qp, info = build_qp(problem, X, lin, mu=20.0, trust=0.3)
     assert info["m"] == 1  # the row has its slack
     for solver in ("proxsuite", "osqp"):
@@ -131,7 +145,7 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
     (1 - w) grad . delta_t + w grad . delta_{t+1} with delta = P + B z (x_0 fixed), its
     bound margin - distance less that at delta = 0, and each slack enters only its own row;
     ``model_merit`` (vectorized) is the same model's merit, row by row."""
-    from services.motion_planner.distance_rows import DistanceRow, TrajectoryRows
+    from services.motion_planner.distance_rows import DistanceRow
     from services.motion_planner.sco_qp import build_qp, model_merit
 
     problem, vkc, x_goal, _ = _pick_problem(T=6)
@@ -147,7 +161,7 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
         (t, w, DistanceRow(d, rng.normal(size=n), 0.01, f"pair {k}", k))
         for k, (t, w, d) in enumerate(spec)
     ]
-    lin = (TrajectoryRows.of(rows, n), [r], [J], [T - 1])
+    lin = (_trajectory_rows(rows, n), [r], [J], [T - 1])
     qp, info = build_qp(problem, X, lin, mu=20.0, trust=0.3)
     P, B, Z = info["P"], info["B"], info["B"].shape[1]
     assert info["rows"] == len(rows) and info["m"] >= 2  # the two violated rows have slacks

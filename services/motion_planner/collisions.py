@@ -116,6 +116,7 @@ class CollisionModel:
         self._a = np.array([p.a for p in pairs], dtype=int)
         self._b = np.array([p.b for p in pairs], dtype=int)
         self._margin = np.array([p.margin for p in pairs])
+        self._labels = [p.label for p in pairs]
         self.margins = self._margin
         self.bounds = PairBounds(
             self._a, self._b, [g.geometry for g in vkc.geom.geometryObjects], scene
@@ -259,9 +260,7 @@ class CollisionModel:
             n_b = normals[chain]
             of_b = np.hstack((n_b, _cross(on_b[chain], n_b))) @ J
             gradients[chain] -= self._support_b[near[chain]] * of_b
-        return DistanceRows(
-            distances, gradients, self._margin[near], near, [self.pairs[i].label for i in near]
-        )
+        return DistanceRows(distances, gradients, self._margin[near], near, self._labels)
 
     def violation(self, x: np.ndarray) -> float:
         """Sum over pairs of max(0, margin - distance) (m): the optimizer's penalty term."""

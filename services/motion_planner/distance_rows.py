@@ -34,18 +34,24 @@ class DistanceRow:
 class DistanceRows:
     """The rows of the pairs within range at one configuration: ``distances`` (k,) m,
     ``gradients`` (k, nv), ``margins`` (k,) m, ``pairs`` (k,) the collision model's pair
-    indices and ``labels`` their names."""
+    indices, and ``names`` every pair's name by index (the model's, shared: the rows' own
+    :attr:`labels` are looked up only when asked, as a failed plan's message does)."""
 
     distances: np.ndarray
     gradients: np.ndarray
     margins: np.ndarray
     pairs: np.ndarray
-    labels: Sequence[str]
+    names: Sequence[str]
 
     @staticmethod
     def empty(nv: int) -> DistanceRows:
         """No rows (of a chain with ``nv`` coordinates)."""
         return DistanceRows(np.zeros(0), np.zeros((0, nv)), np.zeros(0), np.zeros(0, int), ())
+
+    @property
+    def labels(self) -> list[str]:
+        """The rows' pair names, in order."""
+        return [self.names[i] for i in self.pairs.tolist()]
 
     def __len__(self) -> int:
         return len(self.distances)
@@ -56,7 +62,7 @@ class DistanceRows:
                 float(self.distances[k]),
                 self.gradients[k],
                 float(self.margins[k]),
-                self.labels[k],
+                self.names[int(self.pairs[k])],
                 int(self.pairs[k]),
             )
 
@@ -71,13 +77,13 @@ class DistanceRows:
             self.gradients[keep],
             self.margins[keep],
             self.pairs[keep],
-            [label for label, k in zip(self.labels, keep, strict=True) if k],
+            self.names,
         )
 
     def with_margins(self, margins: np.ndarray) -> DistanceRows:
         """The same rows held to ``margins`` (per pair of the collision model) instead."""
         return DistanceRows(
-            self.distances, self.gradients, margins[self.pairs], self.pairs, self.labels
+            self.distances, self.gradients, margins[self.pairs], self.pairs, self.names
         )
 
 
@@ -103,18 +109,6 @@ class TrajectoryRows:
             np.repeat(np.array([w for _, w, _ in parts], float), sizes),
             np.concatenate([rows.gradients for _, _, rows in parts]),
             np.concatenate([rows.distances - rows.margins for _, _, rows in parts]),
-        )
-
-    @staticmethod
-    def of(rows: Sequence[tuple[int, float, DistanceRow]], nv: int) -> TrajectoryRows:
-        """Single rows, each found at (t, w)."""
-        if not rows:
-            return TrajectoryRows.stack([], nv)
-        return TrajectoryRows(
-            np.array([t for t, _, _ in rows], int),
-            np.array([w for _, w, _ in rows], float),
-            np.array([r.gradient for _, _, r in rows]),
-            np.array([r.distance - r.margin for _, _, r in rows]),
         )
 
     def __len__(self) -> int:
