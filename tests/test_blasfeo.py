@@ -112,3 +112,18 @@ def test_a_source_the_compiler_refuses_is_reported_with_its_command(tmp_path: Pa
     assert str(tmp_path / "broken.c") in err.value.command
     assert "broken.c" in err.value.output and "error" in err.value.output
     assert not (tmp_path / "lib" / blasfeo.SONAME).exists()
+
+
+@pytest.mark.skipif(not blasfeo.cpu_can_run(), reason="this CPU lacks AVX2 or FMA")
+def test_a_failed_build_leaves_no_older_library_and_does_not_fail_the_install(
+    tmp_path: Path, capsys
+) -> None:
+    (tmp_path / "include").mkdir()
+    (tmp_path / "broken.c").write_text("int f(void) { return }\n")
+    (tmp_path / "sources.txt").write_text("broken.c\n")
+    stale = tmp_path / "lib" / blasfeo.SONAME
+    stale.parent.mkdir()
+    stale.write_bytes(b"an older build")
+    assert blasfeo.main(["build", str(tmp_path)], library=stale) == 0
+    assert not stale.exists()
+    assert "the build failed" in capsys.readouterr().err

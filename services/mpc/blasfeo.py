@@ -5,15 +5,17 @@ instruction in ``libblasfeo.so``). An interior-point iteration of the MPC's QP i
 recursion over N = 100 stages of dense (nx + nu) = 27 wide blocks, and with the generic
 kernels it took about 1.3 ms, three quarters of a tick's solve. The same BLASFEO commit
 compiled for ``X64_INTEL_HASWELL`` (256-bit FMA kernels) solves the same QPs to the same
-iterates (equal to 1e-9, ``tests/test_blasfeo.py``) in less than half the time.
+iterates (equal to 1e-9, ``tests/test_blasfeo.py``) in 0.45-0.65 of the time (Fig. 5a's pick
+solve p50, measured beside each other).
 
 How it is swapped in: casadi dlopens its HPIPM plugin on the first ``ca.conic(..., "hpipm")``,
 and the plugin's ``NEEDED libblasfeo.so.0`` (``RUNPATH $ORIGIN``) is looked up by soname
 first among the objects already mapped. :func:`load` maps this build, whose soname is the
 same, before that happens, so the plugin binds to it; casadi's files are not touched.
 
-- :func:`build` compiles ``third_party/blasfeo`` (``make install`` runs it; it says why and
-  does nothing on a CPU without AVX2 and FMA or without a C compiler);
+- :func:`build` compiles ``third_party/blasfeo`` (``make install`` runs :func:`main`, which
+  says why and leaves casadi's in place on a CPU without AVX2 and FMA, or where the build
+  fails);
 - :func:`load` chooses, once per process: this build where it is installed and the CPU can
   run it, else casadi's own. ``SMMP_BLASFEO=casadi`` keeps casadi's.
 """
@@ -215,23 +217,34 @@ def _run(command: list[str]) -> None:
         raise BlasfeoBuildError(command, done.stdout + done.stderr)
 
 
-def main(argv: list[str] | None = None) -> int:
-    """``python -m services.mpc.blasfeo build [SOURCE]``: build it where this CPU can run it;
-    ``python -m services.mpc.blasfeo status``: say which BLASFEO a solver would use."""
+def main(argv: list[str] | None = None, library: Path | None = None) -> int:
+    """``python -m services.mpc.blasfeo build [SOURCE]``: build it where this CPU can run it
+    (a failed build says why, removes any older one and leaves HPIPM on casadi's: an install
+    does not fail for it); ``python -m services.mpc.blasfeo status``: say which BLASFEO a
+    solver would use."""
     args = sys.argv[1:] if argv is None else argv
     if args[:1] == ["build"]:
         source = Path(args[1]) if len(args) > 1 else Path("third_party/blasfeo")
         if not cpu_can_run():
             print("BLASFEO: this CPU lacks AVX2 or FMA; HPIPM keeps casadi's generic build")
             return 0
-        library = default_library()
+        library = library or default_library()
         stamp = library.with_name(library.name + ".source")
         digest = _digest(source)
         if library.is_file() and stamp.is_file() and stamp.read_text() == digest:
             print(f"BLASFEO: {library} is up to date")
             return 0
         print(f"BLASFEO: compiling {source} for X64_INTEL_HASWELL into {library}", flush=True)
-        build(source, library)
+        try:
+            build(source, library)
+        except BlasfeoBuildError as err:
+            library.unlink(missing_ok=True)
+            stamp.unlink(missing_ok=True)
+            print(
+                f"BLASFEO: the build failed; HPIPM keeps casadi's generic build\n{err}",
+                file=sys.stderr,
+            )
+            return 0
         stamp.write_text(digest)
         return 0
     if args[:1] == ["status"]:

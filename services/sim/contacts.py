@@ -64,7 +64,8 @@ class ContactChecker:
         ``nearest=False``: the contacts only, and the smallest distance only where there is a
         contact (the deepest's, which is then the smallest of all pairs); else ``horizon``.
         Only pairs whose bound is below ``threshold`` go to coal: the simulator asks for the
-        nearest distance at control ticks, and these steps between them cost a third as much.
+        nearest distance at control ticks only (the household's starts of the actions: 0.16 ms
+        a check against 0.21-0.29 ms, most of the rest the bounds).
 
         The answer is exact, and most pairs are never given to coal: each pair's distance has a
         cheap lower bound (the link's bounding sphere against the shape's box, cylinder or

@@ -109,7 +109,7 @@ def reference_sphere_weights(
     radii = robot.sphere_radii
     points = np.stack([robot.sphere_centers(z_ref[k, :9])[:, :2] for k in sampled])
     out = (_to_points(boxes, points) - radii[:, None]).min(axis=1)  # (samples, count)
-    weights = np.clip((out - near) / (full - near), 0.0, 1.0)
+    weights = fade(out, near, full)
     index = np.searchsorted(sampled, np.arange(T))  # the sample at or after each stage
     before = np.maximum(index - 1, 0)
     at = np.minimum(index, len(sampled) - 1)
