@@ -45,7 +45,7 @@ from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import RobotModel
 from services.core.table1 import TABLE_I
 from services.mpc.box_clearance import base_box
-from services.mpc.detouring import base_body
+from services.mpc.detour import base_body
 from services.sim.world import World
 
 __all__ = ["Avoidability", "avoidability"]

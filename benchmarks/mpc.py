@@ -119,45 +119,29 @@ def _crowd(controller: Controller, crowd: list, label: str) -> list[Result]:
     ]
 
 
-# Fig. 5a's pick in a process of its own on casadi's generic BLASFEO: solve p50 and p99 (ms)
-_GENERIC_PICK = """
-import json, sys
-import numpy as np
-from services.core.robot_model import load_robot
-from services.core.scene import load_scene
-from services.mpc import blasfeo
-from services.mpc.controller import Controller
-from tests.harness.fig5 import run_scenario
-
-run = run_scenario("pick", Controller(load_robot(), load_scene("closet")), "mpc")
-t = np.array(run.solve_ms[1:])
-json.dump({"kind": blasfeo.load().kind, "p50": float(np.percentile(t, 50)),
-           "p99": float(np.percentile(t, 99))}, sys.stdout)
-"""
-
-
 def _generic_blasfeo(p50: float, p99: float) -> list[Result]:
     """The pick's solve on casadi's own BLASFEO, measured now: the reference of the AVX2 one."""
     done = subprocess.run(
-        [sys.executable, "-c", _GENERIC_PICK],
+        [sys.executable, "-m", "tests.harness.pick_loop"],
         cwd=REPO_ROOT,
         env={**os.environ, "PYTHONPATH": str(REPO_ROOT), "SMMP_BLASFEO": "casadi"},
         capture_output=True,
         text=True,
         check=True,
     )
-    generic = json.loads(done.stdout)
+    seen = json.loads(done.stdout)
+    # the first, converged solve is made before the loop
+    g50, g99 = percentiles(seen["solve_ms"][1:], 50, 99)
     name = "mpc.fig5_pick.N100"
     print(
-        f"    pick on casadi's generic BLASFEO ({generic['kind']}): solve p50 "
-        f"{generic['p50']:.1f} ms p99 {generic['p99']:.1f} ms; this run's over it "
-        f"{p50 / generic['p50']:.2f}x / {p99 / generic['p99']:.2f}x",
+        f"    pick on casadi's generic BLASFEO ({seen['choice']}): solve p50 {g50:.1f} ms p99 "
+        f"{g99:.1f} ms; this run's over it {p50 / g50:.2f}x / {p99 / g99:.2f}x",
         flush=True,
     )
     return [
-        Result(name, "generic_blasfeo_solve_time_p50", generic["p50"], "ms"),
-        Result(name, "generic_blasfeo_solve_time_p99", generic["p99"], "ms"),
-        Result(name, "over_generic_blasfeo_p50", p50 / generic["p50"], "ratio"),
+        Result(name, "generic_blasfeo_solve_time_p50", g50, "ms"),
+        Result(name, "generic_blasfeo_solve_time_p99", g99, "ms"),
+        Result(name, "over_generic_blasfeo_p50", p50 / g50, "ratio"),
     ]
 
 

@@ -16,24 +16,10 @@ from services.mpc import blasfeo
 
 REPO = Path(__file__).resolve().parents[1]
 
-# Fig. 5a's pick for 4 s of closed loop: the commands, and which BLASFEO was mapped
-_LOOP = """
-import json, sys
-from services.core.robot_model import load_robot
-from services.core.scene import load_scene
-from services.mpc import blasfeo
-from services.mpc.controller import Controller
-from tests.harness.fig5 import run_scenario
-
-run = run_scenario("pick", Controller(load_robot(), load_scene("closet")), "mpc", limit_s=4.0)
-json.dump({"choice": blasfeo.load().kind, "mapped": [str(p) for p in blasfeo.mapped()],
-           "commands": [c.tolist() for c in run.commands]}, sys.stdout)
-"""
-
 
 def _loop(**env: str) -> dict:
     done = subprocess.run(
-        [sys.executable, "-c", _LOOP],
+        [sys.executable, "-m", "tests.harness.pick_loop", "4"],
         cwd=REPO,
         env={**os.environ, "PYTHONPATH": str(REPO), **env},
         capture_output=True,

@@ -20,11 +20,11 @@ from services.mpc.detour import (
     DetourSettings,
     _disc,
     _grown,
+    base_body,
     conflicts,
     detour,
     subcells,
 )
-from services.mpc.detouring import base_body
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
 

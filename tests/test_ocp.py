@@ -175,6 +175,7 @@ def test_the_references_clearances_are_the_nearest_sphere_to_each_rectangle(robo
     """The parameters' distances, all rectangles and stages in one broadcast, against the
     point-by-point distance (0 inside): every box at every stage, and a held door's box at
     its own stage only."""
+    from services.mpc.detour import base_body
     from services.mpc.terms.rectangles import box_distance, reference_clearance, stage_clearance
 
     rng = np.random.default_rng(11)
@@ -193,7 +194,7 @@ def test_the_references_clearances_are_the_nearest_sphere_to_each_rectangle(robo
     assert got.shape == (7, 5)
     np.testing.assert_allclose(got, expected, atol=1e-12)
     assert (got == 0.0).any() and (got > 0.0).any()  # points inside some and outside others
-    base = [sp for sp in robot.spheres if sp.link == "base_link"]
+    base = base_body(robot)
     refs = np.column_stack([rng.uniform(-2, 2, (6, 2)), rng.uniform(-np.pi, np.pi, 6)])
     per_stage = rng.uniform(-1, 1, (6, 5)) * [2, 2, np.pi, 0, 0] + [0, 0, 0, 0.4, 0.2]
     every = reference_clearance(per_stage, refs, base)  # (stages, boxes)

@@ -31,7 +31,8 @@ from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 from services.mpc.arm_clearance import MovingShape
 from services.mpc.box_clearance import base_box
-from services.mpc.detouring import Detouring, base_body
+from services.mpc.detour import base_body
+from services.mpc.detouring import Detouring
 from services.mpc.follower import follow_arm
 from services.mpc.kinematics import sphere_function
 from services.mpc.ocp import Ocp

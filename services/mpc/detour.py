@@ -28,9 +28,10 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 
+from services.core.robot_model import RobotModel
 from services.mpc.box_clearance import BoxClearance
 
-__all__ = ["BaseBody", "DetourSettings", "conflicts", "detour"]
+__all__ = ["BaseBody", "DetourSettings", "base_body", "conflicts", "detour"]
 
 MAX_STAMPS = 8192  # cached stamps (each about a kilobyte); past it, the cache starts over
 # a person's place within its cell, per axis, that a stamp is drawn for: a stamp drawn for
@@ -68,15 +69,21 @@ class BaseBody:
             reach = min(reach, radii[outside[0]] if outside.size else radii[-1])
         return BaseBody(np.zeros((1, 2)), np.array([reach]))
 
+    def points(
+        self, base: np.ndarray, heading: float | np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The spheres' centres (m), x and y each (..., spheres), of a base at ``base``
+        (..., 2) with ``heading`` (rad, ...)."""
+        heading = np.asarray(heading, float)[..., None]
+        c, s = np.cos(heading), np.sin(heading)
+        ox, oy = self.centres[:, 0], self.centres[:, 1]
+        return base[..., 0:1] + c * ox - s * oy, base[..., 1:2] + s * ox + c * oy
+
     def gaps(self, base: np.ndarray, heading: float | np.ndarray, people: np.ndarray):
         """The nearest sphere-to-person-surface distance (m) of a base at ``base`` (..., 2)
         with ``heading`` (rad, ...) to each person, people (..., count, 3: x, y, radius)
         broadcast against the base's leading axes: shape (..., count)."""
-        heading = np.asarray(heading, float)[..., None]
-        c, s = np.cos(heading), np.sin(heading)
-        ox, oy = self.centres[:, 0], self.centres[:, 1]
-        x = base[..., 0:1] + c * ox - s * oy  # (..., spheres)
-        y = base[..., 1:2] + s * ox + c * oy
+        x, y = self.points(base, heading)  # (..., spheres)
         px, py = people[..., None, :, 0], people[..., None, :, 1]  # (..., 1, count)
         d = np.hypot(x[..., :, None] - px, y[..., :, None] - py) - self.radii[:, None]
         return (d - people[..., None, :, 2]).min(axis=-2)
@@ -110,6 +117,12 @@ class BaseBody:
         for (ox, oy), r in zip(self.centres, self.radii, strict=True):
             out |= np.hypot(da + c * ox - s * oy, db + s * ox + c * oy) < r + reach + slack
         return out
+
+
+def base_body(robot: RobotModel) -> BaseBody:
+    """The base's collision spheres in the plane."""
+    base = [s for s in robot.spheres if s.link == "base_link"]
+    return BaseBody(np.array([s.center[:2] for s in base]), np.array([s.radius for s in base]))
 
 
 def subcells(fractional: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

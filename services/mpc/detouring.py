@@ -6,18 +6,11 @@ from __future__ import annotations
 import numpy as np
 
 from services.core.clearance_grid import ClearanceGrid
-from services.core.robot_model import RobotModel
 from services.mpc.box_clearance import BoxClearance
 from services.mpc.detour import BaseBody, DetourSettings, conflicts, detour
 from services.mpc.terms import StageWorld
 
-__all__ = ["Detouring", "base_body"]
-
-
-def base_body(robot: RobotModel) -> BaseBody:
-    """The base's collision spheres in the plane."""
-    base = [s for s in robot.spheres if s.link == "base_link"]
-    return BaseBody(np.array([s.center[:2] for s in base]), np.array([s.radius for s in base]))
+__all__ = ["Detouring"]
 
 
 class Detouring:

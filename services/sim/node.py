@@ -158,7 +158,7 @@ class SimNode(Node):
     def _checkpoint(self) -> None:
         if self.run_id is None:
             return
-        if self.lockstep and self.world.step_index % self.control_every:
+        if self.lockstep and not self._control(self.world.step_index):
             return  # between control ticks: the next period catches a tick
         self.last_checkpoint = self.world.time
         try:
@@ -187,11 +187,14 @@ class SimNode(Node):
             self.world.set_command(np.zeros(3), np.zeros(6))
             self.deadline = float("inf")
 
+    def _control(self, step: int) -> bool:
+        """Whether step ``step`` is a control tick (every ``control_every``-th)."""
+        return step % self.control_every == 0
+
     def _step(self) -> None:
         # the nearest distance is published at control ticks (with any contact, which carries
         # it): only the steps that end on one compute it
-        control = (self.world.step_index + 1) % self.control_every == 0
-        report = self.world.step(self.dt, nearest=control)
+        report = self.world.step(self.dt, nearest=self._control(self.world.step_index + 1))
         if self.run_id is not None and self.world.time - self.last_checkpoint >= CHECKPOINT_PERIOD:
             self._checkpoint()
         self.sim_time = self.world.time
@@ -206,7 +209,7 @@ class SimNode(Node):
     def _publish(self, report: StepReport, tick: bool = True) -> None:
         w = self.world
         self.truth_pub.put(w.ground_truth(report.clamped))
-        control = w.step_index % self.control_every == 0
+        control = self._control(w.step_index)
         if tick:
             self.clock_pub.put(
                 ClockTick(
@@ -260,11 +263,11 @@ class SimNode(Node):
     def _advance_lockstep(self) -> None:
         if self.awaiting is not None or self.held_since is not None:
             return
-        if self.holds and self.world.step_index % self.control_every == 0:
+        if self.holds and self._control(self.world.step_index):
             self.held_since = time.monotonic()  # the tick is answered; _hold resumes
             return
         self._step()
-        if self.world.step_index % self.control_every == 0:
+        if self._control(self.world.step_index):
             self.awaiting = self.world.step_index
             self.deadline = (
                 time.monotonic() + self.lockstep_timeout if self.controller_alive else float("inf")

@@ -15,6 +15,7 @@ from schemas import TrackedState
 from services.core.clearance_grid import ClearanceGrid
 from services.core.robot_model import RobotModel
 from services.core.scene import Scene
+from services.mpc.detour import BaseBody, base_body
 from services.mpc.terms.prediction import predict_pedestrians
 
 __all__ = ["BarrierSlots", "OcpTerm", "StageSymbols", "StageWorld"]
@@ -53,6 +54,11 @@ class StageWorld:
     @property
     def stages(self) -> int:
         return len(self.times)
+
+    @cached_property
+    def base(self) -> BaseBody:
+        """The base's collision spheres in the plane, once per solve for every term."""
+        return base_body(self.robot)
 
     @cached_property
     def people(self) -> np.ndarray:

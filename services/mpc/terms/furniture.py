@@ -162,12 +162,11 @@ class Furniture(BarrierSlots):
 
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = furniture_boxes(w.scene, w.z, w.poses, w.joints, w.held, self.count)
-        base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        clearance = reference_clearance(boxes, w.z_ref[:, :3], base_spheres)
+        clearance = reference_clearance(boxes, w.z_ref[:, :3], w.base)
         rows = np.concatenate([np.tile(boxes, (w.stages, 1, 1)), clearance[:, :, None]], axis=2)
         if w.moving_box is not None:  # the last slot follows the held door, stage by stage
             rows[:, -1, :5] = w.moving_box
             # stage k's door against stage k's base
-            rows[:, -1, 5] = stage_clearance(w.moving_box, w.z_ref[:, :3], base_spheres)
+            rows[:, -1, 5] = stage_clearance(w.moving_box, w.z_ref[:, :3], w.base)
         rows[:, :, 5] = np.maximum(0.0, self.plan_margin - rows[:, :, 5])
         return rows.reshape(w.stages, self.width)

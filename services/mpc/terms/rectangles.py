@@ -7,10 +7,15 @@ point inside used to read 1 mm with no gradient, so nothing pushed a sphere out)
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import casadi as ca
 import numpy as np
 
 from services.mpc.terms.prediction import FAR
+
+if TYPE_CHECKING:
+    from services.mpc.detour import BaseBody
 
 __all__ = [
     "FAR_RECTANGLE",
@@ -58,30 +63,20 @@ def box_distance(boxes: np.ndarray, points: np.ndarray) -> np.ndarray:
     return _to_points(boxes, points).min(axis=1)
 
 
-def _base_sphere_points(base_refs: np.ndarray, spheres: list) -> tuple[np.ndarray, float]:
-    """(T, n, 2): the base spheres' centres at each stage's base pose ``base_refs`` (T, 3: x,
-    y, theta); and the largest radius (m)."""
-    centres = np.array([sp.center[:2] for sp in spheres], float)  # (n, 2) in the base frame
-    c, s = np.cos(base_refs[:, 2, None]), np.sin(base_refs[:, 2, None])
-    x = base_refs[:, 0, None] + c * centres[:, 0] - s * centres[:, 1]
-    y = base_refs[:, 1, None] + s * centres[:, 0] + c * centres[:, 1]
-    return np.stack([x, y], axis=2), max(sp.radius for sp in spheres)
-
-
-def reference_clearance(boxes: np.ndarray, base_refs: np.ndarray, spheres: list) -> np.ndarray:
+def reference_clearance(boxes: np.ndarray, base_refs: np.ndarray, body: BaseBody) -> np.ndarray:
     """(T, count): the clearance (m) the reference keeps from each rectangle, the distance of
     its nearest base sphere's centre less the largest radius, at each stage's base pose
-    ``base_refs`` (T, 3: x, y, theta)."""
-    points, radius = _base_sphere_points(base_refs, spheres)
-    return box_distance(boxes, points) - radius
+    ``base_refs`` (T, 3: x, y, theta); ``body``: the base's spheres."""
+    x, y = body.points(base_refs[:, :2], base_refs[:, 2])
+    return box_distance(boxes, np.stack([x, y], axis=2)) - body.radii.max()
 
 
-def stage_clearance(boxes: np.ndarray, base_refs: np.ndarray, spheres: list) -> np.ndarray:
+def stage_clearance(boxes: np.ndarray, base_refs: np.ndarray, body: BaseBody) -> np.ndarray:
     """(T,): as :func:`reference_clearance`, with stage k's own rectangle ``boxes[k]`` (T, 5):
     a held door's footprint at each stage against the base at that stage."""
-    points, radius = _base_sphere_points(base_refs, spheres)
+    x, y = body.points(base_refs[:, :2], base_refs[:, 2])
     cx, cy, yaw, hx, hy = (column[:, None] for column in np.asarray(boxes, float).T)
-    return _outside(cx, cy, yaw, hx, hy, points[..., 0], points[..., 1]).min(axis=1) - radius
+    return _outside(cx, cy, yaw, hx, hy, x, y).min(axis=1) - body.radii.max()
 
 
 def fade(clearance: np.ndarray, near: float, full: float) -> np.ndarray:

@@ -79,8 +79,7 @@ class Walls(BarrierSlots):
 
     def values(self, w: StageWorld) -> np.ndarray:
         boxes = wall_boxes(w.scene, w.z, self.count)
-        base_spheres = [sp for sp in w.robot.spheres if sp.link == "base_link"]
-        clearance = reference_clearance(boxes, w.z_ref[:, :3], base_spheres)
+        clearance = reference_clearance(boxes, w.z_ref[:, :3], w.base)
         weights = np.minimum(
             fade(clearance, FADE_NEAR, FADE_FULL),
             # the arm's spheres too: a pick from a shelf against a wall reaches within the
