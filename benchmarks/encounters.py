@@ -43,6 +43,10 @@ from tests.harness.action_cases import make_pick_from
 from tests.harness.closed_loop import track
 
 ENCOUNTERS = int(os.environ.get("SMMP_BENCH_ENCOUNTERS", "20"))  # 50 in `make bench-full`
+# each command a period late, as the stack's pipelined lockstep applies it (the sim's
+# --command-delay); 20 encounters at 0 and 1, 2026-12-21: 2 and 2 with a person, min -0.318
+# and -0.317 m, p50 0.216 and 0.211 m
+COMMAND_DELAY = 1
 PERSON_RADIUS = 0.25  # m, the simulator's default
 FOOTPRINT_RADIUS = float(np.hypot(0.48, 0.395))  # m, half the base's diagonal (0.96 x 0.79 m)
 # the motions the people cross: (scene, movable, holder, spot class)
@@ -138,7 +142,9 @@ def run_encounter(scene_name: str, seed: int, options: MpcOptions | None = None)
     except Refused:
         return Encounter("refused")
     avoidable = avoidability(world, controller.robot, positions[0, :3], until=times[-1] + 30.0)
-    out = track(world, controller, plan.trajectory, limit_s=times[-1] + 30.0)
+    out = track(
+        world, controller, plan.trajectory, limit_s=times[-1] + 30.0, command_delay=COMMAND_DELAY
+    )
     return Encounter(
         "run",
         collided=any("pedestrian:" in c for c in out.contacts),

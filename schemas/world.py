@@ -103,6 +103,7 @@ class ClockTick(Message):
     """The simulator's clock; in lockstep a tick with ``control=True`` waits for a command."""
 
     schema_name = "smmp.world.ClockTick"
+    schema_version = 2  # 2: command_delay
     step: int = Field(ge=0)
     epoch: int = Field(
         default=0, ge=0, description="the simulator's run: a restart that resumed increments it"
@@ -111,6 +112,14 @@ class ClockTick(Message):
     dt: float = Field(gt=0)
     lockstep: bool = False
     control: bool = Field(default=False, description="a controller answer is awaited")
+    command_delay: int = Field(
+        default=0,
+        ge=0,
+        le=1,
+        description="control periods from this tick's state to the period its answer drives: "
+        "0, the next; 1, the one after (lockstep pipelined: the world steps the next period "
+        "with the last answer while the controller solves)",
+    )
 
 
 class TrackedObject(Message):

@@ -432,21 +432,25 @@ def _door_held_closed():
 
 
 @pytest.mark.slow
-def test_the_arm_follows_a_door_without_chatter():
+@pytest.mark.parametrize("command_delay", [0, 1])
+def test_the_arm_follows_a_door_without_chatter(command_delay):
     """Alg. 1 opening the household's cabinet, from the handle just grasped (a stored world),
     perception without noise, the controller's defaults: the arm's command changes within its
     acceleration bound and does not reverse its change from one tick to the next. The base
     OCP's full Gauss-Newton steps alternate a little from tick to tick; the follower's
     least squares amplified that in the arm's elbow, which the TCP barely sees (up to 63
     reversals per joint in 129 ticks, steps of 0.14 rad/s) until its rates were drawn
-    towards the last period's (``FOLLOW_SMOOTHING``)."""
+    towards the last period's (``FOLLOW_SMOOTHING``). The same with each command a period
+    late, as the stack's pipelined lockstep gives it."""
     from services.perception.tracker import TrackerOptions
     from tests.harness.closed_loop import track
 
     scene, world, trajectory = _door_held_closed()
     controller = Controller(load_robot(), scene)
     quiet = Tracker(TrackerOptions(position_noise=0, yaw_noise=0, joint_noise=0))
-    out = track(world, controller, trajectory, limit_s=60.0, tracker=quiet)
+    out = track(
+        world, controller, trajectory, limit_s=60.0, tracker=quiet, command_delay=command_delay
+    )
     assert out.success, out.reason
     assert not out.contacts
     arm = np.array(out.commands)[:, 3:]

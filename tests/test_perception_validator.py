@@ -189,3 +189,29 @@ def test_a_realtime_perception_behind_the_stream_publishes_the_newest_frame(rout
     )
     assert caught_up
     assert len(tracked) < frames / 2, "it took the frames one by one"
+
+
+def test_a_measured_orientation_is_the_true_one_turned_about_the_worlds_z():
+    """The tracker's yaw error, drawn in the same order from the same seed, is R_z(e) R: the
+    quaternion product agrees with pinocchio's rotation matrices, for a tilted object too."""
+    from schemas import Pose
+    from services.core.se3 import pose_to_se3
+
+    options = TrackerOptions(position_noise=0.01, yaw_noise=0.3, seed=7)
+    tracker, draws = Tracker(options), np.random.default_rng(7)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        quat = rng.normal(size=4)
+        pose = Pose(
+            position=rng.normal(size=3).tolist(), orientation=(quat / np.linalg.norm(quat)).tolist()
+        )
+        measured = tracker._noisy_pose(pose)
+        offset = draws.normal(0, 0.01, 3)
+        yaw = draws.normal(0, 0.3)
+        np.testing.assert_allclose(measured.position, np.array(pose.position) + offset, atol=1e-12)
+        expected = (
+            pin.rpy.rpyToMatrix(0.0, 0.0, yaw)
+            @ pose_to_se3(pose.position, pose.orientation).rotation
+        )
+        got = pose_to_se3(measured.position, measured.orientation).rotation
+        np.testing.assert_allclose(got, expected, atol=1e-12)

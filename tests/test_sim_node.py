@@ -11,6 +11,7 @@ from schemas import (
     AttachRequest,
     ClockTick,
     GroundTruth,
+    Health,
     InterventionCommand,
     MoveObject,
 )
@@ -86,6 +87,39 @@ def test_a_clock_hold_stops_the_lockstep_world_at_a_control_tick_until_released(
     assert ticks[-1].step == held.step, "the world moved during the hold"
     hold.undeclare()
     wait_for(lambda: ticks[-1].step >= held.step + 100, 30, "the world to go on")
+
+
+@pytest.mark.service
+@pytest.mark.parametrize("delay", [1, 0])
+def test_pipelined_lockstep_steps_the_next_period_while_the_controller_solves(
+    router, client, spawn, delay
+):
+    """A controller that answers a tick only once the world has stepped 5 steps past it (as a
+    solve that overlaps the world's next period): pipelined, the world goes on without a tick
+    waiting out its timeout; with ``--command-delay 0`` every tick waits for it instead."""
+    health: dict[str, Health] = {}
+    client.subscribe(topics.health("sim"), lambda h: health.__setitem__(h.service, h))
+    ticks: list[ClockTick] = []
+    client.subscribe(topics.CLOCK, ticks.append)
+    spawn(
+        "services.sim",
+        "--clock",
+        "lockstep",
+        "--command-delay",
+        str(delay),
+        "--lockstep-timeout",
+        "0.2",
+    )
+    wait_for(lambda: client.alive("sim"), 30, "the sim")
+    spawn("tests.nodes.ticker", "--after", "5")
+    wait_for(lambda: ticks and ticks[-1].step >= 300, 60, "300 lockstep steps")
+    assert {t.command_delay for t in ticks[-100:]} == {delay}
+    wait_for(lambda: "sim" in health and health["sim"].detail.get("steps", 0) >= 300, 30, "health")
+    timeouts = health["sim"].detail["tick_timeouts"]
+    if delay:
+        assert timeouts == 0, health["sim"].detail
+    else:
+        assert timeouts >= 10, health["sim"].detail
 
 
 @pytest.mark.service

@@ -31,6 +31,7 @@ from services.core.scene import Scene
 from services.core.se3 import pose_to_se3
 from services.mpc.arm_clearance import MovingShape
 from services.mpc.box_clearance import base_box
+from services.mpc.delay import predict_tracked
 from services.mpc.detour import base_body
 from services.mpc.detouring import Detouring
 from services.mpc.follower import follow_arm
@@ -90,6 +91,7 @@ class Controller:
         )
         self.action: _Action | None = None
         self.last_command = np.zeros(ROBOT_DOF)
+        self._measured_before: TrackedState | None = None  # tick_ahead's last state
         # the last good plan's inputs from this tick on (n, 9): what a failed or late solve
         # replays (while a door is led, its last command, held for LED_HOLD_TICKS)
         self.plan_inputs: np.ndarray | None = None
@@ -209,6 +211,18 @@ class Controller:
             held = LED_HOLD_TICKS if act.t_ref < act.reference.duration else 0
             self.plan_inputs = np.tile(u, (held + 1, 1))
         return out
+
+    def tick_ahead(self, state: TrackedState | None, now: float) -> TickOutput:
+        """The command for the period after the next, from ``state`` measured at ``now`` (s),
+        while the last command drives the next (pipelined lockstep): :meth:`tick` from the
+        state that command leaves the robot in (:func:`services.mpc.delay.predict_tracked`)."""
+        dt = self.opts.dt
+        measured, before = state, self._measured_before
+        self._measured_before = measured
+        if state is not None:
+            lower, upper = self.robot.lower[3:], self.robot.upper[3:]
+            state = predict_tracked(state, self.last_command, dt, lower, upper, before)
+        return self.tick(state, now + dt)
 
     def _shielded(
         self,

@@ -2,7 +2,11 @@
 statistics.
 
 Lockstep: each control tick of the sim is answered once the tracked state of that tick has
-arrived (the solve may take what it takes: simulated time waits). Realtime: a 20 Hz timer
+arrived (the solve may take what it takes: simulated time waits). Pipelined (the tick's
+``command_delay`` 1) the answer drives the period after the next, and the world steps the
+next one meanwhile: the tick is solved from the state predicted at its end
+(:mod:`services.mpc.delay`), and from the tracked state of the tick's own step, not the newest,
+as the world has moved on by the time a slow solve starts. Realtime: a 20 Hz timer
 that takes the newest tracked state (``Bus.latest``: samples it had no time for are skipped,
 never worked through in order); the solve runs on a worker and the tick waits at most
 ``deadline`` for it; a late solve gets the previous plan's next input (or braking) and is
@@ -47,13 +51,21 @@ from services.node import Node, on_bus_thread
 __all__ = ["MpcNode"]
 
 STARTED_IDS_KEPT = 256  # action ids remembered to refuse a replayed ExecuteAction
+# lockstep: tracked states kept for the pending tick; pipelined, the world runs at most a
+# period (10 steps) past the tick being answered
+TRACKED_KEPT = 64
 
 
 def _answers(state: TrackedState, tick: ClockTick) -> bool:
-    """Whether ``state`` is the one to answer ``tick`` from: measured at or after it, in the
-    same epoch (after a resumed restart the steps start again from the checkpoint's, and a
-    state from before it would look as if from the future)."""
+    """Whether ``state`` may answer ``tick``: measured at or after it, in the same epoch (after
+    a resumed restart the steps start again from the checkpoint's, and a state from before it
+    would look as if from the future). The first such state in order is the one."""
     return state.epoch == tick.epoch and state.step >= tick.step
+
+
+def _answering(states: deque[TrackedState], tick: ClockTick) -> TrackedState | None:
+    """The first of ``states`` (oldest first) that answers ``tick``."""
+    return next((s for s in states if _answers(s, tick)), None)
 
 
 class MpcNode(Node):
@@ -81,6 +93,13 @@ class MpcNode(Node):
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.started_ids: deque[str] = deque(maxlen=STARTED_IDS_KEPT)
+        self.lock = threading.Lock()
+        self.tracked: TrackedState | None = None
+        self.recent: deque[TrackedState] = deque(maxlen=TRACKED_KEPT)  # lockstep, oldest first
+        # lockstep ticks waiting for their tracked state, oldest first (pipelined, the world
+        # may publish the next tick before this one's state has come through perception)
+        self.pending_ticks: deque[ClockTick] = deque()
+        self.last_tick: tuple[int, int] | None = None  # (epoch, step) of the last tick taken
 
     def setup(self) -> None:
         """The controller for the scene, the publishers, and the subscriptions of the clock mode."""
@@ -91,9 +110,6 @@ class MpcNode(Node):
             method=getattr(self.options, "method", "rti"),
         )
         self.deadline = getattr(self.options, "deadline", 0.045)
-        self.lock = threading.Lock()
-        self.tracked: TrackedState | None = None
-        self.pending_tick: ClockTick | None = None
         self.action_id: str | None = None
         # realtime: the controller's one thread (see the module's concurrency rule)
         self.pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="controller")
@@ -151,33 +167,46 @@ class MpcNode(Node):
             self.pool.submit(call, *args)
 
     def on_tracked(self, state: TrackedState) -> None:
-        """Keep the newest tracked state; in lockstep, answer a tick that waited for it."""
+        """Keep the recent tracked states; answer a tick that waited for this one."""
         with self.lock:
-            self.tracked = state
-            tick = self.pending_tick
-            ready = tick is not None and _answers(state, tick)
-            if ready:
-                self.pending_tick = None
-        if ready:
-            self.call_soon(self._answer, tick)
+            self.recent.append(state)
+            self._forget_ticks_before(state.epoch)
+            ready = []
+            while self.pending_ticks and _answers(state, self.pending_ticks[0]):
+                ready.append(self.pending_ticks.popleft())
+        for tick in ready:
+            self.call_soon(self._answer, tick, state)
 
     def on_clock(self, tick: ClockTick) -> None:
         """Lockstep: answer a control tick now if its tracked state is here, else on its arrival."""
-        if not tick.control:
-            return
+        if not tick.control or (tick.epoch, tick.step) == self.last_tick:
+            return  # shown again (the sim saw this controller come up while it waited)
+        self.last_tick = (tick.epoch, tick.step)
         with self.lock:
-            ready = self.tracked is not None and _answers(self.tracked, tick)
-            if not ready:
-                self.pending_tick = tick
-        if ready:
-            self._answer(tick)
+            self._forget_ticks_before(tick.epoch)
+            state = None if self.pending_ticks else _answering(self.recent, tick)
+            if state is None:
+                self.pending_ticks.append(tick)
+        if state is not None:
+            self._answer(tick, state)
+
+    def _forget_ticks_before(self, epoch: int) -> None:
+        """Drop the pending ticks of a simulator's run before ``epoch`` (it restarted): no
+        state of theirs is coming. Under ``self.lock``."""
+        while self.pending_ticks and self.pending_ticks[0].epoch < epoch:
+            self.pending_ticks.popleft()
 
     # --- ticks ---------------------------------------------------------------------------
-    def _answer(self, tick: ClockTick) -> None:
-        """Lockstep: solve synchronously (simulated time waits) and answer the tick."""
+    def _answer(self, tick: ClockTick, state: TrackedState) -> None:
+        """Lockstep: solve synchronously (simulated time waits) and answer the tick; pipelined,
+        from the state at the end of the period the last answer drives."""
         self.sim_time = tick.stamp
         start = time.perf_counter()
-        out = self.controller.tick(self.tracked, tick.stamp)
+        self.tracked = state
+        if tick.command_delay:
+            out = self.controller.tick_ahead(state, tick.stamp)
+        else:
+            out = self.controller.tick(state, tick.stamp)
         elapsed = time.perf_counter() - start
         if elapsed > self.controller.opts.dt:
             self.detail["missed_deadlines"] += 1

@@ -11,13 +11,12 @@ Arm joints and the gripper come from the robot itself (encoders), without noise.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import pinocchio as pin
 
 from schemas import GroundTruth, Pose, RobotState, TrackedObject, TrackedPedestrian, TrackedState
-from services.core.se3 import pose_to_se3, quat_xyzw
 
 __all__ = ["Tracker", "TrackerOptions"]
 
@@ -89,11 +88,17 @@ class Tracker:
         return self.options.dropout <= 0 or self.rng.random() >= self.options.dropout
 
     def _noisy_pose(self, pose: Pose) -> Pose:
+        """``pose`` measured: Gaussian noise on the position (m), and a yaw error e (rad) about
+        the world's z applied to the orientation, R_z(e) R, as the quaternion product
+        q_z(e) q (x, y, z, w). Through rotation matrices it took a quarter of perception's
+        time (every object, every frame at 200 Hz)."""
         o = self.options
         p = np.asarray(pose.position) + self.rng.normal(0, o.position_noise, 3)
-        rotation = pose_to_se3(pose.position, pose.orientation).rotation
-        yaw_error = pin.rpy.rpyToMatrix(0.0, 0.0, self.rng.normal(0, o.yaw_noise))
-        return Pose(position=p.tolist(), orientation=quat_xyzw(yaw_error @ rotation))
+        half = 0.5 * float(self.rng.normal(0, o.yaw_noise))
+        s, c = math.sin(half), math.cos(half)
+        x, y, z, w = pose.orientation
+        q = [c * x - s * y, c * y + s * x, c * z + s * w, c * w - s * z]
+        return Pose(position=p.tolist(), orientation=q)
 
     def update(self, truth: GroundTruth) -> TrackedState | None:
         """Take a ground-truth frame; return a tracked state when one is due (rate Hz)."""

@@ -3,9 +3,19 @@
 Lockstep: every ``control_every``-th step is a control tick; the sim publishes it and waits
 until the controller answers with a command for that tick (or ``lockstep_timeout`` passes, in
 which case it applies zero velocity). While no controller is alive the world stands still, so
-the same commands always give the same world, step for step. While a clock hold is up
-(:func:`services.topics.clock_hold`: a motion planner planning) the world stands still at
-the control tick it reached.
+the same commands always give the same world, step for step.
+
+Pipelined lockstep (``command_delay`` 1, the default): the answer to the control tick at t_k
+drives the period [t_k+1, t_k+2], not [t_k, t_k+1], as a real robot's command takes effect a
+control period after the state it was computed from. The world then steps [t_k, t_k+1] with
+the answer to the tick before while the controller solves t_k's, on another core; the controller
+predicts its state across the period it cannot change (:mod:`services.mpc.delay`). The first
+period after a controller appears is stepped at rest. The order of everything stays fixed, so
+a run is as deterministic as without the pipeline; on 2 cores the Fig. 6 story ran 1.26-1.34x
+faster (``python -m benchmarks story``, alternated with the code before).
+
+While a clock hold is up (:func:`services.topics.clock_hold`: a motion planner planning) the
+world stands still at the control tick it reached.
 """
 
 from __future__ import annotations
@@ -60,6 +70,14 @@ class SimNode(Node):
             help="wall s to wait for the controller's answer to a tick",
         )
         parser.add_argument(
+            "--command-delay",
+            type=int,
+            choices=[0, 1],
+            default=1,
+            help="lockstep: control periods between a tick's state and the period its answer "
+            "drives (1: pipelined, the world steps while the controller solves)",
+        )
+        parser.add_argument(
             "--command-timeout",
             type=float,
             default=0.25,
@@ -82,6 +100,7 @@ class SimNode(Node):
         self.control_every = getattr(opts, "control_every", 10)
         self.lockstep_timeout = getattr(opts, "lockstep_timeout", 1.0)
         self.command_timeout = getattr(opts, "command_timeout", 0.25)
+        self.command_delay = getattr(opts, "command_delay", 1) if self.lockstep else 0
         self.command_max_age = getattr(opts, "command_max_age", 0.3)
         self.world = World(
             load_scene(self.settings.scene), check_contacts=not getattr(opts, "no_contacts", False)
@@ -105,6 +124,10 @@ class SimNode(Node):
                 "*", lambda name, up: self.call_soon(self._hold, name, up), topics.clock_hold
             )
         self.awaiting: int | None = 0 if self.lockstep else None
+        # lockstep: the answers received to ticks whose period has not begun, and the first
+        # tick of the pipeline (nothing before it was answered by the controller now alive)
+        self.answers: dict[int, VelocityCommand] = {}
+        self.pipeline_from = self.world.step_index
         self.deadline = float("inf")
         self.last_command_wall = 0.0
         self.in_contact: set[tuple[str, str]] = set()
@@ -137,7 +160,9 @@ class SimNode(Node):
             restore(self.world, checkpoint)
             self.world.epoch = checkpoint.epoch + 1
             if self.lockstep:
-                self.awaiting = self.world.step_index  # checkpoints are taken at control ticks
+                # checkpoints are taken at control ticks; the answer the last simulator was
+                # given for the next period died with it
+                self.awaiting = self.pipeline_from = self.world.step_index
             msg = (
                 f"resumed the world at t = {self.world.time:.2f} s (step {self.world.step_index}, "
                 f"epoch {self.world.epoch})"
@@ -181,8 +206,17 @@ class SimNode(Node):
             return
         if up:
             # the new controller missed the pending tick: show it again and wait for its answer
+            # (pipelined: the period from it at rest, as the new controller starts from rest)
+            step = self.world.step_index
+            self.pipeline_from = -(-step // self.control_every) * self.control_every
+            self.answers.clear()
             self.deadline = time.monotonic() + self.lockstep_timeout
             self._publish(StepReport())
+            if self.awaiting is not None:  # standing at a control tick
+                self.awaiting = step
+                if self._drivable(step):
+                    self._drive(step)
+                    self.call_soon(self._advance_lockstep)
         else:
             self.world.set_command(np.zeros(3), np.zeros(6))
             self.deadline = float("inf")
@@ -219,6 +253,7 @@ class SimNode(Node):
                     dt=self.dt,
                     lockstep=self.lockstep,
                     control=control,
+                    command_delay=self.command_delay,
                 )
             )
         pairs = {(c.a, c.b) for c in report.contacts}
@@ -267,13 +302,45 @@ class SimNode(Node):
             self.held_since = time.monotonic()  # the tick is answered; _hold resumes
             return
         self._step()
-        if self._control(self.world.step_index):
-            self.awaiting = self.world.step_index
-            self.deadline = (
-                time.monotonic() + self.lockstep_timeout if self.controller_alive else float("inf")
-            )
-        else:
+        step = self.world.step_index
+        if not self._control(step):
             self.call_soon(self._advance_lockstep)
+            return
+        self.awaiting = self._driving(step)
+        if self._drivable(self.awaiting):
+            self._drive(self.awaiting)
+            self.call_soon(self._advance_lockstep)
+            return
+        self.deadline = (
+            time.monotonic() + self.lockstep_timeout if self.controller_alive else float("inf")
+        )
+
+    def _driving(self, step: int) -> int:
+        """The tick whose answer drives the period from control tick ``step``: ``step`` itself,
+        or pipelined the tick before it (``step`` again in the pipeline's first period, which
+        is stepped at rest)."""
+        before = step - self.command_delay * self.control_every
+        return before if before >= self.pipeline_from else step
+
+    def _first_period(self, tick: int) -> bool:
+        return self.command_delay > 0 and tick == self.world.step_index
+
+    def _drivable(self, tick: int) -> bool:
+        """Whether the period from here can be stepped: its answer is here, or pipelined it is
+        the first period and a controller is alive (its answer drives the period after)."""
+        return tick in self.answers or (self._first_period(tick) and self.controller_alive)
+
+    def _drive(self, tick: int) -> None:
+        """Step the coming period with the answer to ``tick`` (at rest in the pipeline's first
+        period); forget the answers to ticks before it."""
+        self.awaiting = None
+        if self._first_period(tick):
+            self.world.set_command(np.zeros(3), np.zeros(6))
+        else:
+            cmd = self.answers.pop(tick)
+            self.world.set_command(cmd.base, cmd.arm)
+        step = self.world.step_index
+        self.answers = {t: c for t, c in self.answers.items() if t >= step}
 
     def _pace(self) -> None:
         """Wall-clock stepping in realtime; the answer timeout in lockstep."""
@@ -303,10 +370,16 @@ class SimNode(Node):
             self.detail["foreign_commands"] += 1
             return
         if self.lockstep:
-            if cmd.tick != self.awaiting:
+            step = self.world.step_index
+            if cmd.tick < self._driving(step - step % self.control_every) or cmd.tick > step:
                 return  # a late answer to a tick that timed out: the world has moved on
-            self.awaiting = None
-            self.call_soon(self._advance_lockstep)
+            # the first answer stands: a controller shown a tick again (it came up while the
+            # tick waited) may answer twice, the second time from its first answer on
+            self.answers.setdefault(cmd.tick, cmd)
+            if self.awaiting is not None and self._drivable(self.awaiting):
+                self._drive(self.awaiting)
+                self.call_soon(self._advance_lockstep)
+            return
         elif cmd.mode == "track" and self.world.time - cmd.stamp > self.command_max_age:
             # computed from a state this old: the controller is acting on the past (traced
             # across hosts on a loaded machine: seconds behind, it drove the arm into the

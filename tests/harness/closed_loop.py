@@ -40,16 +40,20 @@ def track(
     limit_s: float = 90.0,
     tracker: Tracker | None = None,
     late: Callable[[int], bool] | None = None,
+    command_delay: int = 0,
 ):
     """Track ``trajectory`` from the world's state until the controller ends the action or
     ``limit_s`` (s of simulated time) pass; the world is left where the robot stopped.
     ``tracker``: perception (its default noise if not given). ``late(k)``: whether tick k's
     solve misses its deadline, so that the tick sends the last plan's replay instead, as the
-    realtime node does (the next solve then starts from the command sent)."""
+    realtime node does (the next solve then starts from the command sent). ``command_delay``
+    1: pipelined lockstep, each tick's answer drives the period after the next
+    (``Controller.tick_ahead``), the first period at rest."""
     tracker, state, out = tracker or Tracker(), None, Tracked()
     controller.start("tracked", trajectory)
     dt = controller.opts.dt
     replay, replayed = None, False
+    driving = np.zeros(9)  # pipelined: the answer that drives the next period
     for k in range(int(limit_s / dt)):
         truth = world.ground_truth()
         state = tracker.update(truth) or state
@@ -59,10 +63,14 @@ def track(
             if replayed:
                 controller.commanded(replay.last, replay.carried)
                 replayed = False
-            tick = controller.tick(state, truth.stamp)
+            ticking = controller.tick_ahead if command_delay else controller.tick
+            tick = ticking(state, truth.stamp)
             replay = controller.replay()
-        world.set_command(tick.base, tick.arm)
-        out.commands.append(np.concatenate([tick.base, tick.arm]))
+        command = np.concatenate([tick.base, tick.arm])
+        if command_delay:
+            command, driving = driving, command
+        world.set_command(command[:3], command[3:])
+        out.commands.append(command)
         for _ in range(round(dt / SIM_DT)):
             report = world.step(SIM_DT)
             out.contacts += [f"{c.a}|{c.b}" for c in report.contacts]

@@ -102,10 +102,13 @@ def run_scenario(
     options: MpcOptions | None = None,
     crowd: list[tuple[tuple[float, float], tuple[float, float]]] | None = None,
     walls: tuple[Wall, ...] = (),
+    command_delay: int = 0,
 ) -> Run:
     """The scenario in closed loop; ``crowd``: the pedestrians' starts and velocities (m, m/s),
     Fig. 5's one by default, ``[]`` for none. ``Run.sphere_distances``: per sphere, to the
-    nearest of them. ``walls``: more walls (the controller must know the same scene)."""
+    nearest of them. ``walls``: more walls (the controller must know the same scene).
+    ``command_delay`` 1: pipelined lockstep, as in the stack (each answer drives the period
+    after the next; ``Controller.tick_ahead``)."""
     world, trajectory = setup(action, walls)
     for k, ((px, py), (vx, vy)) in enumerate([FIG5[action]] if crowd is None else crowd):
         apply_intervention(
@@ -120,7 +123,7 @@ def run_scenario(
         controller.start("scenario", trajectory)
     ticks = int(limit_s / opts.dt)
     per_tick = round(opts.dt / SIM_DT)
-    state = None
+    state, driving = None, np.zeros(9)
     for k in range(ticks):
         t = k * opts.dt
         truth = world.ground_truth()
@@ -131,8 +134,11 @@ def run_scenario(
             done = t > ref.duration + 3.0
         else:
             assert controller is not None
-            out = controller.tick(state, truth.stamp)
+            ticking = controller.tick_ahead if command_delay else controller.tick
+            out = ticking(state, truth.stamp)
             cmd = np.concatenate([out.base, out.arm])
+            if command_delay:
+                cmd, driving = driving, cmd
             if out.solve is not None:
                 run.solve_ms.append(out.solve.solve_time * 1e3)
                 run.iterations.append(out.solve.iterations)

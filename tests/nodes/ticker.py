@@ -1,8 +1,11 @@
 """A test controller (tests only): answers each control tick with a command computed from the
-ground truth of that tick, so the closed loop is deterministic if and only if the sim is."""
+ground truth of that tick, so the closed loop is deterministic if and only if the sim is.
+``--after N``: a slow controller, which answers a tick only once the world has stepped N
+steps past it (pipelined lockstep lets it; otherwise every tick times out)."""
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 
@@ -14,28 +17,34 @@ from services.node import Node, run_node
 class TickerNode(Node):
     name = "mpc"  # the sim waits for the controller's liveliness token under this name
 
+    @classmethod
+    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("--after", type=int, default=0, help="steps past a tick to answer")
+
     def setup(self) -> None:
+        self.after = getattr(self.options, "after", 0)
         self.truth: dict[int, GroundTruth] = {}
-        self.pending: int | None = None
+        self.pending: set[int] = set()  # ticks whose truth has not arrived (pipelined: two)
         self.pub = self.publisher(topics.MPC_COMMAND)
         self.subscribe(topics.GROUND_TRUTH, self.on_truth)
         self.subscribe(topics.CLOCK, self.on_tick)
 
     def on_truth(self, truth: GroundTruth) -> None:
         self.truth[truth.step] = truth
-        if self.pending == truth.step:
-            self.answer(truth.step)
+        due = truth.step - self.after
+        if due in self.pending and due in self.truth:
+            self.answer(due)
 
     def on_tick(self, tick: ClockTick) -> None:
         if not tick.control:
             return
-        if tick.step in self.truth:
+        if tick.step + self.after in self.truth and tick.step in self.truth:
             self.answer(tick.step)
         else:
-            self.pending = tick.step
+            self.pending.add(tick.step)
 
     def answer(self, step: int) -> None:
-        self.pending = None
+        self.pending.discard(step)
         t = self.truth.pop(step)
         for old in [k for k in self.truth if k < step]:
             del self.truth[old]
