@@ -384,6 +384,41 @@ def test_an_open_door_is_its_own_footprint_beside_its_cabinets():
     assert max(door[3], door[4]) == pytest.approx(0.4, abs=0.02)
 
 
+@pytest.mark.parametrize("scene_name", ["household", "kitchen", "studio"])
+def test_the_footprints_placed_from_their_own_frames_are_the_shapes_boxes(scene_name):
+    """Each footprint is computed once in its own frame and placed each tick; placed, it is
+    the box of the part's shapes computed there and then, for doors and drawers at several
+    openings and objects moved and turned."""
+    from services.core.se3 import pose_to_se3
+    from services.mpc.terms.furniture import _footprints, _rectangle
+
+    scene = load_scene(scene_name)
+    rng = np.random.default_rng(5)
+    checked = 0
+    for name, obj in scene.objects.items():
+        if obj.movable is not None:
+            continue
+        for _ in range(3):
+            yaw = rng.uniform(-np.pi, np.pi)
+            pose = pose_to_se3(
+                [*rng.uniform(-3, 3, 2), 0.0], [0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]
+            )
+            q = {}
+            if obj.articulated is not None:
+                lo, hi = sorted((obj.articulated.closed, obj.articulated.open))
+                q = {obj.articulated.joint: rng.uniform(lo, hi)}
+            shapes = obj.shapes(pose, q)
+            moving = obj.moving_links()
+            placed = _footprints(scene, name, {name: pose}, {name: q})
+            for frame, lo, hi in placed:
+                part = [s for s in shapes if (s.link in moving) == (frame is not pose)]
+                _, lo_now, hi_now = _rectangle(part, frame)
+                np.testing.assert_allclose(lo, lo_now, atol=1e-9)
+                np.testing.assert_allclose(hi, hi_now, atol=1e-9)
+                checked += 1
+    assert checked >= 6
+
+
 def test_a_robot_held_off_its_goal_says_what_holds_it(controller):
     """A person stands 0.9 m beyond where the first 3 s of the Fig. 5 pick lead: the action
     fails, and its reason gives each term's cost at the robot's state, the pedestrians' barrier

@@ -7,6 +7,7 @@ import errno
 import os
 import threading
 import time
+import types
 
 import pytest
 from unified_planning.io import PDDLReader
@@ -236,12 +237,17 @@ class _Bus:
 
     def __init__(self) -> None:
         self.handlers: dict[str, object] = {}
+        self.newest: dict[str, list] = {}
 
     def publisher(self, topic, **_kw):
         return None
 
     def subscribe(self, topic, handler) -> None:
         self.handlers[topic.key] = handler
+
+    def latest(self, topic):
+        samples = self.newest.setdefault(topic.key, [])
+        return types.SimpleNamespace(take=lambda: samples.pop() if samples else None)
 
     def watch_liveliness(self, service, handler) -> None:
         pass
@@ -259,7 +265,11 @@ def test_the_ports_order_tracked_states_by_epoch_before_stamp():
     ports = BusPorts(bus, lambda *a, **k: None, lambda s: None, None, None)
     resumed: list[float] = []
     ports.on_epoch = resumed.append
-    deliver = bus.handlers[topics.TRACKED.key]
+    newest = bus.newest[topics.TRACKED.key]
+
+    def deliver(state: TrackedState) -> None:  # a sample, then the node's timer
+        newest.append(state)
+        ports.take_newest()
 
     def state(epoch: int, stamp: float) -> TrackedState:
         return TrackedState(step=0, epoch=epoch, stamp=stamp, robot=ROBOT, objects=[])

@@ -18,7 +18,7 @@ from services.node import Node, on_bus_thread
 from services.task_planner.domain import GoalError, VkcDomain
 from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
-from services.task_planner.ports import BusPorts
+from services.task_planner.ports import TRACKED_RATE, BusPorts
 from services.task_planner.store import GoalStore, StoreError
 
 __all__ = ["TaskPlannerNode"]
@@ -48,6 +48,7 @@ class TaskPlannerNode(Node):
         self.ports.on_clock = lambda stamp: setattr(self, "sim_time", stamp)
         self.executive = Executive(self.domain, self.planner, self.ports)
         self.ports.on_epoch = self.executive.new_epoch
+        self.every(1.0 / TRACKED_RATE, self.ports.take_newest)
         self.queryable(topics.GOAL_SUBMIT, self.on_submit)
         self.queryable(topics.GOAL_QUERY, self.on_query)
         self.current: GoalStatus | None = None

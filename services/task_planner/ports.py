@@ -30,7 +30,13 @@ from schemas import (
 from services import topics
 from services.bus import Bus, BusError, Publisher
 
-__all__ = ["BusPorts", "world_from_tracked"]
+__all__ = ["TRACKED_RATE", "BusPorts", "world_from_tracked"]
+
+# Hz (wall) at which the newest tracked state is taken: the task level reads the world at
+# action boundaries. A callback on each of perception's 200 Hz frames cost the task planner
+# 4-7 CPU s of a Fig. 6 story (the wake-ups and locks; decoding one is 40 us), on the cores
+# the simulator and the MPC share
+TRACKED_RATE = 20.0
 
 
 def world_from_tracked(state: TrackedState) -> GroundTruth:
@@ -73,12 +79,18 @@ class BusPorts:
         self.on_clock: Callable[[float], None] | None = None
         # the simulator resumed from a checkpoint: its clock may have gone back a little
         self.on_epoch: Callable[[float], None] | None = None
-        bus.subscribe(topics.TRACKED, self._on_tracked)
+        self._newest_tracked = bus.latest(topics.TRACKED)
         bus.subscribe(topics.MPC_RESULT, self._on_result)
         bus.subscribe(topics.MPC_PROGRESS, self._on_progress)
         bus.watch_liveliness("mpc", self._on_controller)
 
     # --- latches -------------------------------------------------------------------------
+    def take_newest(self) -> None:
+        """Take the newest tracked state, if one came (the node's timer, ``TRACKED_RATE``)."""
+        state = self._newest_tracked.take()
+        if state is not None:
+            self._on_tracked(state)
+
     def _on_tracked(self, state: TrackedState) -> None:
         with self.lock:
             held = self.tracked

@@ -13,6 +13,8 @@ leaves its plan must not walk into it.
 
 from __future__ import annotations
 
+from typing import Any
+
 import casadi as ca
 import numpy as np
 import pinocchio as pin
@@ -47,19 +49,36 @@ def _footprints(scene: Scene, name: str, poses: dict, joints: dict) -> list[tupl
     """The object's footprint rectangles: one for its body, in its own frame; an articulated
     object's moving part (a door, a drawer) its own, in that part's frame, so that an open
     door does not widen the cabinet's box to where the robot stands to reach into it."""
-    obj = scene.objects[name]
-    q = joints.get(name, {})
-    shapes = obj.shapes(poses[name], q)
+    obj, pose = scene.objects[name], poses[name]
+    out = []
+    for link, lo, hi in _per_object(_LOCAL_FOOTPRINTS, obj, _local_footprints):
+        frame = pose if link is None else obj.link_pose(link, pose, joints.get(name, {}))
+        out.append((frame, lo, hi))
+    return out
+
+
+def _local_footprints(obj: SceneObject) -> list[tuple[str | None, np.ndarray, np.ndarray]]:
+    """(link, lo, hi) of each footprint rectangle in its own frame: the body's in the object's
+    (link None), the moving part's in its link's. Both are rigid there, so they are computed
+    once, at the object's default joints; each tick only places their frames (recomputing
+    every shape's box each tick was 7 % of the MPC's time in the Fig. 6 story)."""
+    identity = pin.SE3.Identity()
+    shapes = obj.shapes(identity, {})
     if obj.articulated is None:
-        box = _rectangle(shapes, poses[name])
-        return [box] if box is not None else []
-    door, _, _ = _door_box(obj)
-    moving = obj.moving_links()
-    out = [
-        _rectangle([s for s in shapes if s.link not in moving], poses[name]),
-        _rectangle([s for s in shapes if s.link in moving], obj.link_pose(door, poses[name], q)),
-    ]
-    return [box for box in out if box is not None]
+        boxes = [(None, _rectangle(shapes, identity))]
+    else:
+        door, _, _ = _door_box(obj)
+        moving = obj.moving_links()
+        boxes = [
+            (None, _rectangle([s for s in shapes if s.link not in moving], identity)),
+            (
+                door,
+                _rectangle(
+                    [s for s in shapes if s.link in moving], obj.link_pose(door, identity, {})
+                ),
+            ),
+        ]
+    return [(link, box[1], box[2]) for link, box in boxes if box is not None]
 
 
 def furniture_boxes(
@@ -85,16 +104,21 @@ def furniture_boxes(
 
 
 _DOOR_BOXES: dict[int, tuple[SceneObject, tuple[str, pin.SE3, np.ndarray]]] = {}
+_LOCAL_FOOTPRINTS: dict[int, tuple[SceneObject, list]] = {}
+
+
+def _per_object(cache: dict[int, tuple[SceneObject, Any]], obj: SceneObject, compute) -> Any:
+    """``compute(obj)``, once per object (a scene's objects live as long as the process)."""
+    cached = cache.get(id(obj))
+    if cached is not None and cached[0] is obj:
+        return cached[1]
+    cache[id(obj)] = (obj, compute(obj))
+    return cache[id(obj)][1]
 
 
 def _door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
-    """The door link of articulated ``obj``, its box in that link, the box's half sizes
-    (computed once per object: a scene's objects live as long as the process)."""
-    cached = _DOOR_BOXES.get(id(obj))
-    if cached is not None and cached[0] is obj:
-        return cached[1]
-    _DOOR_BOXES[id(obj)] = (obj, _find_door_box(obj))
-    return _DOOR_BOXES[id(obj)][1]
+    """The door link of articulated ``obj``, its box in that link, the box's half sizes."""
+    return _per_object(_DOOR_BOXES, obj, _find_door_box)
 
 
 def _find_door_box(obj: SceneObject) -> tuple[str, pin.SE3, np.ndarray]:
