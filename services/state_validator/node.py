@@ -50,8 +50,11 @@ class StateValidatorNode(Node):
         with self.lock:
             self.stamp = self.sim_time = state.stamp
             changed = self.rules.update(state)
+            settled = self.rules.settled
+            ready = [r for (t, _, r) in self.pending if self.stamp >= t and settled]
+            if not changed and not ready:
+                return  # most frames: nothing to publish or answer (a FactSet a frame was 10 %)
             snapshot = self.current()
-            ready = [r for (t, _, r) in self.pending if snapshot.stamp >= t and self.rules.settled]
             self.pending = [p for p in self.pending if p[2] not in ready]
         if changed:
             self.detail["version"] = snapshot.version
