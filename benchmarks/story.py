@@ -34,7 +34,9 @@ def _cpu_seconds(pid: int) -> float:
 class _CpuWhileHeld:
     """Samples every service's CPU and whether a clock hold is up, every ``period`` s."""
 
-    def __init__(self, launcher: Launcher, period: float = 0.25) -> None:
+    # a whole period inside a hold counts; plans take 0.1-0.4 s now, so a 0.25 s period
+    # caught none of them in a fast hour (the CPU clock's 10 ms ticks bound it from below)
+    def __init__(self, launcher: Launcher, period: float = 0.05) -> None:
         self.launcher, self.period = launcher, period
         self.holds: set[str] = set()
         self.held_wall = 0.0

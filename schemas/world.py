@@ -84,6 +84,7 @@ class GroundTruth(Message):
     """The simulator's exact world state after a step."""
 
     schema_name = "smmp.world.GroundTruth"
+    schema_version = 2  # 2: control
     step: int = Field(ge=0)
     epoch: int = Field(
         default=0, ge=0, description="the simulator's run: a restart that resumed increments it"
@@ -96,6 +97,11 @@ class GroundTruth(Message):
         default_factory=list,
         max_length=MAX_JOINTS,
         description="command components clamped to a limit this step",
+    )
+    control: bool = Field(
+        default=False,
+        description="lockstep: a control tick's state, which perception publishes tracked "
+        "(between ticks it tracks without publishing)",
     )
 
 

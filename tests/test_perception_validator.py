@@ -215,3 +215,27 @@ def test_a_measured_orientation_is_the_true_one_turned_about_the_worlds_z():
         )
         got = pose_to_se3(measured.position, measured.orientation).rotation
         np.testing.assert_allclose(got, expected, atol=1e-12)
+
+
+def test_a_tracker_told_when_to_publish_tracks_every_frame_all_the_same(scene):
+    """Lockstep perception publishes the control ticks' frames only (``GroundTruth.control``);
+    the frames between still go into the tracks: the state it publishes at a tick is the one
+    a tracker publishing every frame has at that frame, a walking person's velocity included."""
+    world = World(scene)
+    apply_intervention(
+        world,
+        AddPedestrian(kind="add_pedestrian", id="p", position=[1.0, 1.0], velocity=[0.4, -0.2]),
+    )
+    every, ticks = Tracker(TrackerOptions(seed=3)), Tracker(TrackerOptions(seed=3))
+    published = []
+    for k in range(31):
+        truth = world.ground_truth(control=k % 10 == 0)
+        full = every.update(truth)
+        state = ticks.update(truth, due=truth.control)
+        assert (state is not None) == truth.control
+        if state is not None:
+            assert state == full
+            published.append(state)
+        world.step(0.005)
+    assert [s.step for s in published] == [0, 10, 20, 30]
+    np.testing.assert_allclose(published[-1].pedestrians[0].velocity, [0.4, -0.2], atol=0.05)

@@ -5,7 +5,11 @@ In realtime mode each period (1 / rate, wall clock) takes the newest ground trut
 200 Hz stream in order and publishing states that fall ever further behind the world (the
 tracker's filters take the time between the frames it saw); a wall-clock watchdog republishes
 the last tracked state with every track marked stale when the ground truth stops, so that a
-controller sees the blackout. In lockstep every frame is taken, in order.
+controller sees the blackout. In lockstep every frame is taken, in order, and tracked; the
+tracked state is published for the control ticks' frames (``GroundTruth.control``), the only
+ones the MPC answers: published for every frame, the 200 Hz stream cost its five subscribers
+(the MPC, the validator, the task planner, the recorder, the gateway) a callback each per
+frame, on the two cores the simulator and the MPC share.
 """
 
 from __future__ import annotations
@@ -68,7 +72,7 @@ class PerceptionNode(Node):
     def on_truth(self, truth: GroundTruth) -> None:
         self.last_truth_wall = time.monotonic()
         self.sim_time = truth.stamp
-        state = self.tracker.update(truth)
+        state = self.tracker.update(truth, truth.control if self.lockstep else None)
         if state is not None:
             self.pub.put(state)
             self.last_state = state

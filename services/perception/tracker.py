@@ -100,8 +100,9 @@ class Tracker:
         q = [c * x - s * y, c * y + s * x, c * z + s * w, c * w - s * z]
         return Pose(position=p.tolist(), orientation=q)
 
-    def update(self, truth: GroundTruth) -> TrackedState | None:
-        """Take a ground-truth frame; return a tracked state when one is due (rate Hz)."""
+    def update(self, truth: GroundTruth, due: bool | None = None) -> TrackedState | None:
+        """Take a ground-truth frame; return a tracked state when one is due: at ``rate`` Hz,
+        or when ``due`` says (True: now; False: not for this frame)."""
         o = self.options
         t = truth.stamp
         if truth.epoch != self.epoch:  # the simulator restarted and resumed: start afresh
@@ -138,7 +139,7 @@ class Tracker:
             track.last_seen = t
         for gone in set(self.peds) - present:
             del self.peds[gone]  # people who left the room (removed) are no longer tracked
-        if t - self.last_published < 1.0 / o.rate - 1e-9:
+        if due is False or (due is None and t - self.last_published < 1.0 / o.rate - 1e-9):
             return None
         self.last_published = t
         return self.state(t, truth.step, truth.robot)

@@ -242,8 +242,8 @@ class SimNode(Node):
 
     def _publish(self, report: StepReport, tick: bool = True) -> None:
         w = self.world
-        self.truth_pub.put(w.ground_truth(report.clamped))
         control = self._control(w.step_index)
+        self.truth_pub.put(w.ground_truth(report.clamped, control=control and self.lockstep))
         if tick:
             self.clock_pub.put(
                 ClockTick(

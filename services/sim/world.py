@@ -259,7 +259,7 @@ class World:
         return f"released {att.label}"
 
     # --- ground truth --------------------------------------------------------------------
-    def ground_truth(self, clamped: list[str] | None = None) -> GroundTruth:
+    def ground_truth(self, clamped: list[str] | None = None, control: bool = False) -> GroundTruth:
         objects = []
         for name in self.scene.objects:
             position, orientation = se3_to_pose_lists(self.poses[name])
@@ -296,4 +296,5 @@ class World:
             objects=objects,
             pedestrians=peds,
             clamped=clamped or [],
+            control=control,
         )
