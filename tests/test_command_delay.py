@@ -22,7 +22,7 @@ from services.mpc.delay import predict_tracked
 from services.mpc.node import MpcNode
 from tests.harness.fig5 import run_scenario
 from tests.samples import POSE
-from tests.test_mpc import _limits_hold
+from tests.test_mpc import _limits_hold, grasped_for_opening
 
 LOWER, UPPER = np.full(6, -3.0), np.full(6, 3.0)
 
@@ -147,3 +147,23 @@ def test_fig5_with_the_pipelines_delay_avoids_the_person_and_touches_nothing(con
     assert not run.contacts, sorted(set(run.contacts))
     assert run.position_error < 0.01
     _limits_hold(run, 0.8 if action == "pick" else 0.5)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("scene_name", "name"), [("studio", "cabinet"), ("kitchen", "drawer_unit")]
+)
+def test_other_households_doors_and_drawers_open_with_the_delay(scene_name, name):
+    """The delay on articulated objects it was not built on: the studio's cabinet (facing
+    north) and the kitchen's drawer (prismatic, its joint predicted on at its measured rate
+    too), grasped where the planner's pick ends: opened, nothing touched, the grip kept."""
+    from tests.harness.closed_loop import track
+
+    scene, world, place = grasped_for_opening(scene_name, name)
+    controller = Controller(load_robot(scene.robot.urdf, scene.robot.spheres), scene)
+    out = track(world, controller, place, limit_s=60.0, command_delay=1)
+    assert out.success, out.reason
+    assert not out.contacts, sorted(set(out.contacts))
+    assert not [e for e in out.events if "slipped" in e], out.events
+    spec = scene.objects[name].articulated
+    assert world.joints[name][spec.joint] > spec.open_above

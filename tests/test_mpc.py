@@ -449,6 +449,22 @@ def test_a_robot_held_off_its_goal_says_what_holds_it(controller):
     assert costs["pedestrians"] > 100 * max(costs["walls"], costs["furniture"]), out.reason
 
 
+def grasped_for_opening(scene_name: str, name: str):
+    """``scene_name``'s world with ``name``'s handle grasped where the planner's pick ends, and
+    the plan that opens it from there."""
+    from services.motion_planner import MotionPlanner
+    from services.sim.world import World
+
+    scene = load_scene(scene_name)
+    world = World(scene)
+    planner = MotionPlanner(scene)
+    pick = planner.plan("pick", name, None, world.ground_truth()).trajectory
+    final = np.asarray(pick.positions[-1])
+    world.set_configuration(final[:3], final[3:9])
+    world.attach(name, None, tolerance=0.02)
+    return scene, world, planner.plan("place", name, "open", world.ground_truth()).trajectory
+
+
 def _door_held_closed():
     """The household's world with the cabinet's handle just grasped (stored), and the plan
     that opens the door from there."""
@@ -596,18 +612,9 @@ def test_late_ticks_lead_other_households_doors_and_drawers(scene_name, name):
     (facing north) and the kitchen's drawer (prismatic), grasped where the planner's pick
     ends, opened with 5 of every 6 ticks late. Holding the command past the reference's end
     held the follower's correction too, which overshot: both stopped 1 cm off the goal."""
-    from services.motion_planner import MotionPlanner
-    from services.sim.world import World
     from tests.harness.closed_loop import track
 
-    scene = load_scene(scene_name)
-    world = World(scene)
-    planner = MotionPlanner(scene)
-    pick = planner.plan("pick", name, None, world.ground_truth()).trajectory
-    final = np.asarray(pick.positions[-1])
-    world.set_configuration(final[:3], final[3:9])
-    world.attach(name, None, tolerance=0.02)
-    place = planner.plan("place", name, "open", world.ground_truth()).trajectory
+    scene, world, place = grasped_for_opening(scene_name, name)
     controller = Controller(load_robot(scene.robot.urdf, scene.robot.spheres), scene)
     out = track(world, controller, place, limit_s=60.0, late=lambda k: k % 6 < 5)
     assert not [e for e in out.events if "slipped" in e], out.events

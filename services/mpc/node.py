@@ -51,9 +51,9 @@ from services.node import Node, on_bus_thread
 __all__ = ["MpcNode"]
 
 STARTED_IDS_KEPT = 256  # action ids remembered to refuse a replayed ExecuteAction
-# lockstep: tracked states kept for the pending tick; pipelined, the world runs at most a
-# period (10 steps) past the tick being answered
-TRACKED_KEPT = 64
+# lockstep: tracked states kept for the ticks pending (perception publishes the control ticks'
+# there, and pipelined the world runs at most a period past the tick being answered)
+TRACKED_KEPT = 8
 
 
 def _answers(state: TrackedState, tick: ClockTick) -> bool:

@@ -12,6 +12,7 @@ from schemas import Trajectory
 from services.mpc.controller import Controller
 from services.perception.tracker import Tracker
 from services.sim.world import World
+from tests.harness.command_delay import CommandDelay
 
 __all__ = ["Tracked", "track"]
 
@@ -53,7 +54,7 @@ def track(
     controller.start("tracked", trajectory)
     dt = controller.opts.dt
     replay, replayed = None, False
-    driving = np.zeros(9)  # pipelined: the answer that drives the next period
+    delay = CommandDelay(command_delay)
     for k in range(int(limit_s / dt)):
         truth = world.ground_truth()
         state = tracker.update(truth) or state
@@ -63,12 +64,9 @@ def track(
             if replayed:
                 controller.commanded(replay.last, replay.carried)
                 replayed = False
-            ticking = controller.tick_ahead if command_delay else controller.tick
-            tick = ticking(state, truth.stamp)
+            tick = delay.tick(controller, state, truth.stamp)
             replay = controller.replay()
-        command = np.concatenate([tick.base, tick.arm])
-        if command_delay:
-            command, driving = driving, command
+        command = delay.applied(tick)
         world.set_command(command[:3], command[3:])
         out.commands.append(command)
         for _ in range(round(dt / SIM_DT)):

@@ -21,6 +21,7 @@ from services.mpc.references import Reference
 from services.perception.tracker import Tracker
 from services.sim.interventions import apply_intervention
 from services.sim.world import World
+from tests.harness.command_delay import CommandDelay
 
 __all__ = ["CROWD", "CROWD_OF_EIGHT", "FIG5", "Run", "plain_command", "run_scenario", "setup"]
 
@@ -123,7 +124,7 @@ def run_scenario(
         controller.start("scenario", trajectory)
     ticks = int(limit_s / opts.dt)
     per_tick = round(opts.dt / SIM_DT)
-    state, driving = None, np.zeros(9)
+    state, delay = None, CommandDelay(command_delay)
     for k in range(ticks):
         t = k * opts.dt
         truth = world.ground_truth()
@@ -134,11 +135,8 @@ def run_scenario(
             done = t > ref.duration + 3.0
         else:
             assert controller is not None
-            ticking = controller.tick_ahead if command_delay else controller.tick
-            out = ticking(state, truth.stamp)
-            cmd = np.concatenate([out.base, out.arm])
-            if command_delay:
-                cmd, driving = driving, cmd
+            out = delay.tick(controller, state, truth.stamp)
+            cmd = delay.applied(out)
             if out.solve is not None:
                 run.solve_ms.append(out.solve.solve_time * 1e3)
                 run.iterations.append(out.solve.iterations)
