@@ -11,7 +11,7 @@ from services.core.collision import coal_distance, to_coal
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
 from services.motion_planner.collisions import CollisionModel
-from tests.harness.action_cases import make_case
+from tests.harness.action_cases import make_case, make_pick_from
 from tests.harness.levers import fastest_over_lever
 
 
@@ -161,3 +161,43 @@ def test_a_vanishing_normal_falls_back_to_the_witnesses_then_to_up():
     np.testing.assert_allclose(
         unit_normals(normals, gaps), [[0.0, 0.6, 0.8], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     )
+
+
+def test_the_broadphase_bounds_every_pair_from_below_in_a_room_turned_a_quarter():
+    """Each pair's broadphase bound, for a whole trajectory in one evaluation, is at most
+    coal's distance, and it is the formula of ``broadphase.py`` evaluated pair by pair: the
+    chain shape's sphere against the scene box's own frame. The studio's cabinet and desk are
+    turned a quarter turn, so a frame mixed up between the boxes' axes would show."""
+    studio = load_scene("studio")
+    case = make_pick_from(studio, "tea_can", "cabinet", "shelf", 2)
+    problem = MotionPlanner(studio).problem(case.action, case.object, case.target, case.world)
+    model, vkc = problem.collisions, problem.vkc
+    rng = np.random.default_rng(5)
+    configurations = np.clip(
+        problem.x0 + rng.normal(scale=0.2, size=(40, vkc.nq)), vkc.lower, vkc.upper
+    )
+    bounds = model.bounds.lower_bounds(model._origins(configurations))
+    assert bounds.shape == (len(configurations), len(model.pairs))
+    radius = model.bounds.radius
+    near = 0
+    for x, bound in zip(configurations, bounds, strict=True):
+        exact = _brute_force(model, x)
+        assert np.all(bound <= exact + 1e-9)
+        near += int((exact < 0.1).sum())
+        centres = np.array([m.translation for m in vkc.geom_data.oMg])
+        for i, pair in enumerate(model.pairs):
+            if pair.b < 0:
+                shape = model.scene[-1 - pair.b]
+                shape.shape.computeLocalAABB()
+                lo, hi = (
+                    np.array(shape.shape.aabb_local.min_),
+                    np.array(shape.shape.aabb_local.max_),
+                )
+                local = shape.placement.actInv(centres[pair.a])
+                outside = np.maximum(np.abs(local - (lo + hi) / 2) - (hi - lo) / 2, 0.0)
+                expected = np.linalg.norm(outside) - radius[pair.a]
+            else:
+                gap = np.linalg.norm(centres[pair.a] - centres[pair.b])
+                expected = gap - radius[pair.a] - radius[pair.b]
+            assert bound[i] == pytest.approx(expected, abs=1e-9)
+    assert near > 0  # some of these configurations come close to something

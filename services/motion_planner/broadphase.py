@@ -60,10 +60,15 @@ class PairBounds:
             else np.zeros((0, 3))
         )
         self._box_half = np.array(half).reshape(-1, 3)[k] if len(k) else np.zeros((0, 3))
-        # the scene shapes' rotations side by side (3 x 3S): c @ [R_1 ... R_S] is R_s^T c for
-        # every shape s at once; per scene pair, its (chain geometry, scene shape)
-        self._all_axes = rotation.transpose(1, 0, 2).reshape(3, -1)
-        self._scene_geom, self._scene_shape = self.a[self.scene_pairs], k
+        # per axis i of the boxes' frames, the (3, S) matrix whose product with a centre c is
+        # (R_s^T c)_i for every shape s at once; per scene pair, its (geometry, shape) cell of
+        # that product's (n_geoms x S) rows, and its box's offset and half size along axis i.
+        # One axis at a time keeps every array contiguous: the (..., pairs, 3) layout spent
+        # three quarters of its time in strided gathers and reductions over the last axis
+        self._axes = [np.ascontiguousarray(rotation[:, :, i].T) for i in range(3)]
+        self._scene_cell = self.a[self.scene_pairs] * len(scene) + k
+        self._offset_by_axis = np.ascontiguousarray(self._box_offset.T)
+        self._half_by_axis = np.ascontiguousarray(self._box_half.T)
         self._scene_radius = self.radius[self.a[self.scene_pairs]]
         self._chain_radius = (
             self.radius[self.a[self.chain_pairs]] + self.radius[self.b[self.chain_pairs]]
@@ -74,15 +79,21 @@ class PairBounds:
         lead = centres.shape[:-2]
         out = np.empty((*lead, len(self.a)))
         if len(self.scene_pairs):
-            # every chain origin in every box's frame in one product, then the pairs' own
-            ng, ns = centres.shape[-2], self._all_axes.shape[1] // 3
-            local = (centres.reshape(-1, 3) @ self._all_axes).reshape(*lead, ng, ns, 3)
-            local = local[..., self._scene_geom, self._scene_shape, :]
-            local -= self._box_offset  # in place: these arrays are a trajectory's, not a point's
-            np.abs(local, out=local)
-            local -= self._box_half
-            np.maximum(local, 0.0, out=local)
-            squared = np.einsum("...i,...i->...", local, local)
+            flat = centres.reshape(-1, 3)
+            squared = None
+            for axis, offset, half in zip(
+                self._axes, self._offset_by_axis, self._half_by_axis, strict=True
+            ):
+                gap = (flat @ axis).reshape(*lead, -1)[..., self._scene_cell]
+                gap -= offset
+                np.abs(gap, out=gap)
+                gap -= half
+                np.maximum(gap, 0.0, out=gap)
+                gap *= gap
+                if squared is None:
+                    squared = gap
+                else:
+                    squared += gap
             out[..., self.scene_pairs] = np.sqrt(squared) - self._scene_radius
         if len(self.chain_pairs):
             gap = centres[..., self.a[self.chain_pairs], :]

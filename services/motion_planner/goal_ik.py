@@ -17,6 +17,7 @@ from services.core.ik import IkOptions, solve_ik
 from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.motion_planner.collisions import CollisionModel
 from services.motion_planner.goals import FrameGoal
+from services.motion_planner.turns import nearest_turns
 from services.motion_planner.vkc import Vkc
 
 __all__ = [
@@ -200,7 +201,9 @@ def find_goal(
         )
         if not res.success:
             continue
-        x_goal = res.q
+        # the same pose at the turns nearest the start: the IK's iterations may wind a joint
+        # a turn away, and the path would unwind it
+        x_goal = nearest_turns(res.q, x_start, vkc.lower, vkc.upper)
         at_goal = collisions.clearance(x_goal)
         if at_goal[0] < 0 and best is not None and at_goal[0] <= best.clearance:
             continue  # in collision at its goal, and no better than the best so far

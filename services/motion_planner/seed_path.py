@@ -28,6 +28,7 @@ from services.motion_planner.goal_ik import (
 )
 from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.reachability import ReachabilityMap
+from services.motion_planner.turns import nearest_turns
 from services.motion_planner.vkc import Vkc
 
 __all__ = [
@@ -152,12 +153,15 @@ def seed_path(
         # arm reaching along a wall swings through it on the way to either posture, and the
         # SCO cannot take it back out of the wall with the base standing beside it)
         x_pre, x_goal = found.x_pre, found.x_goal
-        variants = [partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options)]
+        limits = (vkc.lower, vkc.upper)
+        variants = [
+            partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options, limits)
+        ]
         away = _away_from_walls(collisions, keys0[-1], options.wall_backoff)
         if away is not None:  # the base first steps away from the nearest wall, then tucks
             keys, counts = [*keys0, away], [*counts0, 3]
             variants.append(
-                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options)
+                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options, limits)
             )
         variants.append(partial(_base_first, keys0, counts0, x_pre, x_goal, path, n_transit, goal))
         for make in variants:  # in order, until one is clear enough
@@ -226,11 +230,17 @@ def _tucked(
     length: float,
     goal: GoalSet,
     options: SeedOptions,
+    limits: tuple[np.ndarray, np.ndarray],
 ) -> np.ndarray:
     start, end = keys0[-1].copy(), x_pre.copy()
+    lower, upper = limits
+    # the tuck at the turns nearest the way from the start's posture to the pre-goal's
+    tuck = start.copy()
+    tuck[BASE_DOF:ROBOT_DOF] = TUCK
+    tuck = nearest_turns(tuck, (start + end) / 2, lower, upper)[BASE_DOF:ROBOT_DOF]
     tuck_start, tuck_end = start.copy(), end.copy()
-    tuck_start[BASE_DOF:ROBOT_DOF] = TUCK
-    tuck_end[BASE_DOF:ROBOT_DOF] = TUCK
+    tuck_start[BASE_DOF:ROBOT_DOF] = tuck
+    tuck_end[BASE_DOF:ROBOT_DOF] = tuck
     spacing = options.joint_spacing
 
     def n_arm(a: np.ndarray, b: np.ndarray) -> int:
