@@ -192,3 +192,40 @@ def test_the_qps_rows_are_the_linearized_distances_steps_and_limits_for_any_z():
         assert model_merit(problem, X, lin, step[1:].ravel(), 20.0) == pytest.approx(expected)
     slacks = C[:, Z:]
     assert np.all(slacks.sum(axis=0) == 1) and set(np.flatnonzero(slacks.sum(axis=1))) >= {2, 4}
+
+
+def test_a_raised_penalty_stops_once_the_constraints_are_met():
+    """Past the first stage the penalty is raised to meet the constraints, and the stage ends
+    at its first iterate that meets them: no QP is built at a raised penalty from a trajectory
+    within every tolerance. Before, the last stage went on lowering the cost against a
+    penalty ten or a hundred times the first (the household's cabinet place and the kitchen's
+    drawer place: 186 and 150 iterations over 20 starts each, 161 and 147 since)."""
+    import services.motion_planner.sco as sco
+    from services.core.scene import load_scene
+    from services.motion_planner import MotionPlanner
+    from tests.harness.action_cases import make_case
+
+    household = load_scene("household")
+    planner = MotionPlanner(household)
+    built: list[tuple[float, bool]] = []
+    real_build = sco.build_qp
+
+    def build(p, X, lin, mu, trust):
+        eq = p.equality_residual(X)
+        viol = p.violation(X) + p.step_violation(X)
+        residual = float(np.abs(eq).max()) if eq.size else 0.0
+        met = viol <= p.opts.collision_tolerance and residual <= p.opts.equality_tolerance
+        built.append((mu, met))
+        return real_build(p, X, lin, mu, trust)
+
+    mu_init = ScoOptions().mu_init
+    for seed in (5, 6):  # picks of the can whose first stage ends short of the constraints
+        case = make_case(household, "pick-can", seed)
+        sco.build_qp = build
+        try:
+            planner.plan(case.action, case.object, case.target, case.world)
+        finally:
+            sco.build_qp = real_build
+        assert any(mu > mu_init for mu, _ in built)
+        assert not [mu for mu, met in built if mu > mu_init and met]
+        built.clear()

@@ -344,11 +344,15 @@ def optimize(
                     improved = True
                     if actual < opts.relative_tolerance * abs(merit):
                         trust = opts.trust_min / 2  # small gain: converged at this mu
+                    elif mu > opts.mu_init and _satisfied(viol, eq, opts):
+                        # a raised penalty is there to meet the constraints, not to lower
+                        # the cost: it has done its work
+                        trust = opts.trust_min / 2
                     break
                 trust *= 0.4
             if not improved or trust < opts.trust_min:
                 break
-        satisfied = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
+        satisfied = _satisfied(viol, eq, opts)
         stopped = result.status in (ScoStatus.timed_out, ScoStatus.over_budget)
         if satisfied or mu >= opts.mu_max or stopped:
             break
@@ -356,7 +360,7 @@ def optimize(
         trust = max(trust, opts.trust_init / 2)
         merit, viol, eq = p.merit(X, mu)
     result.X, result.merit, result.violation, result.equality_residual = X, merit, viol, eq
-    result.success = viol <= opts.collision_tolerance and eq <= opts.equality_tolerance
+    result.success = _satisfied(viol, eq, opts)
     if result.success:
         result.status = ScoStatus.converged
     elif result.status not in (ScoStatus.timed_out, ScoStatus.over_budget):
@@ -364,3 +368,9 @@ def optimize(
         result.detail = f"collision {viol:.4f} m, goal {eq:.2e}"
     result.qp_time, result.linearize_time = qp_time, lin_time
     return result
+
+
+def _satisfied(violation: float, equality: float, opts: ScoOptions) -> bool:
+    """Whether a trajectory of summed ``violation`` (m) and largest ``equality`` residual
+    meets every constraint within its tolerance."""
+    return violation <= opts.collision_tolerance and equality <= opts.equality_tolerance

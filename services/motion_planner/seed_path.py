@@ -43,6 +43,7 @@ __all__ = [
 ]
 
 TUCK = np.array([0.0, -2.0, 2.2, -1.77, -1.57, 0.0])  # rad: the arm folded over the base
+MAX_ARM_WAYPOINTS = 16  # waypoints of an arm-only segment at most
 
 
 @dataclass(frozen=True)
@@ -136,34 +137,63 @@ def seed_path(
         return None
     path = plan_base_path(collisions.scene, bounds, keys0[-1][:2], found.x_pre[:2])
     length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
-    joint_span = float(np.abs(found.x_pre[2:ROBOT_DOF] - keys0[-1][2:ROBOT_DOF]).max())
-    n_transit = int(
-        np.clip(
-            np.ceil(max(length / options.transit_spacing, joint_span / options.joint_spacing)),
-            6,
-            options.max_transit,
-        )
-    )
-    keys = [*keys0, found.x_pre, found.x_goal]
-    counts = [*counts0, n_transit, goal.pre_index]
-    seed = interpolate(keys, counts, path, base_segment=len(counts0))
+    x_pre, x_goal = found.x_pre, found.x_goal
+    seed = _direct(keys0, counts0, x_pre, x_goal, path, length, goal, options)
     violation = seed_violation(collisions, seed)
     if violation > options.tuck_above:
         # the arm tucked before the transit, or kept as it is until the base has arrived (an
         # arm reaching along a wall swings through it on the way to either posture, and the
         # SCO cannot take it back out of the wall with the base standing beside it)
-        x_pre, x_goal = found.x_pre, found.x_goal
         limits = (vkc.lower, vkc.upper)
-        variants = [
-            partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options, limits)
-        ]
+        variants = []
+        # the same goal at the turns nearest the joints' mid-range: a straight line in joint
+        # space sweeps other poses on the way to another turn of the same goal
+        middle = (vkc.lower + vkc.upper) / 2
+        x_pre_mid, x_goal_mid = (nearest_turns(x, middle, *limits) for x in (x_pre, x_goal))
+        if not np.array_equal(x_goal_mid, x_goal):
+            variants.append(
+                partial(_direct, keys0, counts0, x_pre_mid, x_goal_mid, path, length, goal, options)
+            )
+        tuck = _nearest_tuck(keys0[-1], x_pre, limits)
+        variants.append(
+            partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options, tuck)
+        )
+        if not np.array_equal(tuck, TUCK) and not np.array_equal(x_goal_mid, x_goal):
+            # the tuck as written, to the goal at mid-range turns: the wrist's turn decides
+            # where the carried object swings while the arm folds
+            variants.append(
+                partial(
+                    _tucked,
+                    keys0,
+                    counts0,
+                    x_pre_mid,
+                    x_goal_mid,
+                    path,
+                    length,
+                    goal,
+                    options,
+                    TUCK,
+                )
+            )
         away = _away_from_walls(collisions, keys0[-1], options.wall_backoff)
         if away is not None:  # the base first steps away from the nearest wall, then tucks
             keys, counts = [*keys0, away], [*counts0, 3]
             variants.append(
-                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options, limits)
+                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options, tuck)
             )
-        variants.append(partial(_base_first, keys0, counts0, x_pre, x_goal, path, n_transit, goal))
+        variants.append(
+            partial(
+                _base_first,
+                keys0,
+                counts0,
+                x_pre,
+                x_goal,
+                path,
+                _transit_waypoints(length, keys0[-1], x_pre, options),
+                goal,
+                options.joint_spacing,
+            )
+        )
         for make in variants:  # in order, until one is clear enough
             other = make()
             other_violation = seed_violation(collisions, other)
@@ -172,6 +202,33 @@ def seed_path(
             if violation <= options.tuck_above:
                 break
     return SeedPath(seed, violation)
+
+
+def _transit_waypoints(
+    length: float, start: np.ndarray, x_pre: np.ndarray, options: SeedOptions
+) -> int:
+    """Waypoints of a transit along a base path ``length`` m long that also moves every
+    joint from ``start`` to ``x_pre``."""
+    joint_span = float(np.abs(x_pre[2:ROBOT_DOF] - start[2:ROBOT_DOF]).max())
+    count = np.ceil(max(length / options.transit_spacing, joint_span / options.joint_spacing))
+    return int(np.clip(count, 6, options.max_transit))
+
+
+def _direct(
+    keys0: list[np.ndarray],
+    counts0: list[int],
+    x_pre: np.ndarray,
+    x_goal: np.ndarray,
+    path: list[np.ndarray],
+    length: float,
+    goal: GoalSet,
+    options: SeedOptions,
+) -> np.ndarray:
+    """Straight from the start along the base path (``length`` m) to the pre-goal, every
+    joint at once, then to the goal."""
+    keys = [*keys0, x_pre, x_goal]
+    counts = [*counts0, _transit_waypoints(length, keys0[-1], x_pre, options), goal.pre_index]
+    return interpolate(keys, counts, path, base_segment=len(counts0))
 
 
 def _away_from_walls(
@@ -211,14 +268,28 @@ def _base_first(
     path: list[np.ndarray],
     n_transit: int,
     goal: GoalSet,
+    spacing: float,
 ) -> np.ndarray:
     """The base to the pre-goal's pose with the arm as it starts, then the arm to the
-    pre-goal's posture, then the goal."""
+    pre-goal's posture (``spacing`` rad of the largest joint motion per waypoint at most),
+    then the goal."""
     arrived = keys0[-1].copy()
     arrived[:BASE_DOF] = x_pre[:BASE_DOF]
+    # the arm's own segment within the step limits: no joint further than the spacing apart
+    span = float(np.abs(x_pre[BASE_DOF:ROBOT_DOF] - arrived[BASE_DOF:ROBOT_DOF]).max())
+    n_arm = int(np.clip(np.ceil(span / spacing), max(4, n_transit // 3), MAX_ARM_WAYPOINTS))
     keys = [*keys0, arrived, x_pre, x_goal]
-    counts = [*counts0, n_transit, max(4, n_transit // 3), goal.pre_index]
+    counts = [*counts0, n_transit, n_arm, goal.pre_index]
     return interpolate(keys, counts, path, base_segment=len(counts0))
+
+
+def _nearest_tuck(
+    start: np.ndarray, end: np.ndarray, limits: tuple[np.ndarray, np.ndarray]
+) -> np.ndarray:
+    """:data:`TUCK` at the turns nearest the way from ``start``'s posture to ``end``'s."""
+    tuck = start.copy()
+    tuck[BASE_DOF:ROBOT_DOF] = TUCK
+    return nearest_turns(tuck, (start + end) / 2, *limits)[BASE_DOF:ROBOT_DOF]
 
 
 def _tucked(
@@ -230,14 +301,11 @@ def _tucked(
     length: float,
     goal: GoalSet,
     options: SeedOptions,
-    limits: tuple[np.ndarray, np.ndarray],
+    tuck: np.ndarray,
 ) -> np.ndarray:
+    """The arm folded to ``tuck`` (rad, its six joints) with the base standing, carried so
+    along the base path, unfolded to the pre-goal, then the goal."""
     start, end = keys0[-1].copy(), x_pre.copy()
-    lower, upper = limits
-    # the tuck at the turns nearest the way from the start's posture to the pre-goal's
-    tuck = start.copy()
-    tuck[BASE_DOF:ROBOT_DOF] = TUCK
-    tuck = nearest_turns(tuck, (start + end) / 2, lower, upper)[BASE_DOF:ROBOT_DOF]
     tuck_start, tuck_end = start.copy(), end.copy()
     tuck_start[BASE_DOF:ROBOT_DOF] = tuck
     tuck_end[BASE_DOF:ROBOT_DOF] = tuck
