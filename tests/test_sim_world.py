@@ -424,8 +424,8 @@ def test_an_unchanged_world_is_not_checked_again(scene, monkeypatch):
     world = World(scene)
     world.step(0.005)
     calls = []
-    real = contacts.distance_lower_bounds
-    monkeypatch.setattr(contacts, "distance_lower_bounds", lambda *a: calls.append(1) or real(*a))
+    real = contacts.ShapeBounds.__call__
+    monkeypatch.setattr(contacts.ShapeBounds, "__call__", lambda *a: calls.append(1) or real(*a))
     for _ in range(20):
         world.step(0.005)
     assert calls == []

@@ -20,6 +20,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "DistanceResult",
+    "ShapeBounds",
     "bounding_radius",
     "coal_distance",
     "distance_lower_bounds",
@@ -113,35 +114,58 @@ def pair_distance(
 
 def distance_lower_bounds(points: np.ndarray, shapes: Sequence[CollisionShape]) -> np.ndarray:
     """Lower bounds (m) of the distance from each point to each shape, shapes x points: exact
-    for a box or a cylinder, the shape's bounding sphere's for anything else. All shapes of a
-    kind at once (the simulator asks it for ~20 shapes x 11 links every 5 ms step: a shape at
-    a time took 0.17 ms of a 0.46 ms step)."""
-    out = np.empty((len(shapes), len(points)))
-    if not shapes:
+    for a box or a cylinder, the shape's bounding sphere's for anything else
+    (:class:`ShapeBounds`, made for these shapes)."""
+    return ShapeBounds(shapes)(points)
+
+
+class ShapeBounds:
+    """:func:`distance_lower_bounds` for one set of shapes, their placements and sizes sorted
+    by kind once: the simulator asks it for 20-40 shapes x 11 links every 5 ms step, and
+    gathering them took two thirds of its time. A world that moves an object makes new
+    shapes (``matches`` tells)."""
+
+    def __init__(self, shapes: Sequence[CollisionShape]) -> None:
+        self.shapes = list(shapes)
+        self._origins = np.array([s.placement.translation for s in shapes]).reshape(-1, 3)
+        self._rotations = np.array([s.placement.rotation for s in shapes]).reshape(-1, 3, 3)
+        boxes, halves, cylinders, dims, others, radii = [], [], [], [], [], []
+        for k, shape in enumerate(shapes):
+            geometry = shape.shape
+            if isinstance(geometry, coal.Box):
+                boxes.append(k)
+                halves.append(geometry.halfSide)
+            elif isinstance(geometry, coal.Cylinder):
+                cylinders.append(k)
+                dims.append((geometry.radius, geometry.halfLength))
+            else:
+                others.append(k)
+                radii.append(bounding_radius(geometry))
+        self._boxes, self._halves = np.array(boxes, int), np.array(halves).reshape(-1, 1, 3)
+        self._cylinders, self._dims = np.array(cylinders, int), np.array(dims).reshape(-1, 2)
+        self._others, self._radii = np.array(others, int), np.array(radii).reshape(-1, 1)
+
+    def matches(self, shapes: Sequence[CollisionShape]) -> bool:
+        """Whether ``shapes`` are these very shapes, in this order."""
+        return len(shapes) == len(self.shapes) and all(
+            a is b for a, b in zip(shapes, self.shapes, strict=True)
+        )
+
+    def __call__(self, points: np.ndarray) -> np.ndarray:
+        """The bounds (m), shapes x points, for ``points`` (n, 3, world frame)."""
+        out = np.empty((len(self.shapes), len(points)))
+        if not self.shapes:
+            return out
+        # R^T (p - o) for every shape and point
+        local = np.matmul(points[None, :, :] - self._origins[:, None, :], self._rotations)
+        if len(self._boxes):
+            outside = np.maximum(np.abs(local[self._boxes]) - self._halves, 0.0)
+            out[self._boxes] = np.sqrt(np.einsum("spi,spi->sp", outside, outside))
+        if len(self._cylinders):
+            at, size = local[self._cylinders], self._dims
+            radial = np.maximum(np.hypot(at[..., 0], at[..., 1]) - size[:, :1], 0.0)
+            axial = np.maximum(np.abs(at[..., 2]) - size[:, 1:], 0.0)
+            out[self._cylinders] = np.hypot(radial, axial)
+        if len(self._others):
+            out[self._others] = np.linalg.norm(local[self._others], axis=2) - self._radii
         return out
-    origins = np.array([s.placement.translation for s in shapes])
-    rotations = np.array([s.placement.rotation for s in shapes])
-    local = np.matmul(points[None, :, :] - origins[:, None, :], rotations)  # R^T (p - o)
-    boxes, halves, cylinders, dims, others, radii = [], [], [], [], [], []
-    for k, shape in enumerate(shapes):
-        geometry = shape.shape
-        if isinstance(geometry, coal.Box):
-            boxes.append(k)
-            halves.append(geometry.halfSide)
-        elif isinstance(geometry, coal.Cylinder):
-            cylinders.append(k)
-            dims.append((geometry.radius, geometry.halfLength))
-        else:
-            others.append(k)
-            radii.append(bounding_radius(geometry))
-    if boxes:
-        outside = np.maximum(np.abs(local[boxes]) - np.array(halves)[:, None, :], 0.0)
-        out[boxes] = np.sqrt(np.einsum("spi,spi->sp", outside, outside))
-    if cylinders:
-        at, size = local[cylinders], np.array(dims)
-        radial = np.maximum(np.hypot(at[..., 0], at[..., 1]) - size[:, :1], 0.0)
-        axial = np.maximum(np.abs(at[..., 2]) - size[:, 1:], 0.0)
-        out[cylinders] = np.hypot(radial, axial)
-    if others:
-        out[others] = np.linalg.norm(local[others], axis=2) - np.array(radii)[:, None]
-    return out

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import coal
 import numpy as np
 
-from services.core.collision import bounding_radius, distance_lower_bounds, pair_distance
+from services.core.collision import ShapeBounds, bounding_radius, pair_distance
 from services.core.robot_model import RobotModel
 from services.core.scene import CollisionShape
 
@@ -41,6 +41,7 @@ class ContactChecker:
         self._sphere_shapes = [coal.Sphere(s.radius) for s in robot.spheres]
         self._cyl_cache: dict[tuple[float, float], coal.Cylinder] = {}
         self._last: tuple[tuple, list[ContactPair], float, bool] | None = None
+        self._bounds: ShapeBounds | None = None  # the last shapes' broadphase
 
     def _cylinder(self, radius: float, height: float) -> coal.Cylinder:
         key = (radius, height)
@@ -83,7 +84,9 @@ class ContactChecker:
             smallest = self._pedestrians(q, pedestrians, contacts, smallest, reach)
         gdata = self.robot.update_geometry(q)
         centers = np.array([gdata.oMg[i].translation for i in range(len(self._link_of))])
-        bounds = distance_lower_bounds(centers, shapes) - self._radius  # (shapes, links)
+        if self._bounds is None or not self._bounds.matches(shapes):
+            self._bounds = ShapeBounds(shapes)
+        bounds = self._bounds(centers) - self._radius  # (shapes, links)
         candidates = []
         for s, i in zip(*np.nonzero(bounds < reach), strict=True):
             if shapes[s].owner in ignore_for_gripper and self._link_of[i] in GRIPPER_LINKS:
