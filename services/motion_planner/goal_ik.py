@@ -163,8 +163,10 @@ def find_goal(
     fixed: dict[int, float] | None = None,
     max_tries: int = 48,
     min_clearance: float = -0.05,
+    unwind: bool = True,
 ) -> GoalConfig | None:
-    """IK of ``final`` (and ``pre`` from it, base fixed) from the candidate bases."""
+    """IK of ``final`` (and ``pre`` from it, base fixed) from the candidate bases; with
+    ``unwind``, each at the arm's turns nearest ``x_start``."""
     fixed = fixed or {}
     active_all = np.ones(vkc.nq, bool)
     for i in fixed:
@@ -203,7 +205,7 @@ def find_goal(
             continue
         # the same pose at the turns nearest the start: the IK's iterations may wind a joint
         # a turn away, and the path would unwind it
-        x_goal = nearest_turns(res.q, x_start, vkc.lower, vkc.upper)
+        x_goal = nearest_turns(res.q, x_start, vkc.lower, vkc.upper) if unwind else res.q
         at_goal = collisions.clearance(x_goal)
         if at_goal[0] < 0 and best is not None and at_goal[0] <= best.clearance:
             continue  # in collision at its goal, and no better than the best so far

@@ -135,6 +135,7 @@ def seeded_candidates(
             options.seed_path,
             rng,
             problem.reach,
+            problem.nearest_turns,
         )
         if seeded is None:
             failures.append(f"candidate {attempt}: no collision-free IK of the goal")

@@ -41,7 +41,8 @@ class PlanProblem:
     door's arc); None to seed each candidate through goal IK and the base path.
     ``approach``: per candidate, the direction the goal is approached along (the base stands
     behind it). ``reach``: the arm's reachability map, to sample base placements for TCP goals
-    from (None: the default annulus)."""
+    from (None: the default annulus). ``nearest_turns``: the goal IK's configuration moved to
+    the arm's turns nearest the start (``turns.py``); False keeps the IK's own."""
 
     job: PlanJob
     vkc: Vkc
@@ -52,3 +53,4 @@ class PlanProblem:
     retreat_lift: float | None = 0.0
     seed_path: np.ndarray | None = None
     reach: ReachabilityMap | None = None
+    nearest_turns: bool = True

@@ -103,12 +103,14 @@ def seed_path(
     options: SeedOptions,
     rng: np.random.Generator,
     reach: ReachabilityMap | None = None,
+    unwind: bool = True,
 ) -> SeedPath | None:
     """Waypoints from ``keys0`` (the start, and a retreat if any, ``counts0`` apart) through
     the pre-goal to the goal, with their violation; None if the goal has no collision-free IK.
 
     ``approach``: the direction the goal is approached along; ``bounds``: the room; ``reach``:
-    the arm's reachability map, for the distances to place the base at for a TCP goal.
+    the arm's reachability map, for the distances to place the base at for a TCP goal;
+    ``unwind``: the goal at the arm's turns nearest the start (else the IK's own).
     """
     final, pre = goal.final[0], goal.pre[0]
     assert isinstance(final, FrameGoal) and isinstance(pre, FrameGoal)
@@ -119,7 +121,7 @@ def seed_path(
         annulus = reach.annulus(pitch, height)
         wide = reach.annulus(pitch, height, within=options.wide_reach)
     bases = base_placements(final.target, approach, keys0[-1], collisions, rng, reach=annulus)
-    found = find_goal(vkc, final, pre, keys0[-1], collisions, bases)
+    found = find_goal(vkc, final, pre, keys0[-1], collisions, bases, unwind=unwind)
     if found is None:
         bases = base_placements(
             final.target,
@@ -132,7 +134,16 @@ def seed_path(
             reach=wide,
             heading_spread=options.wide_heading_spread,
         )
-        found = find_goal(vkc, final, pre, keys0[-1], collisions, bases, max_tries=2 * len(bases))
+        found = find_goal(
+            vkc,
+            final,
+            pre,
+            keys0[-1],
+            collisions,
+            bases,
+            max_tries=2 * len(bases),
+            unwind=unwind,
+        )
     if found is None:
         return None
     path = plan_base_path(collisions.scene, bounds, keys0[-1][:2], found.x_pre[:2])

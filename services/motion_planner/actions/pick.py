@@ -135,6 +135,11 @@ def pick_problem(
         approach,
         retreat_lift=0.0,
         reach=reachability_of(robot),
+        # a handle's grasp at the IK's own turns: with the goals at the turns nearest the
+        # start, the seeds reached other grasp postures (Fig. 5a's, the studio's cabinet), and
+        # from those Alg. 1's base OCP jumped for a tick while leading the door (0.13 m/s
+        # sideways), the follower's arm with it (2026-12-22; README, Known limitations)
+        nearest_turns=obj.articulated is None,
     )
 
 
