@@ -11,7 +11,7 @@ from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
 from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.sco import ScoOptions
-from services.motion_planner.seed_path import SeedOptions, _base_first
+from services.motion_planner.seed_path import SeedOptions, _Route
 from tests.harness.action_cases import make_place_after_pick
 
 
@@ -20,7 +20,8 @@ def test_the_base_first_seed_moves_the_arm_within_the_step_limits():
     motion needs at the seed's joint spacing. It had a third of the transit's, at least 4:
     2.9 rad of wrist over 5 waypoints (0.58 rad a step against the SCO's 0.35) in a place
     into the kitchen's drawer."""
-    spacing = SeedOptions().joint_spacing
+    options = SeedOptions()
+    spacing = options.joint_spacing
     start = np.zeros(ROBOT_DOF)
     x_pre = np.zeros(ROBOT_DOF)
     x_pre[:3] = [1.5, -0.4, 0.3]
@@ -29,7 +30,8 @@ def test_the_base_first_seed_moves_the_arm_within_the_step_limits():
     x_goal[BASE_DOF + 1] += 0.1
     goal = GoalSet([FrameGoal(0, None, "upright")], [FrameGoal(0, None, "upright")], pre_index=4)
     path = [start[:2], x_pre[:2]]
-    seed = _base_first([start], [], x_pre, x_goal, path, 12, goal, spacing)
+    length = float(np.linalg.norm(x_pre[:2] - start[:2]))
+    seed = _Route([start], [], path, length, goal, options).base_first(x_pre, x_goal)
     arm_steps = np.abs(np.diff(seed[:, BASE_DOF:], axis=0))
     assert arm_steps.max() <= spacing + 1e-9
     assert arm_steps.max() <= ScoOptions().step_limit_joint

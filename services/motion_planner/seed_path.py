@@ -10,7 +10,7 @@ of the door's joint per waypoint.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
@@ -149,7 +149,8 @@ def seed_path(
     path = plan_base_path(collisions.scene, bounds, keys0[-1][:2], found.x_pre[:2])
     length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
     x_pre, x_goal = found.x_pre, found.x_goal
-    seed = _direct(keys0, counts0, x_pre, x_goal, path, length, goal, options)
+    route = _Route(keys0, counts0, path, length, goal, options)
+    seed = route.direct(x_pre, x_goal)
     violation = seed_violation(collisions, seed)
     if violation > options.tuck_above:
         # the arm tucked before the transit, or kept as it is until the base has arrived (an
@@ -161,50 +162,20 @@ def seed_path(
         # space sweeps other poses on the way to another turn of the same goal
         middle = (vkc.lower + vkc.upper) / 2
         x_pre_mid, x_goal_mid = (nearest_turns(x, middle, *limits) for x in (x_pre, x_goal))
-        if not np.array_equal(x_goal_mid, x_goal):
-            variants.append(
-                partial(_direct, keys0, counts0, x_pre_mid, x_goal_mid, path, length, goal, options)
-            )
+        other_turns = not np.array_equal(x_goal_mid, x_goal)
+        if other_turns:
+            variants.append(partial(route.direct, x_pre_mid, x_goal_mid))
         tuck = _nearest_tuck(keys0[-1], x_pre, limits)
-        variants.append(
-            partial(_tucked, keys0, counts0, x_pre, x_goal, path, length, goal, options, tuck)
-        )
-        if not np.array_equal(tuck, TUCK) and not np.array_equal(x_goal_mid, x_goal):
+        variants.append(partial(route.tucked, x_pre, x_goal, tuck))
+        if other_turns and not np.array_equal(tuck, TUCK):
             # the tuck as written, to the goal at mid-range turns: the wrist's turn decides
             # where the carried object swings while the arm folds
-            variants.append(
-                partial(
-                    _tucked,
-                    keys0,
-                    counts0,
-                    x_pre_mid,
-                    x_goal_mid,
-                    path,
-                    length,
-                    goal,
-                    options,
-                    TUCK,
-                )
-            )
+            variants.append(partial(route.tucked, x_pre_mid, x_goal_mid, TUCK))
         away = _away_from_walls(collisions, keys0[-1], options.wall_backoff)
         if away is not None:  # the base first steps away from the nearest wall, then tucks
-            keys, counts = [*keys0, away], [*counts0, 3]
-            variants.append(
-                partial(_tucked, keys, counts, x_pre, x_goal, path, length, goal, options, tuck)
-            )
-        variants.append(
-            partial(
-                _base_first,
-                keys0,
-                counts0,
-                x_pre,
-                x_goal,
-                path,
-                _transit_waypoints(length, keys0[-1], x_pre, options),
-                goal,
-                options.joint_spacing,
-            )
-        )
+            stepped = replace(route, keys0=[*keys0, away], counts0=[*counts0, 3])
+            variants.append(partial(stepped.tucked, x_pre, x_goal, tuck))
+        variants.append(partial(route.base_first, x_pre, x_goal))
         for make in variants:  # in order, until one is clear enough
             other = make()
             other_violation = seed_violation(collisions, other)
@@ -213,33 +184,6 @@ def seed_path(
             if violation <= options.tuck_above:
                 break
     return SeedPath(seed, violation)
-
-
-def _transit_waypoints(
-    length: float, start: np.ndarray, x_pre: np.ndarray, options: SeedOptions
-) -> int:
-    """Waypoints of a transit along a base path ``length`` m long that also moves every
-    joint from ``start`` to ``x_pre``."""
-    joint_span = float(np.abs(x_pre[2:ROBOT_DOF] - start[2:ROBOT_DOF]).max())
-    count = np.ceil(max(length / options.transit_spacing, joint_span / options.joint_spacing))
-    return int(np.clip(count, 6, options.max_transit))
-
-
-def _direct(
-    keys0: list[np.ndarray],
-    counts0: list[int],
-    x_pre: np.ndarray,
-    x_goal: np.ndarray,
-    path: list[np.ndarray],
-    length: float,
-    goal: GoalSet,
-    options: SeedOptions,
-) -> np.ndarray:
-    """Straight from the start along the base path (``length`` m) to the pre-goal, every
-    joint at once, then to the goal."""
-    keys = [*keys0, x_pre, x_goal]
-    counts = [*counts0, _transit_waypoints(length, keys0[-1], x_pre, options), goal.pre_index]
-    return interpolate(keys, counts, path, base_segment=len(counts0))
 
 
 def _away_from_walls(
@@ -271,29 +215,6 @@ def _away_from_walls(
     return out
 
 
-def _base_first(
-    keys0: list[np.ndarray],
-    counts0: list[int],
-    x_pre: np.ndarray,
-    x_goal: np.ndarray,
-    path: list[np.ndarray],
-    n_transit: int,
-    goal: GoalSet,
-    spacing: float,
-) -> np.ndarray:
-    """The base to the pre-goal's pose with the arm as it starts, then the arm to the
-    pre-goal's posture (``spacing`` rad of the largest joint motion per waypoint at most),
-    then the goal."""
-    arrived = keys0[-1].copy()
-    arrived[:BASE_DOF] = x_pre[:BASE_DOF]
-    # the arm's own segment within the step limits: no joint further than the spacing apart
-    span = float(np.abs(x_pre[BASE_DOF:ROBOT_DOF] - arrived[BASE_DOF:ROBOT_DOF]).max())
-    n_arm = int(np.clip(np.ceil(span / spacing), max(4, n_transit // 3), MAX_ARM_WAYPOINTS))
-    keys = [*keys0, arrived, x_pre, x_goal]
-    counts = [*counts0, n_transit, n_arm, goal.pre_index]
-    return interpolate(keys, counts, path, base_segment=len(counts0))
-
-
 def _nearest_tuck(
     start: np.ndarray, end: np.ndarray, limits: tuple[np.ndarray, np.ndarray]
 ) -> np.ndarray:
@@ -303,48 +224,85 @@ def _nearest_tuck(
     return nearest_turns(tuck, (start + end) / 2, *limits)[BASE_DOF:ROBOT_DOF]
 
 
-def _tucked(
-    keys0: list[np.ndarray],
-    counts0: list[int],
-    x_pre: np.ndarray,
-    x_goal: np.ndarray,
-    path: list[np.ndarray],
-    length: float,
-    goal: GoalSet,
-    options: SeedOptions,
-    tuck: np.ndarray,
-) -> np.ndarray:
-    """The arm folded to ``tuck`` (rad, its six joints) with the base standing, carried so
-    along the base path, unfolded to the pre-goal, then the goal."""
-    start, end = keys0[-1].copy(), x_pre.copy()
-    tuck_start, tuck_end = start.copy(), end.copy()
-    tuck_start[BASE_DOF:ROBOT_DOF] = tuck
-    tuck_end[BASE_DOF:ROBOT_DOF] = tuck
-    spacing = options.joint_spacing
+@dataclass(frozen=True)
+class _Route:
+    """What a goal candidate's seeds share: the start (``keys0``, the retreat if any,
+    ``counts0`` waypoints apart), the base path (xy) and its length (m), the goal and the
+    seed options. Each method is one shape of seed to the pre-goal ``x_pre`` and the goal
+    ``x_goal`` (T x nq)."""
 
-    def n_arm(a: np.ndarray, b: np.ndarray) -> int:
-        return int(
+    keys0: list[np.ndarray]
+    counts0: list[int]
+    path: list[np.ndarray]
+    length: float
+    goal: GoalSet
+    options: SeedOptions
+
+    def transit_waypoints(self, x_pre: np.ndarray) -> int:
+        """Waypoints of a transit along the base path that also moves every joint from the
+        start to ``x_pre``."""
+        o = self.options
+        joint_span = float(np.abs(x_pre[2:ROBOT_DOF] - self.keys0[-1][2:ROBOT_DOF]).max())
+        count = np.ceil(max(self.length / o.transit_spacing, joint_span / o.joint_spacing))
+        return int(np.clip(count, 6, o.max_transit))
+
+    def direct(self, x_pre: np.ndarray, x_goal: np.ndarray) -> np.ndarray:
+        """Straight from the start along the base path to the pre-goal, every joint at once,
+        then to the goal."""
+        keys = [*self.keys0, x_pre, x_goal]
+        counts = [*self.counts0, self.transit_waypoints(x_pre), self.goal.pre_index]
+        return interpolate(keys, counts, self.path, base_segment=len(self.counts0))
+
+    def base_first(self, x_pre: np.ndarray, x_goal: np.ndarray) -> np.ndarray:
+        """The base to the pre-goal's pose with the arm as it starts, then the arm to the
+        pre-goal's posture (the seed's joint spacing per waypoint at most), then the goal."""
+        n_transit = self.transit_waypoints(x_pre)
+        arrived = self.keys0[-1].copy()
+        arrived[:BASE_DOF] = x_pre[:BASE_DOF]
+        # the arm's own segment within the step limits: no joint further than the spacing
+        span = float(np.abs(x_pre[BASE_DOF:ROBOT_DOF] - arrived[BASE_DOF:ROBOT_DOF]).max())
+        n_arm = int(
             np.clip(
-                np.ceil(np.abs(b[BASE_DOF:ROBOT_DOF] - a[BASE_DOF:ROBOT_DOF]).max() / spacing), 2, 8
+                np.ceil(span / self.options.joint_spacing),
+                max(4, n_transit // 3),
+                MAX_ARM_WAYPOINTS,
             )
         )
+        keys = [*self.keys0, arrived, x_pre, x_goal]
+        counts = [*self.counts0, n_transit, n_arm, self.goal.pre_index]
+        return interpolate(keys, counts, self.path, base_segment=len(self.counts0))
 
-    n_transit = int(
-        np.clip(
-            np.ceil(max(length / options.transit_spacing, abs(end[2] - start[2]) / spacing)),
-            4,
-            options.max_transit - 8,
+    def tucked(self, x_pre: np.ndarray, x_goal: np.ndarray, tuck: np.ndarray) -> np.ndarray:
+        """The arm folded to ``tuck`` (rad, its six joints) with the base standing, carried so
+        along the base path, unfolded to the pre-goal, then the goal."""
+        o = self.options
+        start, end = self.keys0[-1].copy(), x_pre.copy()
+        tuck_start, tuck_end = start.copy(), end.copy()
+        tuck_start[BASE_DOF:ROBOT_DOF] = tuck
+        tuck_end[BASE_DOF:ROBOT_DOF] = tuck
+        spacing = o.joint_spacing
+
+        def n_arm(a: np.ndarray, b: np.ndarray) -> int:
+            span = np.abs(b[BASE_DOF:ROBOT_DOF] - a[BASE_DOF:ROBOT_DOF]).max()
+            return int(np.clip(np.ceil(span / spacing), 2, 8))
+
+        turn = abs(end[2] - start[2])
+        n_transit = int(
+            np.clip(
+                np.ceil(max(self.length / o.transit_spacing, turn / spacing)),
+                4,
+                o.max_transit - 8,
+            )
         )
-    )
-    keys = [*keys0, tuck_start, tuck_end, x_pre, x_goal]
-    counts = [
-        *counts0,
-        n_arm(start, tuck_start),
-        n_transit,
-        n_arm(tuck_end, end),
-        goal.pre_index,
-    ]
-    return interpolate(keys, counts, path, base_segment=len(counts0) + 1)
+        keys = [*self.keys0, tuck_start, tuck_end, x_pre, x_goal]
+        counts = [
+            *self.counts0,
+            n_arm(start, tuck_start),
+            n_transit,
+            n_arm(tuck_end, end),
+            self.goal.pre_index,
+        ]
+        return interpolate(keys, counts, self.path, base_segment=len(self.counts0) + 1)
 
 
 def interpolate(
