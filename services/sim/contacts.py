@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import coal
 import numpy as np
 
 from services.core.collision import ShapeBounds, bounding_radius, pair_distance
@@ -38,16 +37,8 @@ class ContactChecker:
         self.horizon = horizon  # m: pairs farther than this are not computed exactly
         self._link_of = [robot.model.frames[g.parentFrame].name for g in robot.geom.geometryObjects]
         self._radius = np.array([bounding_radius(g.geometry) for g in robot.geom.geometryObjects])
-        self._sphere_shapes = [coal.Sphere(s.radius) for s in robot.spheres]
-        self._cyl_cache: dict[tuple[float, float], coal.Cylinder] = {}
         self._last: tuple[tuple, list[ContactPair], float, bool] | None = None
         self._bounds: ShapeBounds | None = None  # the last shapes' broadphase
-
-    def _cylinder(self, radius: float, height: float) -> coal.Cylinder:
-        key = (radius, height)
-        if key not in self._cyl_cache:
-            self._cyl_cache[key] = coal.Cylinder(radius, height)
-        return self._cyl_cache[key]
 
     def check(
         self,
