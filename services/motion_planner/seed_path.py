@@ -162,7 +162,8 @@ def seed_path(
         # space sweeps other poses on the way to another turn of the same goal
         middle = (vkc.lower + vkc.upper) / 2
         x_pre_mid, x_goal_mid = (nearest_turns(x, middle, *limits) for x in (x_pre, x_goal))
-        other_turns = not np.array_equal(x_goal_mid, x_goal)
+        # (not where the goal keeps the IK's own turns: those are the ones it was asked for)
+        other_turns = unwind and not np.array_equal(x_goal_mid, x_goal)
         if other_turns:
             variants.append(partial(route.direct, x_pre_mid, x_goal_mid))
         tuck = _nearest_tuck(keys0[-1], x_pre, limits)
