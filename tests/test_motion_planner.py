@@ -203,9 +203,15 @@ def test_planning_budget_is_honoured(scene, planner):
 
 def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, monkeypatch):
     tried: list[tuple[int, float]] = []  # (candidate, summed seed violation in m)
+    alternates: list[int] = []  # the candidates whose other seeds were tried, in order
 
-    def recording(problem, candidate, options, deadline):
-        tried.append((candidate.attempt, seed_violation(problem.collisions, candidate.seed)))
+    def recording(problem, candidate, seed, options, deadline):
+        if seed is candidate.seed:
+            assert not alternates  # every candidate's own seed before any other seed
+            tried.append((candidate.attempt, seed_violation(problem.collisions, seed)))
+        else:
+            assert any(seed is s for s in candidate.alternates)
+            alternates.append(candidate.attempt)
         raise PlanFailure("infeasible", "not optimized in this test")
 
     monkeypatch.setattr(pipeline, "optimize_and_time", recording)
@@ -222,6 +228,8 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, mon
     assert [a for a, _ in shallow] == sorted(a for a, _ in shallow)  # in candidate order
     assert all(v > 0.3 for _, v in deep)
     assert [v for _, v in deep] == sorted(v for _, v in deep)  # then by depth
+    order = [a for a, _ in tried]  # the other seeds last, in the candidates' order
+    assert [order.index(a) for a in alternates] == sorted(order.index(a) for a in alternates)
 
 
 @pytest.mark.parametrize("support", ["tea_table", "desk"])

@@ -4,8 +4,11 @@ joints where the straight seed collides."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from schemas import MotionPlanRequest
 from services.core.robot_model import BASE_DOF, ROBOT_DOF
 from services.core.scene import load_scene
 from services.motion_planner import MotionPlanner
@@ -52,3 +55,17 @@ def test_a_drawer_place_whose_straight_seed_collides_at_the_nearest_turns_is_pla
     assert world is not None
     out = planner.plan("place", "tea_box", "drawer_unit", world)
     assert out.sco.success
+
+
+def test_a_place_whose_least_colliding_seed_does_not_converge_tries_its_other_seeds():
+    """The studio's story, after the pick from the desk (the wrist wound by turns): every
+    candidate's least colliding seed, the arm tucked with the can held, sweeps the can
+    through the forearm and the SCO ends there (0.068 m unmet on all five, the CI run of
+    2026-12-22), while the straight seed of the same goal, more colliding (0.125 against
+    0.040 m summed), converges in 4 iterations."""
+    studio = load_scene("studio")
+    stored = Path(__file__).parent / "scenes" / "requests" / "studio_place_after_desk_pick.json"
+    req = MotionPlanRequest.model_validate_json(stored.read_text())
+    out = MotionPlanner(studio).plan(req.action, req.object, req.target, req.world)
+    assert out.sco.success
+    assert out.attempts == 1  # the first candidate's goal, from another of its seeds

@@ -64,11 +64,13 @@ class PlanOutcome:
 
 @dataclass(frozen=True)
 class Candidate:
-    """A goal candidate (``attempt``: its rank, from 1) with its seed path (T x nq)."""
+    """A goal candidate (``attempt``: its rank, from 1) with its seed path (T x nq) and the
+    other seeds to start the SCO from if it fails from that one, in order."""
 
     attempt: int
     goal: GoalSet
     seed: np.ndarray
+    alternates: tuple[np.ndarray, ...] = ()
 
 
 def run_pipeline(
@@ -79,19 +81,47 @@ def run_pipeline(
     deadline: float | None,
 ) -> PlanOutcome:
     """The first candidate of ``problem`` through SCO, timing and the dense check; ``bounds``:
-    the room (m), ``deadline``: a ``time.monotonic()`` by which to give up."""
+    the room (m), ``deadline``: a ``time.monotonic()`` by which to give up.
+
+    Each candidate from its own seed first; where none gets through, the candidates again
+    from their other seeds, in order (so a plan that the first seeds find is the same as
+    without them, and a seed the SCO stays in collision from is not the end of its goal)."""
     failures: list[str] = []
+    others: list[tuple[Candidate, int, np.ndarray]] = []
     for candidate in seeded_candidates(problem, bounds, options, rng, failures):
-        if deadline is not None and time.monotonic() > deadline:
-            raise PlanFailure("timed_out", "the planning budget ran out")
-        try:
-            return optimize_and_time(problem, candidate, options, deadline)
-        except PlanFailure as failure:
-            if failure.kind == "timed_out":
-                raise
-            log.info("candidate %d failed: %s", candidate.attempt, failure.reason)
-            failures.append(f"candidate {candidate.attempt}: {failure.reason}")
+        others += [(candidate, n, s) for n, s in enumerate(candidate.alternates, start=2)]
+        outcome = _try_seed(problem, candidate, candidate.seed, options, deadline, failures)
+        if outcome is not None:
+            return outcome
+    for candidate, number, seed in others:
+        outcome = _try_seed(problem, candidate, seed, options, deadline, failures, number)
+        if outcome is not None:
+            return outcome
     raise PlanFailure("infeasible", "; ".join(failures) or "no goal candidate")
+
+
+def _try_seed(
+    problem: PlanProblem,
+    candidate: Candidate,
+    seed: np.ndarray,
+    options: PlannerOptions,
+    deadline: float | None,
+    failures: list[str],
+    number: int = 1,
+) -> PlanOutcome | None:
+    """The candidate's plan from ``seed`` (its ``number``-th), or None with the reason told in
+    ``failures``; raises if the budget ran out."""
+    if deadline is not None and time.monotonic() > deadline:
+        raise PlanFailure("timed_out", "the planning budget ran out")
+    try:
+        return optimize_and_time(problem, candidate, seed, options, deadline)
+    except PlanFailure as failure:
+        if failure.kind == "timed_out":
+            raise
+        which = f"candidate {candidate.attempt}" + (f" seed {number}" if number > 1 else "")
+        log.info("%s failed: %s", which, failure.reason)
+        failures.append(f"{which}: {failure.reason}")
+        return None
 
 
 def seeded_candidates(
@@ -140,11 +170,11 @@ def seeded_candidates(
         if seeded is None:
             failures.append(f"candidate {attempt}: no collision-free IK of the goal")
         elif seeded.violation > options.defer_violation:
-            deferred.append((seeded.violation, attempt, goal, seeded.waypoints))
+            deferred.append((seeded.violation, attempt, goal, seeded))
         else:
-            yield Candidate(attempt, goal, seeded.waypoints)
-    for _violation, attempt, goal, seed in sorted(deferred, key=lambda d: d[0]):
-        yield Candidate(attempt, goal, seed)
+            yield Candidate(attempt, goal, seeded.waypoints, seeded.alternates)
+    for _violation, attempt, goal, seeded in sorted(deferred, key=lambda d: d[0]):
+        yield Candidate(attempt, goal, seeded.waypoints, seeded.alternates)
 
 
 def _retreat(vkc: Vkc, x0: np.ndarray, distance: float, lift: float) -> np.ndarray | None:
@@ -160,12 +190,17 @@ def _retreat(vkc: Vkc, x0: np.ndarray, distance: float, lift: float) -> np.ndarr
 
 
 def optimize_and_time(
-    problem: PlanProblem, candidate: Candidate, options: PlannerOptions, deadline: float | None
+    problem: PlanProblem,
+    candidate: Candidate,
+    seed: np.ndarray,
+    options: PlannerOptions,
+    deadline: float | None,
 ) -> PlanOutcome:
-    """SCO from the candidate's seed, then timing and the dense check; a contact between the
-    SCO's samples re-optimizes from that solution with twice as dense continuous checks."""
+    """SCO from ``seed`` (T x nq, one of the candidate's), then timing and the dense check; a
+    contact between the SCO's samples re-optimizes from that solution with twice as dense
+    continuous checks."""
     vkc, collisions, job = problem.vkc, problem.collisions, problem.job
-    X, bad = candidate.seed, "not checked"
+    X, bad = seed, "not checked"
     sco = replace(options.sco, max_qp_solves=options.candidate_qp_solves)
     for _refine in range(options.max_refinements):
         result = optimize(vkc, collisions, candidate.goal, X, sco, deadline)

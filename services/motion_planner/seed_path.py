@@ -55,6 +55,10 @@ class SeedOptions:
     joint_spacing: float = 0.25  # rad of the largest joint motion per waypoint
     max_transit: int = 26  # waypoints of the transit segment at most
     tuck_above: float = 0.05  # m of summed violation past which the tucked seed is tried
+    # other seeds of the same goal kept for the SCO if it ends in collision from the least
+    # colliding one (the studio's place after a desk pick: the straight seed, at 0.125 m
+    # summed, converges; the tucked one, at 0.040 m, holds the can in the forearm)
+    alternates: int = 2
     door_step: float = 0.06  # rad of door per waypoint
     door_waypoints: tuple[int, int] = (8, 40)  # at least, at most along the door's arc
     wall_backoff: float = 0.3  # m the base steps away from the nearest wall before tucking
@@ -70,10 +74,14 @@ class SeedOptions:
 
 @dataclass(frozen=True)
 class SeedPath:
-    """An initial path for the SCO: T x nq waypoints, and its summed violation (m)."""
+    """An initial path for the SCO: T x nq waypoints, and its summed violation (m); and the
+    other seeds made for the same goal, least colliding first, for the SCO to start from if
+    it does not converge from this one (the summed violation does not tell a contact the SCO
+    slides out of from one it is held in)."""
 
     waypoints: np.ndarray  # T x nq
     violation: float  # m, summed over the waypoints after the start (``seed_violation``)
+    alternates: tuple[np.ndarray, ...] = ()  # each T' x nq
 
 
 def seed_violation(collisions: CollisionModel, seed: np.ndarray) -> float:
@@ -152,6 +160,7 @@ def seed_path(
     route = _Route(keys0, counts0, path, length, goal, options)
     seed = route.direct(x_pre, x_goal)
     violation = seed_violation(collisions, seed)
+    others: list[tuple[float, np.ndarray]] = []
     if violation > options.tuck_above:
         # the arm tucked before the transit, or kept as it is until the base has arrived (an
         # arm reaching along a wall swings through it on the way to either posture, and the
@@ -181,10 +190,14 @@ def seed_path(
             other = make()
             other_violation = seed_violation(collisions, other)
             if other_violation < violation:
+                others.append((violation, seed))
                 seed, violation = other, other_violation
+            else:
+                others.append((other_violation, other))
             if violation <= options.tuck_above:
                 break
-    return SeedPath(seed, violation)
+    others.sort(key=lambda vs: vs[0])
+    return SeedPath(seed, violation, tuple(s for _v, s in others[: options.alternates]))
 
 
 def _away_from_walls(
