@@ -41,9 +41,10 @@ test-netns: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m benchmarks
 
-# the kitchen's spot classes and the pedestrian encounters at 50 starts each (about 20 min more)
+# the kitchen's spot classes and the pedestrian encounters at 50 starts each, 100 generated
+# households (about 35 min more)
 bench-full: $(STAMP)
-	SMMP_BENCH_KITCHEN_SEEDS=50 SMMP_BENCH_ENCOUNTERS=50 $(PY) -m benchmarks
+	SMMP_BENCH_KITCHEN_SEEDS=50 SMMP_BENCH_ENCOUNTERS=50 SMMP_BENCH_HOUSEHOLDS=100 $(PY) -m benchmarks
 
 # secrets from the environment or deploy/.env (deploy/.env.example lists them)
 up:

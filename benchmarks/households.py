@@ -21,7 +21,9 @@ from services.task_planner.executive import Executive
 from services.task_planner.fast_downward import FastDownward
 from tests.harness.in_process import InProcessPorts
 
-HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "20"))
+# 40 in `make bench` (its first 20 all succeeded while 7 of the next 20 failed: 2026-12-25),
+# 100 in `make bench-full`
+HOUSEHOLDS = int(os.environ.get("SMMP_BENCH_HOUSEHOLDS", "40"))
 OPTIONS = HouseholdOptions(movables=(2, 4))
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from schemas import Action
+from schemas import Action, MoveObject
 from services.core.robot_model import load_robot
 from services.core.scene import SceneError, load_scene
 from services.motion_planner import MotionPlanner
@@ -17,6 +17,7 @@ from services.motion_planner.grasps import MAX_GRASP_OFFSET, TOP_CLEARANCE, box_
 from services.motion_planner.hand import HandModel
 from services.motion_planner.vkc import build_vkc
 from services.perception.tracker import Tracker
+from services.sim.interventions import apply_intervention
 from services.sim.world import World
 from services.state_validator.rules import facts_of
 from services.task_planner.executive import _place_target_after
@@ -281,17 +282,25 @@ def test_a_can_sharing_its_urdf_with_another_is_carried_with_its_geometry(kitche
 
 
 @pytest.mark.slow
-def test_the_kitchens_drawer_is_opened_filled_with_the_box_and_closed(kitchen):
+@pytest.mark.parametrize("movable", ["tea_box", "tea_can"])
+def test_the_kitchens_drawer_is_opened_filled_and_closed(kitchen, movable):
     """Each action planned from where the one before ended (the world set to the plan's last
-    state): the drawer pulled out, the box from the desk into it (the pick told where it goes,
-    so from above), the drawer pushed shut with the box in it."""
+    state): the drawer pulled out, the box from the desk (or the can, taller than the drawer's
+    walls, from its table) into it (the pick told where it goes, so from above), the drawer
+    pushed shut with it inside (a can had no placement in a drawer: its rim was taken for a
+    ceiling, where only the chest's top, 7 cm above it, closes over)."""
     planner = MotionPlanner(kitchen)
     world = World(kitchen, check_contacts=True)
+    if movable == "tea_can":  # out of the cabinet (held from its side there) onto the desk
+        desk = kitchen.objects["desk"]
+        top = desk.support.height + kitchen.objects[movable].movable.half_height
+        spot = desk.pose.act(np.array([-0.3, 0.1, top + 0.002]))
+        apply_intervention(world, MoveObject(kind="move_object", object=movable, position=spot))
     steps = [
         ("pick", DRAWER, None, None),
         ("place", DRAWER, "open", None),
-        ("pick", "tea_box", None, DRAWER),
-        ("place", "tea_box", DRAWER, None),
+        ("pick", movable, None, DRAWER),
+        ("place", movable, DRAWER, None),
         ("pick", DRAWER, None, None),
         ("place", DRAWER, "closed", None),
     ]
@@ -304,11 +313,11 @@ def test_the_kitchens_drawer_is_opened_filled_with_the_box_and_closed(kitchen):
             world.attach(name, None, tolerance=0.03)
         else:
             world.detach(name)
-        if name == "tea_box" and action == "pick":
+        if name == movable and action == "pick":
             approach = world.tcp().rotation[:, 2]
-            assert approach[2] < -0.7, "into a drawer the box is taken from above"
+            assert approach[2] < -0.7, "into a drawer it is taken from above"
     facts = _facts(kitchen, world)
-    assert {"(inside tea_box drawer_unit)", "(closed drawer_unit)"} <= facts
+    assert {f"(inside {movable} drawer_unit)", "(closed drawer_unit)"} <= facts
 
 
 def test_a_drawers_volume_slides_out_with_it():

@@ -172,11 +172,15 @@ def _opened(scene: Scene) -> World:
 def _stand(world: World, movable: str, holder: str, kind: str, rng: np.random.Generator) -> None:
     """Put ``movable`` upright at a random spot of class ``kind`` on or in ``holder``: a
     support's centre, edge or corner, or a free spot a place could choose in a container."""
-    from services.motion_planner.placements import RELEASE_HEIGHT, placement_candidates
+    from services.motion_planner.placements import RELEASE_HEIGHT, Occupant, placement_candidates
 
     scene = world.scene
     obj, where = scene.object(movable), scene.object(holder)
-    others = [world.poses[o].translation for o in scene.movables if o != movable]
+    others = [
+        Occupant(world.poses[o].translation, scene.object(o).movable.radius)
+        for o in scene.movables
+        if o != movable
+    ]
     if kind in SPOT_CLASSES:
         local = spot(scene, holder, kind, rng, movable)
         height = where.support.height + obj.movable.half_height

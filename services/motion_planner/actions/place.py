@@ -16,7 +16,7 @@ from services.motion_planner.goal_ik import arm_base
 from services.motion_planner.goals import FrameGoal, GoalSet
 from services.motion_planner.grasps import APPROACH_DISTANCE
 from services.motion_planner.options import PlannerOptions
-from services.motion_planner.placements import placement_candidates
+from services.motion_planner.placements import Occupant, placement_candidates
 from services.motion_planner.problem import PlanJob, PlanProblem
 from services.motion_planner.reachability import reachability_of
 from services.motion_planner.vkc import build_vkc
@@ -59,7 +59,11 @@ def place_problem(
     vkc = build_vkc(robot, obj, grasp)
     collisions = CollisionModel(vkc, obstacles(scene, snap, {name: None}), options.collision)
     base = arm_base(snap.x0)
-    occupied = [snap.poses[o].translation for o in scene.movables if o != name]
+    occupied = [
+        Occupant(snap.poses[o].translation, scene.objects[o].movable.radius)
+        for o in scene.movables
+        if o != name
+    ]
     spots = placement_candidates(
         dest,
         snap.poses[target],
