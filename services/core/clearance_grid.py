@@ -21,7 +21,8 @@ OBSTACLE_ROLES = ("wall", "furniture", "articulated")  # movables stand on the f
 class ClearanceGrid:
     """``clearance[i, j]`` (m): the distance from the centre of cell (i, j), at
     ``origin + (i + 1/2, j + 1/2) cell``, to the nearest obstacle footprint or room bound
-    (0 inside one). Exact to a cell."""
+    (0 inside one). Exact to a cell: a cell that holds a footprint's centre or a point of its
+    outline is blocked, however thin the footprint."""
 
     origin: np.ndarray  # (2,) m, the grid's lower corner
     cell: float  # m
@@ -44,17 +45,27 @@ class ClearanceGrid:
         shape = tuple(np.ceil((scene.bounds_max[:2] + margin - origin) / cell).astype(int))
         gx, gy = cls._centres(origin, cell, shape)
         blocked = np.zeros(shape, bool)
+
+        def block_cells_of(points: np.ndarray) -> None:
+            # the cells that hold the points: a footprint thinner than a cell (a door panel)
+            # may hold no cell's centre
+            ij = np.clip(((points - origin) / cell).astype(int), 0, np.array(shape) - 1)
+            blocked[ij[:, 0], ij[:, 1]] = True
+
         for fp in floor_plan(scene, poses, joints).footprints:
             if fp.role not in roles:
                 continue
             if fp.circle is not None:
                 cx, cy, r = fp.circle
                 blocked |= np.hypot(gx - cx, gy - cy) <= r
+                block_cells_of(np.array([[cx, cy]]))
                 continue
             poly = np.asarray(fp.polygon)
             inside = np.ones(shape, bool)
             for a, b in zip(poly, np.roll(poly, -1, axis=0), strict=True):  # counter-clockwise
                 inside &= (b[0] - a[0]) * (gy - a[1]) - (b[1] - a[1]) * (gx - a[0]) >= 0
+                steps = int(np.ceil(np.linalg.norm(b - a) / (cell / 2))) + 1
+                block_cells_of(a + np.linspace(0.0, 1.0, steps)[:, None] * (b - a))
             blocked |= inside
         lo, hi = scene.bounds_min[:2], scene.bounds_max[:2]
         blocked |= (gx < lo[0]) | (gx > hi[0]) | (gy < lo[1]) | (gy > hi[1])
