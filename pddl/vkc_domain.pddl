@@ -12,6 +12,9 @@
 ; held from above and cannot go in through a side, what is picked from one open at a side is
 ; held from the side and cannot go down into a top; placing it on a support lets it be picked
 ; again (a regrasp). The state validator measures the held-from facts from the grasp itself.
+; A pick the executive could not carry out (no motion reaches the object: another stands in
+; front of it) is deferred: it waits until something has been placed, which may have cleared
+; the way.
 (define (domain vkc)
   (:requirements :strips :typing :equality :negative-preconditions
                  :disjunctive-preconditions :universal-preconditions :conditional-effects)
@@ -31,11 +34,12 @@
     (opens-up ?c - object)
     (opens-aside ?c - object)
     (held-from-above ?o - object)
-    (held-from-side ?o - object))
+    (held-from-side ?o - object)
+    (deferred ?o - object))
 
   (:action pick
     :parameters (?o - entity)
-    :precondition (and (handempty)
+    :precondition (and (handempty) (not (deferred ?o))
                        (or (movable ?o) (articulated ?o))
                        (forall (?c - entity) (or (not (inside ?o ?c)) (open ?c))))
     :effect (and (holding ?o) (not (handempty))
@@ -53,6 +57,7 @@
                                 (or (not (opens-up ?t)) (not (held-from-side ?o))))
                            (and (articulated ?o) (or (= ?t open_pose) (= ?t closed_pose)))))
     :effect (and (not (holding ?o)) (handempty) (not (held-from-above ?o)) (not (held-from-side ?o))
+                 (forall (?x - entity) (not (deferred ?x)))
                  (when (and (movable ?o) (support ?t)) (on ?o ?t))
                  (when (and (movable ?o) (container ?t)) (inside ?o ?t))
                  (when (and (articulated ?o) (= ?t open_pose)) (and (open ?o) (not (closed ?o))))

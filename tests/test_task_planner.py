@@ -367,3 +367,41 @@ def test_a_can_held_from_above_goes_into_a_side_opening_only_after_a_regrasp(kit
         FastDownward(kitchen_domain.path), kitchen_domain, held[:-1], ["(inside coffee_can shelf)"]
     )
     assert plan == ["place coffee_can shelf"]
+
+
+class _InTheWay(ReplayPorts):
+    """The first object the robot goes to pick cannot be reached until something else has
+    been put down (another object stands in front of it)."""
+
+    def __init__(self, scene) -> None:
+        super().__init__(scene)
+        self.blocked: str | None = None
+        self.placed = False
+
+    def plan_motion(self, request):
+        if request.action == "pick" and self.blocked is None:
+            self.blocked = request.object
+        if request.action == "place" and request.object != self.blocked:
+            self.placed = True  # optimistic: a place planned is a place done in this double
+        if request.object == self.blocked and request.action == "pick" and not self.placed:
+            self.fail_motion.add(f"pick {request.object}")
+        else:
+            self.fail_motion.discard(f"pick {request.object}")
+        return super().plan_motion(request)
+
+
+def test_a_pick_no_motion_reaches_waits_while_the_rest_of_the_goal_is_done(kitchen_domain):
+    """A pick that fails three times for want of a motion (another object in front of it:
+    generated household 68's box behind a box on the counter) is deferred until something
+    has been placed; the plan does the goal's other object first, and the goal succeeds. It
+    used to fail the goal."""
+    ports = _InTheWay(kitchen_domain.scene)
+    goal = ["(on tea_box counter)", "(on coffee_can tea_table)"]
+    fd = FastDownward(kitchen_domain.path)
+    status = Executive(kitchen_domain, fd, ports).run(_goal("g", goal))
+    assert status.status is GoalState.succeeded, status.reason
+    blocked = ports.blocked
+    picks = [r.object for r in ports.requests if r.action == "pick"]
+    assert picks[:3] == [blocked] * 3  # tried and retried, then set aside
+    assert picks[3] != blocked and picks[-1] == blocked  # the other first, then it
+    assert any("deferred" in p.reason for p in status.plans)

@@ -27,6 +27,7 @@ STATE_PREDICATES = {
     "handempty",
     "held-from-above",
     "held-from-side",
+    "deferred",
 }
 POSES = {"open_pose", "closed_pose"}
 

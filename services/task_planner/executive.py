@@ -79,9 +79,13 @@ class ExecutiveOptions:
 
 
 class ActionFailed(RuntimeError):
-    """An action did not complete (planning, execution or the gripper); the message says why."""
+    """An action did not complete (planning, execution or the gripper); the message says why.
+    ``unreachable``: no motion does it from the world as it is (the motion planner's
+    ``infeasible``), as opposed to one that was planned and did not go as planned."""
 
-    pass
+    def __init__(self, message: str, unreachable: bool = False) -> None:
+        super().__init__(message)
+        self.unreachable = unreachable
 
 
 def _diff(before: list[str], after: list[str]) -> str:
@@ -106,6 +110,10 @@ class Executive:
         self.domain, self.planner, self.ports = domain, planner, ports
         self.options = options or ExecutiveOptions()
         self.changed_at = 0.0  # simulation time of the last gripper change we made
+        # objects whose pick no motion reached, set aside until something has been placed
+        # (the domain's ``deferred``; the validator does not measure it)
+        self.deferred: set[str] = set()
+        self.ever_deferred: set[str] = set()  # once per goal each: no endless shuffling
 
     def new_epoch(self, stamp: float) -> None:
         """The simulator restarted and resumed at ``stamp``: a gripper change we made after
@@ -117,17 +125,23 @@ class Executive:
         return max(self.ports.now(), self.changed_at + SETTLE)
 
     # --- planning ------------------------------------------------------------------------
-    def make_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> TaskPlan | None:
-        """A new version of the goal's plan from ``facts``, made for ``reason``; None (and the goal
-        failed, with the planner's reason) if no plan reaches the goal."""
-        problem = self.domain.problem(facts.facts, status.facts, name=f"goal_{status.id}")
+    def make_plan(
+        self, status: GoalStatus, facts: FactSet, reason: str, fail: bool = True
+    ) -> TaskPlan | None:
+        """A new version of the goal's plan from ``facts`` and the deferred picks, made for
+        ``reason``; None if no plan reaches the goal (and, with ``fail``, the goal failed with
+        the planner's reason)."""
+        state = [*facts.facts, *(f"(deferred {name})" for name in sorted(self.deferred))]
+        problem = self.domain.problem(state, status.facts, name=f"goal_{status.id}")
         t0 = time.perf_counter()
         result = self.planner.plan(problem)
         elapsed = time.perf_counter() - t0
         if not result.solved:
-            self._fail(
-                status, f"no plan reaches the goal from {' '.join(facts.facts)}: {result.reason}"
-            )
+            if fail:
+                self._fail(
+                    status,
+                    f"no plan reaches the goal from {' '.join(facts.facts)}: {result.reason}",
+                )
             return None
         actions = [Action(name=n, args=list(a)) for n, a in result.actions]
         version = status.plans[-1].version + 1 if status.plans else 1
@@ -160,6 +174,8 @@ class Executive:
     def run(self, status: GoalStatus) -> GoalStatus:
         """Drive one goal to success or failure."""
         resumed = status.status in (GoalState.planning, GoalState.executing)
+        self.deferred.clear()
+        self.ever_deferred.clear()
         status.status = GoalState.planning
         self._update(status)
         facts = self.ports.facts(0.0)
@@ -196,7 +212,12 @@ class Executive:
                 failures += 1
                 self.ports.emit("warning", f"{action} failed: {err}", status.id)
                 if failures > self.options.action_retries:
-                    return self._fail(status, f"{action} failed {failures} times; last: {err}")
+                    why = f"{action} failed {failures} times; last: {err}"
+                    deferring = self._defer(status, action, err, why)
+                    if deferring is None:
+                        return self._fail(status, why)
+                    remaining, failures = deferring, 0
+                    continue
                 facts = self.ports.facts(self._settled())
                 why = f"{action} failed ({err}); replanned from the state it left"
                 replaced = self._replace_plan(status, facts, why)
@@ -209,6 +230,7 @@ class Executive:
             remaining.pop(0)
             if action.name != "place":
                 continue
+            self.deferred.clear()  # something moved: a deferred pick may have its way again
             # the end of a pick/place pair: check the world, replan, switch if it differs
             facts = self.ports.facts(self._settled())
             if self._holds(status, facts):
@@ -231,6 +253,28 @@ class Executive:
     def _why(status: GoalStatus, facts: FactSet, reason: str) -> str:
         """``reason``, and what differs from the facts the last plan was made from."""
         return f"{reason}: {_diff(status.plans[-1].facts, facts.facts)}"
+
+    def _defer(
+        self, status: GoalStatus, action: Action, err: ActionFailed, why: str
+    ) -> list[Action] | None:
+        """A plan that does something else before ``action``, a pick no motion reached (what
+        stands in front of the object may be in the goal too, or in the way of nothing else),
+        adopted; None if ``action`` may not be deferred (it is no pick, it was planned and
+        failed otherwise, or it was deferred once in this goal) or no such plan reaches the
+        goal."""
+        name = action.args[0]
+        if action.name != "pick" or not err.unreachable or name in self.ever_deferred:
+            return None
+        self.deferred.add(name)
+        self.ever_deferred.add(name)
+        facts = self.ports.facts(self._settled())
+        plan = self.make_plan(status, facts, f"{why}; deferred until something is placed", False)
+        if plan is None:
+            self.deferred.discard(name)
+            return None
+        self.ports.emit("warning", f"{action} deferred: {err}", status.id)
+        self._adopt(status, plan, "replan")
+        return list(plan.actions)
 
     def _replace_plan(self, status: GoalStatus, facts: FactSet, reason: str) -> list[Action] | None:
         """Plan again from ``facts`` and adopt it; None if no plan reaches the goal (the goal
@@ -276,7 +320,10 @@ class Executive:
         if not reply.ok:
             assert reply.error is not None
             self._end(status, action, action_id, False, f"motion planning: {reply.error.reason}")
-            raise ActionFailed(f"motion planning {reply.error.kind}: {reply.error.reason}")
+            raise ActionFailed(
+                f"motion planning {reply.error.kind}: {reply.error.reason}",
+                unreachable=reply.error.kind == "infeasible",
+            )
         assert reply.trajectory is not None
         result = self.ports.execute(action_id, reply.trajectory)
         if not result.success:
