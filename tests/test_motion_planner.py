@@ -228,6 +228,7 @@ def test_seeds_deep_in_collision_are_optimized_last_in_order_of_depth(scene, mon
     assert [a for a, _ in shallow] == sorted(a for a, _ in shallow)  # in candidate order
     assert all(v > 0.3 for _, v in deep)
     assert [v for _, v in deep] == sorted(v for _, v in deep)  # then by depth
+    assert alternates, "the case has seeds with other variants: they are tried too"
     order = [a for a, _ in tried]  # the other seeds last, in the candidates' order
     assert [order.index(a) for a in alternates] == sorted(order.index(a) for a in alternates)
 

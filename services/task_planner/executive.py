@@ -268,7 +268,9 @@ class Executive:
         self.deferred.add(name)
         self.ever_deferred.add(name)
         facts = self.ports.facts(self._settled())
-        plan = self.make_plan(status, facts, f"{why}; deferred until something is placed", False)
+        plan = self.make_plan(
+            status, facts, f"{why}; deferred until something is placed", fail=False
+        )
         if plan is None:
             self.deferred.discard(name)
             return None
